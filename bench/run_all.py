@@ -28,6 +28,18 @@ RATIOS = [
     ("BM_RuntimeJitter1ms_max", "BM_CyclictestJitter1ms_max", 1.2),
 ]
 
+# (benchmark, goal in ns of CPU time per iteration): absolute goals the issues set. One iteration of a
+# closed-loop benchmark is one simulated millisecond, so 2000 ns per iteration = 500x real time.
+GOALS = [
+    # issue 5: one CTC cycle with trajectory sampling (bench/st_lib_control or bench/closed_loop)
+    ("BM_CtcCycle", 2000.0),
+    # issue 5: plant (8 drive cycles of 125 us) + compiled controller per simulated ms: >= 500x real time
+    ("BM_ClosedLoop1ms", 2000.0),
+    # issue 6: the motion program's full scan (I/O, FK, trajectory, CTC, safety) in auto mode (bench/plc)
+    ("BM_PlcMotionScan", 5000.0),
+]
+UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+
 
 def main() -> int:
     with open(os.path.join(OUT_DIR, "benchmarks.txt")) as f:
@@ -61,6 +73,13 @@ def main() -> int:
             verdict = "ok" if r <= goal else "ABOVE GOAL"
             summary.append({"ratio": f"{num}/{den}", "value": r, "goal": goal, "verdict": verdict})
             print(f"ratio {num} / {den} = {r:.3f} (goal <= {goal}) {verdict}")
+    for name, goal_ns in GOALS:
+        if name in medians:
+            b = medians[name]
+            v = b["cpu_time"] * UNIT_NS[b.get("time_unit", "ns")]
+            verdict = "ok" if v <= goal_ns else "ABOVE GOAL"
+            summary.append({"benchmark": name, "value_ns": v, "goal_ns": goal_ns, "verdict": verdict})
+            print(f"{name} = {v:.0f} ns CPU (goal <= {goal_ns:.0f} ns) {verdict}")
     if merged is not None:
         merged.setdefault("context", {})["deltaplc_ratios"] = summary
         with open(os.path.join(OUT_DIR, "results.json"), "w") as f:
