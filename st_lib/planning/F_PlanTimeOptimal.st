@@ -44,7 +44,8 @@ Pt := F_EllipsePoint(Path, S);
 Res.Pos := Pt.Pos;
 Ik := F_DeltaIkVec(Geo, Pt.Pos);
 IF Ik.Error <> E_KinError#Ok THEN
-    IF Ik.Error = E_KinError#Unreachable THEN
+    (* a point reachable only in the other assembly mode is outside this robot's workspace too *)
+    IF Ik.Error = E_KinError#Unreachable OR Ik.Error = E_KinError#WrongAssemblyMode THEN
         Res.Error := E_PlanError#PathUnreachable;
     ELSE
         Res.Error := E_PlanError#BadInput;

@@ -185,6 +185,12 @@ TEST 'errors: bad input, unreachable path, too heavy to hold'
   ASSERT_TRUE(Fb.Error);
   ASSERT_TRUE(Fb.ErrorID = E_PlanError#PathUnreachable, 'outside the workspace');
   Fb(Execute := FALSE);
+  (* above the base: the arm equations are solved only in the other assembly mode *)
+  Fb(Execute := TRUE, P1 := F_Vec3(0.0, 0.0, -0.9), P2 := F_Vec3(0.05, 0.0, -0.9));
+  ASSERT_TRUE(Fb.ErrorID = E_PlanError#PathUnreachable, 'other assembly mode');
+  Fb(Execute := FALSE);
+  Fb(Execute := FALSE);
+  Fb.P1 := F_Vec3(0.2, 0.2, 0.75);
   Lim.TorqueMax := 5.0;
   Fb(Execute := TRUE, P2 := F_Vec3(-0.2, -0.2, 0.75), Limits := Lim);
   ASSERT_TRUE(Fb.Error);
