@@ -21,15 +21,21 @@ stc_add_library(runtime_fixture
   SOURCES ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures/fixture.st
   NAMESPACE runtime_fixture)
 
+# The simulated robot (sim/ plant) as I/O driver and simulated plant, per plc/README.md's address map.
+add_library(deltaplc_runtime_plant_io STATIC plant_io/plant_io.cpp)
+target_include_directories(deltaplc_runtime_plant_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plant_io/include)
+target_link_libraries(deltaplc_runtime_plant_io PUBLIC deltaplc_runtime deltaplc_plant)
+
 # Front end: the hosted applications are listed in cli/applications.cpp.
 add_library(deltaplc_runtime_cli STATIC
   cli/command_line.cpp
   cli/applications.cpp
+  cli/delta_application.cpp
   cli/fixture_application.cpp
   cli/front_end.cpp
   cli/summary.cpp)
 target_include_directories(deltaplc_runtime_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime PRIVATE runtime_fixture)
+target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime deltaplc_runtime_plant_io PRIVATE runtime_fixture deltaplc_plc)
 
 add_executable(deltaplc-runtime cli/main.cpp)
 target_link_libraries(deltaplc-runtime PRIVATE deltaplc_runtime_cli)

@@ -3,6 +3,7 @@
 
 #include <signal.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
@@ -32,6 +33,7 @@ struct Settings {
   std::int64_t run_for = 0;
   std::vector<std::string> watch;
   std::int64_t watch_period = 100'000'000;
+  std::int64_t status_period = 0;  // 0: no live status line
   std::vector<std::pair<std::string, std::string>> force, set;
   bool json = false;
   bool list_vars = false;
@@ -72,6 +74,12 @@ void add_generic_options(CommandLine& cl, Settings& s) {
                 [&s](const std::string& v) {
                   s.watch_period = parse_duration(v);
                   if (s.watch_period <= 0) throw UsageError("the period must be > 0");
+                });
+  cl.add_option("status-period", "DURATION",
+                "print the application's live status line every DURATION of task time (e.g. 250ms; default off)",
+                [&s](const std::string& v) {
+                  s.status_period = parse_duration(v);
+                  if (s.status_period <= 0) throw UsageError("the period must be > 0");
                 });
   cl.add_option("force", "VAR=VALUE", "force VAR from the first cycle on (repeatable)",
                 [&s](const std::string& v) { s.force.push_back(assignment(v)); });
@@ -125,6 +133,29 @@ std::string watch_line(Runtime& rt, const std::vector<std::string>& names) {
   return s;
 }
 
+// The live status line: rewritten in place on a terminal, one plain line per update otherwise
+// (stderr when stdout carries the JSON summary).
+class StatusPrinter {
+ public:
+  explicit StatusPrinter(bool json) : out_(json ? stderr : stdout), tty_(isatty(fileno(out_)) == 1) {}
+  void show(const std::string& line) {
+    if (line.empty()) return;
+    if (tty_) std::fprintf(out_, "\r\033[K%s", line.c_str());
+    else std::fprintf(out_, "%s\n", line.c_str());
+    std::fflush(out_);
+    shown_ = true;
+  }
+  void end() {
+    if (tty_ && shown_) std::fprintf(out_, "\n");
+    std::fflush(out_);
+  }
+
+ private:
+  FILE* out_;
+  bool tty_;
+  bool shown_ = false;
+};
+
 }  // namespace
 
 int run_front_end(int argc, char** argv) {
@@ -149,7 +180,8 @@ int run_front_end(int argc, char** argv) {
   if (s.help) {
     std::cout << "usage: deltaplc-runtime [options]\n"
                  "Runs a compiled IEC 61131-3 CONFIGURATION by its task table (the soft PLC of deltaplc).\n"
-                 "Exit status: 0 normal stop, 1 the run ended in the fault state, 2 bad usage or configuration.\n"
+                 "Exit status: 0 normal stop, 1 the run ended in the fault state, 2 bad usage or configuration,\n"
+                 "3 the application failed (e.g. the PLC refused the requested command).\n"
               << cl.help();
     return 0;
   }
@@ -202,10 +234,18 @@ int run_front_end(int argc, char** argv) {
     }
   };
 
+  StatusPrinter status(s.json);
+  std::int64_t next_status = 0;
+  auto show_status = [&] {
+    if (s.status_period <= 0 || rt->now_ns() < next_status) return;
+    status.show(app->status_line(*rt));
+    next_status = rt->now_ns() - rt->now_ns() % s.status_period + s.status_period;
+  };
   const std::int64_t wall0 = monotonic_ns();
   try {
     if (s.rt.clock == Clock::Simulated) {
-      const std::int64_t slice = s.watch.empty() ? 10'000'000 : s.watch_period;
+      std::int64_t slice = s.watch.empty() ? 10'000'000 : s.watch_period;
+      if (s.status_period > 0) slice = std::min(slice, s.status_period);
       std::int64_t next_watch = s.watch_period;
       for (;;) {
         if (s.run_for > 0 && rt->now_ns() >= s.run_for) break;
@@ -216,8 +256,9 @@ int run_front_end(int argc, char** argv) {
           std::cout << watch_line(*rt, s.watch) << std::endl;
           next_watch += s.watch_period;
         }
+        show_status();
         note_fault();
-        if (wait_signal(0)) break;
+        if (wait_signal(0) || app->finished()) break;
       }
     } else {
       rt->start();
@@ -229,12 +270,15 @@ int run_front_end(int argc, char** argv) {
         std::int64_t wait = 100'000'000;
         if (s.run_for > 0) wait = std::min(wait, s.run_for - now);
         if (!s.watch.empty()) wait = std::min(wait, next_watch - now);
+        if (s.status_period > 0) wait = std::min(wait, std::max<std::int64_t>(0, next_status - now));
         if (wait_signal(wait)) break;
         if (!s.watch.empty() && rt->now_ns() >= next_watch) {
           std::cout << watch_line(*rt, s.watch) << std::endl;
           next_watch += s.watch_period;
         }
+        show_status();
         note_fault();
+        if (app->finished()) break;
       }
     }
   } catch (const std::exception& e) {
@@ -243,12 +287,16 @@ int run_front_end(int argc, char** argv) {
     return 2;
   }
   note_fault();
+  status.end();
 
   RunInfo info;
   info.application = entry->name;
   info.paced = s.rt.pace;
   info.run_for_ns = s.run_for;
-  info.stop_reason = stop_signal == SIGINT ? "SIGINT" : stop_signal == SIGTERM ? "SIGTERM" : "run-for";
+  info.stop_reason = stop_signal == SIGINT    ? "SIGINT"
+                     : stop_signal == SIGTERM ? "SIGTERM"
+                     : app->finished()        ? "application finished"
+                                              : "run-for";
   if (stop_signal) std::cerr << "deltaplc-runtime: " << info.stop_reason << " received, shutting down\n";
   info.shutdown = rt->shutdown(s.stop_timeout);
   info.wall_ns = monotonic_ns() - wall0;
@@ -256,10 +304,12 @@ int run_front_end(int argc, char** argv) {
             << (info.shutdown.skipped_for_fault ? "skipped (fault)" : info.shutdown.controlled_stop_done ? "done" : "TIMED OUT")
             << ", tasks stopped, outputs safe, drives disabled\n";
   for (const std::string& w : s.watch) info.watched.push_back({rt->variables().at(w).name, rt->online().read_text(w)});
+  info.application_json = app->summary_json(*rt);
+  info.application_text = app->summary_text(*rt);
   if (s.json) write_summary_json(std::cout, *rt, info);
   else write_summary_text(std::cout, *rt, info);
   std::cout.flush();
-  return rt->faulted() ? 1 : 0;
+  return rt->faulted() ? 1 : app->exit_status();
 }
 
 }  // namespace deltaplc::runtime::cli

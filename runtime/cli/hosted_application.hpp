@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "command_line.hpp"
@@ -22,6 +23,19 @@ class HostedApplication : public Application {
   virtual SimulatedPlant* plant() { return nullptr; }
   // After the runtime is built, before the first cycle (e.g. initial online writes).
   virtual void prepare(Runtime&) {}
+
+  // A one-line live status (--status-period); "" prints nothing. Called between cycles.
+  virtual std::string status_line(const Runtime&) { return ""; }
+  // The application's part of the end-of-run summary: a JSON value, and the same as text lines
+  // ("  ...\n" each). Called after the shutdown.
+  virtual std::string summary_json(const Runtime&) { return ""; }
+  virtual std::string summary_text(const Runtime&) { return ""; }
+  // The application has nothing left to do (e.g. its command sequence was refused): the front
+  // end ends the run early, with the normal shutdown.
+  virtual bool finished() const { return false; }
+  // Exit status of a run that did not end in the runtime's fault state: 0, or 3 when the
+  // application failed (e.g. the PLC refused the requested command).
+  virtual int exit_status() const { return 0; }
 
  private:
   NullIoDriver null_driver_;

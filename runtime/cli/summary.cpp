@@ -93,6 +93,7 @@ void write_summary_json(std::ostream& os, const Runtime& rt, const RunInfo& info
      << ", \"controlled_stop_ns\": " << info.shutdown.controlled_stop_ns
      << ", \"outputs_safe\": " << b(info.shutdown.outputs_safe)
      << ", \"drives_disabled\": " << b(info.shutdown.drives_disabled) << "},\n";
+  os << "  \"application_summary\": " << (info.application_json.empty() ? "null" : info.application_json) << ",\n";
   os << "  \"tasks\": [\n";
   for (std::size_t i = 0; i < rt.task_count(); ++i) {
     const TaskSpec& t = rt.task(i);
@@ -159,6 +160,7 @@ void write_summary_text(std::ostream& os, const Runtime& rt, const RunInfo& info
     os << line;
   }
   for (const auto& w : info.watched) os << "  " << w.first << " = " << w.second << "\n";
+  os << info.application_text;
 }
 
 }  // namespace deltaplc::runtime::cli

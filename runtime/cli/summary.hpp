@@ -19,6 +19,8 @@ struct RunInfo {
   std::string stop_reason;      // "run-for", "SIGINT", "SIGTERM"
   ShutdownReport shutdown;
   std::vector<std::pair<std::string, std::string>> watched;  // final values
+  std::string application_json;  // the hosted application's own summary (a JSON value), "" = none
+  std::string application_text;  // the same as indented text lines, "" = none
 };
 
 void write_summary_text(std::ostream& os, const Runtime& rt, const RunInfo& info);

@@ -437,6 +437,7 @@ struct Runtime::Impl {
       t->exec.record(w1 - w0);
       t->jitter.record(start - release);
     }
+    if (t->index == io_task) app.io_cycle_done(online, release);
     after_cycle(*t, release, exec, sim_now, ran);
     return true;
   }
@@ -494,6 +495,7 @@ struct Runtime::Impl {
         t.exec.record(end - start);
         t.jitter.record(start - (epoch + release));
       }
+      if (t.index == io_task) app.io_cycle_done(online, release);
       after_cycle(t, release, end - start, end - epoch, ran);
     }
   }

@@ -57,6 +57,13 @@ class Application {
   virtual void begin_controlled_stop(OnlineAccess&) {}
   virtual bool controlled_stop_done(OnlineAccess&) { return true; }
   virtual void drives_disabled() {}
+
+  // The host side of the application (an HMI sequencer, measurements): called after every cycle
+  // of the I/O task, after its output write — also in the fault state — from the I/O task's thread
+  // (simulated clock: before the plant is advanced to the next release). `release_ns` is the
+  // cycle's task clock. Part of the cycle's time budget on the real-time clock: keep it short;
+  // talk to the program through OnlineAccess (writes reach it at the next cycle, like an HMI's).
+  virtual void io_cycle_done(OnlineAccess&, std::int64_t /*release_ns*/) {}
 };
 
 // An application around an stc-generated configuration struct C. Base lets a front end add its
