@@ -8,7 +8,7 @@ JOBS       ?= $(shell nproc)
 FUZZ_SECONDS ?= 60
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test test-fast test-asan test-asan-all asan-pass fuzz run bench clean
+.PHONY: all deps configure build test test-fast test-asan test-asan-all asan-pass fuzz run bench clean experiments
 
 all: build
 
@@ -54,6 +54,10 @@ bench: deps
 	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDELTAPLC_BENCH=ON $(CMAKE_FLAGS) >/dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 	@python3 bench/run_all.py $(BUILD)
+
+# The chapter-5 experiments in simulation (experiments/README.md): report.md + figures.
+experiments: build
+	@$(BUILD)/experiments/deltaplc-experiments --out $(BUILD)/experiments
 
 clean:
 	rm -rf $(BUILD) $(BUILD_SAN) $(BUILD_FUZZ)

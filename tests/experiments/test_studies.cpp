@@ -1,0 +1,132 @@
+// The chapter-5 studies (experiments/): the stc-compiled ST against the plant. All studies are run
+// once (three round trips per run, ≈ 1 s) and the tests compare conditions of that same run.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "deltaplc/experiments/report.hpp"
+
+namespace deltaplc::experiments {
+namespace {
+
+const AllResults& results() {
+  static const AllResults r = [] {
+    Options o;
+    o.traces = false;
+    return run_all_studies(o);
+  }();
+  return r;
+}
+
+const experiments::Run& get(const Study& s, const std::string& label, const std::string& key) {
+  const experiments::Run* r = s.find(label, key);
+  if (!r) throw std::runtime_error("missing run " + label + " / " + key);
+  return *r;
+}
+
+TEST(Studies, EveryRunCompletes) {
+  for (const Study* s : {&results().control, &results().trajectory, &results().optimised, &results().mismatch}) {
+    EXPECT_FALSE(s->runs.empty()) << s->id;
+    for (const experiments::Run& r : s->runs) {
+      EXPECT_TRUE(r.result.ok) << s->id << " " << r.key << " " << r.label << ": " << r.result.failure;
+      EXPECT_GT(r.result.samples, 10000) << s->id << " " << r.key << " " << r.label;
+      EXPECT_GT(r.result.max_error_mm, 0.0);
+      EXPECT_GT(r.result.mean_total_pct, 0.0);
+    }
+  }
+}
+
+// Table 5-2: CTC tracks better than the thesis's single-axis scheme (tuned defaults, no feedforward).
+TEST(Studies, ComputedTorqueBeatsTheSingleAxisSchemeAtEveryPeriod) {
+  const Study& s = results().control;
+  ASSERT_EQ(s.keys.size(), 3u);
+  for (const std::string& key : s.keys) {
+    const experiments::Run& pid = get(s, "cascade", key);
+    const experiments::Run& ctc = get(s, "CTC", key);
+    EXPECT_LT(ctc.result.max_error_mm, pid.result.max_error_mm) << key;
+    EXPECT_LT(ctc.result.mean_error_mm, pid.result.mean_error_mm) << key;
+    std::printf("  %s: cascade/CTC max err %.1fx, mean err %.1fx (thesis 7-9x)\n", key.c_str(),
+                pid.result.max_error_mm / ctc.result.max_error_mm, pid.result.mean_error_mm / ctc.result.mean_error_mm);
+    RecordProperty("max_err_ratio_" + key, std::to_string(pid.result.max_error_mm / ctc.result.max_error_mm));
+  }
+}
+
+TEST(Studies, BaselineUsesTheTunedCascadeGains) {
+  const RunConfig cfg;  // what study_control passes for the cascade
+  const deltaplc_st::ST_JointCascadeGains tuned{};
+  EXPECT_EQ(cfg.gains.PosKp, tuned.PosKp);
+  EXPECT_EQ(cfg.gains.VelKp, tuned.VelKp);
+  EXPECT_EQ(cfg.gains.VelKi, tuned.VelKi);
+  EXPECT_EQ(cfg.gains.VelKd, tuned.VelKd);
+}
+
+// Table 5-3: the rectangle + S-curve needs more torque, with jumps the ellipse does not have.
+TEST(Studies, RectangleNeedsMoreTorqueWithJumps) {
+  const Study& s = results().trajectory;
+  int compared = 0;
+  for (const std::string& key : s.keys) {
+    const experiments::Run& rect = get(s, "rectangle", key);
+    const experiments::Run& ell = get(s, "ellipse", key);
+    // The plans themselves (model torque, per axis): at least 1.5x at every period.
+    EXPECT_GE(rect.planned_peak_pct, 1.5 * ell.planned_peak_pct) << key;
+    // Measured peak total torque: where the ellipse run is not clipped by the torque limit (a ratio
+    // of two clipped peaks says nothing about the paths).
+    if (ell.result.saturated_cycles == 0) {
+      EXPECT_GE(rect.result.max_total_pct, 1.5 * ell.result.max_total_pct) << key;
+      ++compared;
+    }
+    EXPECT_GE(rect.result.max_jump_pct_per_ms, 3.0 * ell.result.max_jump_pct_per_ms) << key;
+    std::printf("  %s: rect/ellipse peak total %.2fx, jump %.1fx\n", key.c_str(),
+                rect.result.max_total_pct / ell.result.max_total_pct,
+                rect.result.max_jump_pct_per_ms / ell.result.max_jump_pct_per_ms);
+  }
+  EXPECT_GE(compared, 2);
+}
+
+// Tables 5-5, 5-6: the optimised profile lowers the peak torque at the same T on both paths.
+TEST(Studies, OptimisedProfileLowersThePeakTorque) {
+  const Study& s = results().optimised;
+  ASSERT_EQ(results().planned.size(), 2u);
+  for (const PlannedPath& p : results().planned) {
+    EXPECT_TRUE(p.ok) << "path " << p.path;
+    EXPECT_GT(p.af_go, 0.1);
+    EXPECT_LT(p.af_go, 0.9);
+  }
+  int compared = 0;
+  for (const std::string& key : s.keys) {
+    const experiments::Run& d = get(s, "default", key);
+    const experiments::Run& o = get(s, "optimised", key);
+    EXPECT_LT(o.planned_peak_pct, d.planned_peak_pct) << key;  // the plans, every period
+    if (o.planned_peak_pct <= 150.5) {  // measured: where the optimised plan is within the limit
+      EXPECT_LT(o.result.max_total_pct, d.result.max_total_pct) << key;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 4) << "planned T and 0.35 s on both paths";
+}
+
+// Saturation only where the plan itself needs (nearly) all of the torque limit.
+TEST(Studies, NoRunReachesTheLimitUnlessThePlanAsksForIt) {
+  for (const Study* s : {&results().control, &results().trajectory, &results().optimised, &results().mismatch})
+    for (const experiments::Run& r : s->runs)
+      if (r.result.saturated_cycles > 0)
+        EXPECT_TRUE(r.plan_needs_the_limit())
+            << s->id << " " << r.key << " " << r.label << ": " << r.result.saturated_cycles << " saturated cycles, plan "
+            << r.planned_peak_pct << " %";
+  // and the easy periods of study 1 do not saturate at all
+  EXPECT_EQ(get(results().control, "CTC", period_key(0.35)).result.saturated_cycles, 0);
+  EXPECT_EQ(get(results().control, "cascade", period_key(0.30)).result.saturated_cycles, 0);
+}
+
+// Section 3.3: the mismatched parameter set is corrected by the feedback.
+TEST(Studies, ComputedTorqueWithSection33MismatchTracksWithin5mm) {
+  const experiments::Run& off = get(results().mismatch, "CTC, section 3.3 model", period_key(0.30));
+  const experiments::Run& on = get(results().mismatch, "CTC, matched model", period_key(0.30));
+  EXPECT_EQ(off.result.saturated_cycles, 0);
+  EXPECT_LT(off.result.max_error_mm, 5.0);
+  EXPECT_GT(off.result.max_error_mm, on.result.max_error_mm) << "the mismatch must cost something";
+  RecordProperty("mismatch_max_err_mm", std::to_string(off.result.max_error_mm));
+}
+
+}  // namespace
+}  // namespace deltaplc::experiments
