@@ -11,4 +11,4 @@ add_executable(deltaplc
   cmd_dyn.cpp
   cmd_plan.cpp
 )
-target_link_libraries(deltaplc PRIVATE deltaplc_st)
+target_link_libraries(deltaplc PRIVATE deltaplc_st deltaplc_plot)

@@ -3,7 +3,7 @@
 // the CSV and the torque plot sample the optimal motion with F_EllipseAtTime and evaluate the full
 // task-space dynamics F_DeltaDynTask at every sample; --export-coef writes the path coefficients of
 // eq. 3-52..3-55 (F_PlanPathCoefAt, F_DeltaJointFriction) for tools that check the plan
-// (tests/planning/test_toppra.py). The PNG writer is dependency-free (stored deflate blocks).
+// (tests/planning/test_toppra.py). The PNG comes from deltaplc_plot (tools/plot).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "args.hpp"
+#include "deltaplc/plot/png_plot.hpp"
 #include "command.hpp"
 #include "output.hpp"
 #include "st_bridge.hpp"
@@ -83,84 +84,6 @@ const char* binding_name(E_PlanBinding b) {
   return "none";
 }
 
-// ---- a small PNG writer: RGB, 8 bit, zlib stream of stored (uncompressed) deflate blocks ----
-
-struct Image {
-  int w, h;
-  std::vector<std::uint8_t> rgb;
-  Image(int width, int height) : w(width), h(height), rgb(std::size_t(width) * height * 3, 255) {}
-  void set(int x, int y, std::array<std::uint8_t, 3> c) {
-    if (x < 0 || y < 0 || x >= w || y >= h) return;
-    std::uint8_t* p = &rgb[(std::size_t(y) * w + x) * 3];
-    p[0] = c[0], p[1] = c[1], p[2] = c[2];
-  }
-  void line(double x0, double y0, double x1, double y1, std::array<std::uint8_t, 3> c, int width = 1) {
-    const int n = int(std::max(std::fabs(x1 - x0), std::fabs(y1 - y0))) + 1;
-    for (int i = 0; i <= n; ++i) {
-      const double t = double(i) / n;
-      const int x = int(std::lround(x0 + (x1 - x0) * t)), y = int(std::lround(y0 + (y1 - y0) * t));
-      for (int dx = -(width / 2); dx <= width / 2; ++dx)
-        for (int dy = -(width / 2); dy <= width / 2; ++dy) set(x + dx, y + dy, c);
-    }
-  }
-};
-
-std::uint32_t crc32(const std::uint8_t* data, std::size_t n, std::uint32_t crc = 0) {
-  crc = ~crc;
-  for (std::size_t i = 0; i < n; ++i) {
-    crc ^= data[i];
-    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-  }
-  return ~crc;
-}
-
-void put32(std::vector<std::uint8_t>& v, std::uint32_t x) {
-  for (int s = 24; s >= 0; s -= 8) v.push_back(std::uint8_t(x >> s));
-}
-
-void chunk(std::vector<std::uint8_t>& png, const char* type, const std::vector<std::uint8_t>& data) {
-  put32(png, std::uint32_t(data.size()));
-  std::vector<std::uint8_t> body(type, type + 4);
-  body.insert(body.end(), data.begin(), data.end());
-  png.insert(png.end(), body.begin(), body.end());
-  put32(png, crc32(body.data(), body.size()));
-}
-
-bool write_png(const std::string& file, const Image& img) {
-  std::vector<std::uint8_t> raw;  // scanlines with filter byte 0
-  for (int y = 0; y < img.h; ++y) {
-    raw.push_back(0);
-    raw.insert(raw.end(), img.rgb.begin() + std::ptrdiff_t(y) * img.w * 3,
-               img.rgb.begin() + std::ptrdiff_t(y + 1) * img.w * 3);
-  }
-  std::vector<std::uint8_t> z = {0x78, 0x01};
-  std::uint32_t a = 1, b = 0;  // Adler-32
-  for (std::uint8_t c : raw) a = (a + c) % 65521u, b = (b + a) % 65521u;
-  for (std::size_t off = 0; off < raw.size() || off == 0; off += 65535) {
-    const std::size_t n = std::min<std::size_t>(65535, raw.size() - off);
-    z.push_back(off + n >= raw.size() ? 1 : 0);
-    z.push_back(std::uint8_t(n & 0xFF));
-    z.push_back(std::uint8_t(n >> 8));
-    z.push_back(std::uint8_t(~n & 0xFF));
-    z.push_back(std::uint8_t((~n >> 8) & 0xFF));
-    z.insert(z.end(), raw.begin() + std::ptrdiff_t(off), raw.begin() + std::ptrdiff_t(off + n));
-    if (raw.empty()) break;
-  }
-  put32(z, (b << 16) | a);
-  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  std::vector<std::uint8_t> ihdr;
-  put32(ihdr, std::uint32_t(img.w));
-  put32(ihdr, std::uint32_t(img.h));
-  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});
-  chunk(png, "IHDR", ihdr);
-  chunk(png, "IDAT", z);
-  chunk(png, "IEND", {});
-  std::FILE* f = std::fopen(file.c_str(), "wb");
-  if (!f) return false;
-  const bool ok = std::fwrite(png.data(), 1, png.size(), f) == png.size();
-  return std::fclose(f) == 0 && ok;
-}
-
 // ---- the sampled optimal motion ----
 
 struct Sample {
@@ -202,27 +125,31 @@ bool write_csv(const std::string& file, const std::vector<Sample>& v) {
   return std::fclose(f) == 0;
 }
 
-// fig. 3-11: the three torques against +-limit, axes with ticks every 0.05 s and 10 N·m
+// fig. 3-11: the three torques against the +-limit (dashed)
 bool write_torque_png(const std::string& file, const std::vector<Sample>& v, double limit) {
-  const int w = 900, h = 500, left = 60, right = 20, top = 20, bottom = 40;
-  Image img(w, h);
-  const double t_max = v.back().t, y_max = std::ceil(limit * 1.15 / 10.0) * 10.0;
-  auto px = [&](double t) { return left + (w - left - right) * t / t_max; };
-  auto py = [&](double tau) { return top + (h - top - bottom) * (y_max - tau) / (2.0 * y_max); };
-  const std::array<std::uint8_t, 3> grey{200, 200, 200}, black{0, 0, 0}, red{200, 0, 0};
-  const std::array<std::array<std::uint8_t, 3>, 3> axis_colour{{{31, 119, 180}, {44, 160, 44}, {255, 127, 14}}};
-  for (double tau = -y_max; tau <= y_max + 1e-9; tau += 10.0) img.line(left, py(tau), w - right, py(tau), grey);
-  for (double t = 0.0; t <= t_max + 1e-9; t += 0.05) img.line(px(t), top, px(t), h - bottom, grey);
-  img.line(left, py(0.0), w - right, py(0.0), black);
-  img.line(left, top, left, h - bottom, black);
-  img.line(left, h - bottom, w - right, h - bottom, black);
-  for (double sgn : {1.0, -1.0})  // the limit, dashed
-    for (double t = 0.0; t < t_max; t += t_max / 60.0)
-      img.line(px(t), py(sgn * limit), px(std::min(t + t_max / 120.0, t_max)), py(sgn * limit), red, 2);
-  for (int i = 1; i <= 3; ++i)
-    for (std::size_t k = 1; k < v.size(); ++k)
-      img.line(px(v[k - 1].t), py(v[k - 1].dyn.Total[i]), px(v[k].t), py(v[k].dyn.Total[i]), axis_colour[i - 1], 2);
-  return write_png(file, img);
+  plot::Axes ax;
+  ax.title = "time-optimal motion: joint torques (N*m) against the limit";
+  ax.ylabel = "torque (N*m)";
+  ax.xlabel = "time (s)";
+  const double y_max = std::ceil(limit * 1.15 / 10.0) * 10.0;
+  ax.ymin = -y_max;
+  ax.ymax = y_max;
+  for (int i = 1; i <= 3; ++i) {
+    plot::Series s;
+    s.name = "joint " + std::to_string(i);
+    s.color = plot::kPalette[std::size_t(i - 1)];
+    for (const Sample& p : v) s.x.push_back(p.t), s.y.push_back(p.dyn.Total[i]);
+    ax.series.push_back(std::move(s));
+  }
+  for (double sgn : {1.0, -1.0}) {
+    plot::Series s;
+    s.name = sgn > 0 ? "limit" : "";
+    s.color = plot::kRed;
+    s.dashed = true;
+    for (int k = 0; k <= 120; ++k) s.x.push_back(v.back().t * k / 120.0), s.y.push_back(sgn * limit);
+    ax.series.push_back(std::move(s));
+  }
+  return plot::write_figure(file, {ax}, 900, 500);
 }
 
 bool write_coef(const std::string& file, const deltaplc_st::ST_EllipsePath& path, const deltaplc_st::ST_DeltaMass& mass,
