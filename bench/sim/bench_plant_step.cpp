@@ -5,6 +5,10 @@
 // i.e. ≤ 2 µs of wall time per simulated ms for the plant AND the controller; the counter
 // `realtime_factor` is simulated time per wall time (plant only, controller excluded).
 //
+// Every plant benchmark runs twice: on the current plant and, suffixed `_Baseline`, on the frozen copy
+// of the plant before the issue-5 speed work (bench/sim/baseline/, namespace plant_baseline), so that
+// one run of this binary gives the before/after ratio on the same machine state.
+//
 // The arms are kept moving in the working region by a small PD law on the true state at 1 kHz
 // (every 8th cycle, a few flops: negligible next to a plant step) toward targets that change every
 // 0.25 s, so the inputs vary from cycle to cycle as in a closed loop.
@@ -15,23 +19,54 @@
 #include <random>
 #include <vector>
 
+#include "baseline/plant.hpp"
 #include "deltaplc/sim/dynamics.hpp"
 #include "deltaplc/sim/plant/plant.hpp"
 
 namespace {
 
-namespace pl = deltaplc::sim::plant;
+namespace cur = deltaplc::sim::plant;
+namespace old = deltaplc::sim::plant_baseline;
 using Eigen::Vector3d;
+
+// The two plants have the same API in different namespaces.
+struct Current {
+  using Plant = cur::Plant;
+  using DeltaRobot = cur::DeltaRobot;
+  using RobotPlantParams = cur::RobotPlantParams;
+  using DynamicsCoefficients = cur::DynamicsCoefficients;
+  static cur::PlantConfig config() { return cur::plant_config(cur::ParameterSet::robot, true); }
+  static RobotPlantParams robot_params() { return cur::plant_params(cur::ParameterSet::robot, true); }
+  static bool ok(cur::StepStatus s) { return s == cur::StepStatus::ok; }
+  static bool fa(const DynamicsCoefficients& k, const double* s, const double* c, const double* qd,
+                 const double* tau, double* qdd) {
+    return cur::forward_acceleration(k, s, c, qd, tau, qdd);
+  }
+};
+struct Baseline {
+  using Plant = old::Plant;
+  using DeltaRobot = old::DeltaRobot;
+  using RobotPlantParams = old::RobotPlantParams;
+  using DynamicsCoefficients = old::DynamicsCoefficients;
+  static old::PlantConfig config() { return old::plant_config(old::ParameterSet::robot, true); }
+  static RobotPlantParams robot_params() { return old::plant_params(old::ParameterSet::robot, true); }
+  static bool ok(old::StepStatus s) { return s == old::StepStatus::ok; }
+  static bool fa(const DynamicsCoefficients& k, const double* s, const double* c, const double* qd,
+                 const double* tau, double* qdd) {
+    return old::forward_acceleration(k, s, c, qd, tau, qdd);
+  }
+};
 
 constexpr std::array<double, 4> kTargets = {0.05, 0.35, 0.2, -0.1};  // rad, all three arms offset
 
+template <class P>
 struct Loop {
-  Loop() : plant(pl::plant_config(pl::ParameterSet::robot, true)) {
-    for (std::uint16_t cw : {pl::cia402::kDisableVoltage, pl::cia402::kShutdown, pl::cia402::kSwitchOn,
-                             pl::cia402::kEnableOperation}) {
+  Loop() : plant(P::config()) {
+    for (std::uint16_t cw : {cur::cia402::kDisableVoltage, cur::cia402::kShutdown, cur::cia402::kSwitchOn,
+                             cur::cia402::kEnableOperation}) {
       for (int i = 0; i < 3; ++i) {
         plant.rxpdo(i).controlword = cw;
-        plant.rxpdo(i).modes_of_operation = pl::cia402::kModeCyclicSyncTorque;
+        plant.rxpdo(i).modes_of_operation = cur::cia402::kModeCyclicSyncTorque;
       }
       plant.step();
     }
@@ -49,7 +84,7 @@ struct Loop {
   }
   void cycle() {
     if ((k & 7) == 0) control();
-    failed += plant.step() != pl::StepStatus::ok ? 1 : 0;
+    failed += P::ok(plant.step()) ? 0 : 1;
     ++k;
   }
   /// Sanity counters: failed steps (must be 0) and whether the arms ended inside the stops.
@@ -58,22 +93,24 @@ struct Loop {
     const auto& l = plant.config().robot.axes[0].limits;
     state.counters["in_range"] = plant.state().q.maxCoeff() < l.upper_stop && plant.state().q.minCoeff() > l.lower_stop;
   }
-  pl::Plant plant;
+  typename P::Plant plant;
   long k = 0;
   long failed = 0;
 };
 
+template <class P>
 void BM_Plant_Step(benchmark::State& state) {  // one 125 µs cycle: 3 drives + mechanism
-  Loop loop;
+  Loop<P> loop;
   for (auto _ : state) loop.cycle();
   benchmark::DoNotOptimize(loop.plant.txpdo(0));
   loop.report(state);
   state.counters["realtime_factor"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * pl::Plant::kDriveCycle, benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(state.iterations()) * 125e-6, benchmark::Counter::kIsRate);
 }
 
+template <class P>
 void BM_Plant_SimulatedMillisecond(benchmark::State& state) {  // 8 cycles + the 1 kHz PD
-  Loop loop;
+  Loop<P> loop;
   for (auto _ : state) {
     for (int j = 0; j < 8; ++j) loop.cycle();
   }
@@ -82,9 +119,9 @@ void BM_Plant_SimulatedMillisecond(benchmark::State& state) {  // 8 cycles + the
       benchmark::Counter(static_cast<double>(state.iterations()) * 1e-3, benchmark::Counter::kIsRate);
 }
 
-void BM_Plant_RobotStep(benchmark::State& state) {  // the mechanism alone (DeltaRobot::step)
-  const pl::RobotPlantParams p = pl::plant_params(pl::ParameterSet::robot, true);
-  pl::DeltaRobot r(p, pl::origin_joint_angles());
+template <class P>
+void robot_step(benchmark::State& state, const typename P::RobotPlantParams& p) {
+  typename P::DeltaRobot r(p, cur::origin_joint_angles());
   long k = 0;
   Vector3d tau = Vector3d::Zero();
   for (auto _ : state) {
@@ -99,20 +136,15 @@ void BM_Plant_RobotStep(benchmark::State& state) {  // the mechanism alone (Delt
       benchmark::Counter(static_cast<double>(state.iterations()) * 125e-6, benchmark::Counter::kIsRate);
 }
 
+template <class P>
+void BM_Plant_RobotStep(benchmark::State& state) {  // the mechanism alone (DeltaRobot::step)
+  robot_step<P>(state, P::robot_params());
+}
+
 void BM_Plant_RobotStep_ReferenceDynamics(benchmark::State& state) {  // same, forward_dynamics_fast
-  pl::RobotPlantParams p = pl::plant_params(pl::ParameterSet::robot, true);
+  cur::RobotPlantParams p = Current::robot_params();
   p.use_reference_dynamics = true;
-  pl::DeltaRobot r(p, pl::origin_joint_angles());
-  long k = 0;
-  Vector3d tau = Vector3d::Zero();
-  for (auto _ : state) {
-    if ((k & 7) == 0) {
-      const double target = kTargets[(k / 2000) % kTargets.size()];
-      for (int i = 0; i < 3; ++i) tau(i) = 400.0 * (target + 0.1 * i - r.state().q(i)) - 20.0 * r.state().qd(i) + 8.0;
-    }
-    benchmark::DoNotOptimize(r.step(tau, 125e-6));
-    ++k;
-  }
+  robot_step<Current>(state, p);
 }
 
 /// 1024 states spread over the joint box of the end stops, for the per-call kernels.
@@ -141,14 +173,15 @@ const std::vector<KernelInput>& kernel_inputs() {
   return in;
 }
 
+template <class P>
 void BM_Plant_Kernel(benchmark::State& state) {  // one forward_acceleration call (one RK4 stage)
-  const pl::DynamicsCoefficients k(deltaplc::sim::robot_params());
+  const typename P::DynamicsCoefficients k(deltaplc::sim::robot_params());
   const auto& in = kernel_inputs();
   std::size_t i = 0;
   double qdd[3];
   for (auto _ : state) {
     const KernelInput& x = in[i];
-    benchmark::DoNotOptimize(pl::forward_acceleration(k, x.s, x.c, x.qd, x.tau, qdd));
+    benchmark::DoNotOptimize(P::fa(k, x.s, x.c, x.qd, x.tau, qdd));
     benchmark::DoNotOptimize(qdd);
     i = (i + 1) & 1023;
   }
@@ -166,11 +199,15 @@ void BM_Plant_KernelReference(benchmark::State& state) {  // forward_dynamics_fa
   }
 }
 
-BENCHMARK(BM_Plant_Step);
-BENCHMARK(BM_Plant_SimulatedMillisecond);
-BENCHMARK(BM_Plant_RobotStep);
+BENCHMARK(BM_Plant_Step<Current>)->Name("BM_Plant_Step");
+BENCHMARK(BM_Plant_Step<Baseline>)->Name("BM_Plant_Step_Baseline");
+BENCHMARK(BM_Plant_SimulatedMillisecond<Current>)->Name("BM_Plant_SimulatedMillisecond");
+BENCHMARK(BM_Plant_SimulatedMillisecond<Baseline>)->Name("BM_Plant_SimulatedMillisecond_Baseline");
+BENCHMARK(BM_Plant_RobotStep<Current>)->Name("BM_Plant_RobotStep");
+BENCHMARK(BM_Plant_RobotStep<Baseline>)->Name("BM_Plant_RobotStep_Baseline");
 BENCHMARK(BM_Plant_RobotStep_ReferenceDynamics);
-BENCHMARK(BM_Plant_Kernel);
+BENCHMARK(BM_Plant_Kernel<Current>)->Name("BM_Plant_Kernel");
+BENCHMARK(BM_Plant_Kernel<Baseline>)->Name("BM_Plant_Kernel_Baseline");
 BENCHMARK(BM_Plant_KernelReference);
 
 }  // namespace

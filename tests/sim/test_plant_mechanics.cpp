@@ -346,6 +346,36 @@ TEST(PlantKernel, AgreesWithForwardDynamicsFast) {
   }
 }
 
+// The kernel against the AD reference forward_dynamics (Lagrangian differentiated automatically,
+// sim/src/dynamics.cpp), which shares no algebra with it: random states over the joint box and a
+// margin, speeds up to the maximum joint speed, torques up to 1.5 × the peak, all three parameter
+// sets (the sim_controller column has other masses), and zero speed / zero torque corners.
+TEST(PlantKernel, AgreesWithAutomaticDifferentiationReference) {
+  for (ParameterSet set : {ParameterSet::robot, ParameterSet::sim_plant, ParameterSet::sim_controller}) {
+    const RobotParams p = plant_params(set, false).robot;
+    const DynamicsCoefficients k(p);
+    testing::Uniform u(17 + static_cast<int>(set));
+    double worst = 0.0;
+    for (int n = 0; n < 3000; ++n) {
+      const Vector3d q = u.vec(-0.8, 1.8);
+      const Vector3d qd = n % 10 == 0 ? Vector3d::Zero() : u.vec(-40, 40);
+      const Vector3d tau = n % 10 == 1 ? Vector3d::Zero() : u.vec(-80, 80);
+      const ForwardDynamicsResult ref = forward_dynamics(p, q, qd, tau);
+      ASSERT_TRUE(ref.ok());
+      double s[3], c[3], qdd[3];
+      for (int i = 0; i < 3; ++i) {
+        s[i] = std::sin(q(i));
+        c[i] = std::cos(q(i));
+      }
+      ASSERT_TRUE(forward_acceleration(k, s, c, qd.data(), tau.data(), qdd));
+      const double scale = std::max(1.0, ref.qdd.cwiseAbs().maxCoeff());
+      for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(qdd[i] - ref.qdd(i)) / scale);
+    }
+    EXPECT_LT(worst, 1e-12);
+    RecordProperty("worst_relative_difference_ad_" + std::to_string(static_cast<int>(set)), testing::sci(worst));
+  }
+}
+
 // Whole trajectories agree too: 1 s of unpowered fall onto the stops with friction, kernel vs
 // forward_dynamics_fast inside the same integrator.
 TEST(PlantKernel, TrajectoryMatchesReferenceDynamics) {

@@ -1,10 +1,12 @@
 // deltaplc::sim::plant — the plant's forward-dynamics kernel: sim::forward_dynamics_fast (the same
 // closed form of the Lagrangian, the same singularity tests, see sim/src/dynamics_fast.cpp) written
 // as straight-line scalar code for the RK4 stages of DeltaRobot, taking sin/cos of the joint angles
-// from the caller so that the stages can share them (angle addition, delta_robot.cpp), and solving
-// the 3×3 system by the adjugate. 3× faster per call; agreement with forward_dynamics_fast to ~1e-14
-// relative is tested in tests/sim/test_plant_mechanics.cpp. Set
-// RobotPlantParams::use_reference_dynamics to integrate with forward_dynamics_fast itself.
+// from the caller so that the stages can share them (angle addition, delta_robot.cpp), rearranged
+// to need fewer operations (M = Ia + LᵀL − β²UᵀU, no explicit J or Jx⁻¹; sim/src/plant/kernel_impl.hpp)
+// and solving the 3×3 system by the adjugate. ≈ 5× faster per call than forward_dynamics_fast;
+// agreement with it (~1e-14 relative) and with the AD reference forward_dynamics (~1e-12) is
+// tested in tests/sim/test_plant_mechanics.cpp. Set RobotPlantParams::use_reference_dynamics to
+// integrate with forward_dynamics_fast itself.
 #pragma once
 
 #include "deltaplc/sim/params.hpp"
@@ -26,6 +28,12 @@ struct DynamicsCoefficients {
   double tiny_n2 = 0.0;    // collinear elbows: |n|² ≤ this
   double boundary_h2 = 0.0;// spheres (nearly) touching: h² ≤ this
   double det_tol = 0.0;    // singular Jx: |det| ≤ this
+  // the rearranged form (kernel_impl.hpp): σ = √(mp + mb), β = (mb/6)/σ
+  double sigma = 0.0;      // σ
+  double beta_a = 0.0;     // β·a
+  double beta2_a2 = 0.0;   // β²·a²
+  double ia_minus = 0.0;   // ia − β²a²
+  double mb6_a = 0.0;      // mb/6 · a
 };
 
 /// q̈ = M⁻¹(τ − h − G) at the angles whose sines/cosines are s, c. False where
