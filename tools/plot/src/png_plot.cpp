@@ -142,7 +142,14 @@ void draw_axes(Image& img, int x, int y, int w, int h, const Axes& ax) {
   auto px = [&](double v) { return left + (right - left) * (v - x0) / (x1 - x0); };
   auto py = [&](double v) { return bottom - (bottom - top) * (v - y0) / (y1 - y0); };
   // grid and ticks
-  const double xs = nice_step(x1 - x0, 10), ys = nice_step(y1 - y0, 6);
+  // x ticks: as many as fit without the labels touching
+  double xs = nice_step(x1 - x0, 10);
+  for (int target = 10; target >= 2; --target) {
+    xs = nice_step(x1 - x0, target);
+    const int label_w = std::max(Image::text_width(tick_label(x0, xs)), Image::text_width(tick_label(x1, xs)));
+    if ((right - left) * xs / (x1 - x0) >= label_w + 16) break;
+  }
+  const double ys = nice_step(y1 - y0, 6);
   for (double v = std::ceil(x0 / xs - 1e-9) * xs; v <= x1 + 1e-9 * xs; v += xs) {
     img.line(px(v), top, px(v), bottom, kGrey);
     const std::string l = tick_label(v, xs);
