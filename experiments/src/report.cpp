@@ -288,7 +288,9 @@ std::string write_report(const std::string& dir, const AllResults& r, bool figur
   md += "- **Study 3 planner vs table 5-4.** The planner here is the st_lib search with the friction model of table 3-2; "
         "the digest notes that table 5-4's path-2 rows contradict fig. 3-12 and that T comes out ≈ 1.5 % longer than "
         "printed. The comparison that matters is the one the thesis draws: the optimised profile lowers the peak "
-        "torque at the same T with an unchanged tracking error.\n\n";
+        "torque at the same T. Unlike the thesis (\"tracking error unchanged\"), the default profile at the planned T "
+        "needs ≈ 190 % per axis here and is clipped at 150 %, so its error grows several-fold while the optimised one "
+        "stays below 1 mm: the thesis's robot evidently delivered more than 1.5 × rated (table 5-6: up to 250 %).\n\n";
   md += "## Reproduce\n\n`make experiments` (or `build/experiments/deltaplc-experiments --out build/experiments`).\n";
 
   const std::string file = dir + "/report.md";
