@@ -2,6 +2,7 @@
 // limit switches / index positions seen through DeltaRobot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -169,6 +170,53 @@ TEST(Encoder, IndexMarksAndLatch) {
   }
   ASSERT_EQ(down.size(), latched.size());
   for (std::size_t j = 0; j < down.size(); ++j) EXPECT_EQ(down[j], latched[latched.size() - 1 - j]);
+}
+
+// The grating arithmetic (floor division by counts_per_rev; a shift for powers of two, the general
+// integer division otherwise) against a brute-force model: random walks over many revolutions on
+// both sides of the index mark and of zero, steps of up to 3 revolutions per sample, several gratings.
+TEST(Encoder, IndexAndLatchMatchBruteForceForAnyGrating) {
+  for (std::int32_t cpr : {131072, 100000, 12288, 4096, 7}) {
+    EncoderParams ep;
+    ep.counts_per_rev = cpr;
+    ep.index_width = std::max(1, cpr / 64);
+    ep.initial_count = -5;
+    const double delta = 2.0 * testing::kPi / (kN * cpr);
+    const double q0 = -0.31;
+    IncrementalEncoder e(ep, kN, q0);
+    const std::int64_t idx = e.line(ep.index_angle), line0 = e.line(q0);
+    const auto floor_div_bf = [](std::int64_t a, std::int64_t b) {
+      return static_cast<std::int64_t>(std::floor(static_cast<double>(a) / static_cast<double>(b)));
+    };
+    testing::Uniform u(cpr);
+    std::int64_t prev = line0;
+    int latches = 0;
+    for (int k = 0; k < 4000; ++k) {
+      const double q = std::clamp(e.line_angle(prev) + u(-3.0, 3.0) * cpr * delta + 0.5 * delta, -1.5, 1.5);
+      e.sample(q, kDt);
+      const std::int64_t line = e.line(q);
+      ASSERT_EQ(e.count(), wrap_to_int32(ep.initial_count + line - line0));
+      const std::int64_t phase = line - idx - floor_div_bf(line - idx, cpr) * cpr;
+      ASSERT_EQ(e.index(), phase < ep.index_width) << "cpr " << cpr << " line " << line;
+      const std::int64_t lo = std::min(prev, line), hi = std::max(prev, line);
+      bool crossed = false;
+      std::int64_t mark = 0;
+      for (std::int64_t j = floor_div_bf(lo - idx, cpr) - 1; j <= floor_div_bf(hi - idx, cpr) + 1; ++j) {
+        const std::int64_t m = idx + j * cpr;
+        if (m > lo && m <= hi && (!crossed || (line > prev ? m > mark : m < mark))) {
+          crossed = true;
+          mark = m;
+        }
+      }
+      ASSERT_EQ(e.index_latched(), crossed) << "cpr " << cpr << " " << prev << " -> " << line;
+      if (crossed) {
+        ASSERT_EQ(e.index_latch_count(), wrap_to_int32(ep.initial_count + mark - line0));
+        ++latches;
+      }
+      prev = line;
+    }
+    EXPECT_GT(latches, 500) << cpr;  // the walk does cross marks, in both directions
+  }
 }
 
 TEST(Encoder, JumpOffsetsTheCountAndStays) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "deltaplc/sim/dynamics.hpp"
+#include "kernel_impl.hpp"
 
 namespace deltaplc::sim::plant {
 
@@ -32,6 +33,9 @@ void check_params(const RobotPlantParams& p) {
 DeltaRobot::DeltaRobot(const RobotPlantParams& params, const Vector3d& q0, const Vector3d& qd0)
     : p_(params), kernel_(params.robot) {
   check_params(p_);
+  kv_ = p_.robot.friction.Kv;
+  fc_ = p_.robot.friction.Fc;
+  inv_eps_ = 1.0 / p_.coulomb_velocity;
   if (!q0.allFinite() || !qd0.allFinite()) throw std::invalid_argument("DeltaRobot: non-finite initial state");
   for (int i = 0; i < 3; ++i) {
     const JointLimits& l = p_.axes[i].limits;
@@ -78,19 +82,8 @@ void DeltaRobot::inject_encoder_jump(int axis, std::int32_t counts) {
 }
 
 Vector3d DeltaRobot::passive_torque(const Vector3d& q, const Vector3d& qd) const {
-  const double Kv = p_.robot.friction.Kv, Fc = p_.robot.friction.Fc;
-  const double inv_eps = 1.0 / p_.coulomb_velocity;
   Vector3d tau;
-  for (int i = 0; i < 3; ++i) {
-    double t = -Kv * qd(i) - Fc * std::clamp(qd(i) * inv_eps, -1.0, 1.0);
-    const JointLimits& l = p_.axes[i].limits;
-    if (q(i) < l.lower_stop) {  // pushes toward +θ
-      t += std::max(0.0, l.stop_stiffness * (l.lower_stop - q(i)) - l.stop_damping * qd(i));
-    } else if (q(i) > l.upper_stop) {  // pushes toward −θ
-      t -= std::max(0.0, l.stop_stiffness * (q(i) - l.upper_stop) + l.stop_damping * qd(i));
-    }
-    tau(i) = t;
-  }
+  for (int i = 0; i < 3; ++i) tau(i) = passive_torque_axis(i, q(i), qd(i));
   return tau;
 }
 
@@ -141,16 +134,19 @@ bool DeltaRobot::acceleration(const Vector3d& q, const Vector3d& qd, const Vecto
   return r.ok();
 }
 
-bool DeltaRobot::rk4(double h, const Vector3d& u) {
-  if (h != cached_h_) {  // lag factors e^(−h/2T), e^(−h/T), recomputed only when h changes
-    cached_h_ = h;
-    for (int i = 0; i < 3; ++i) {
-      const double T = p_.axes[i].motor.lag_time_constant;
-      lag_start_(i) = T > 0.0 ? 1.0 : 0.0;  // an ideal motor has the new torque from t0+
-      lag_half_(i) = T > 0.0 ? std::exp(-0.5 * h / T) : 0.0;
-      lag_full_(i) = T > 0.0 ? std::exp(-h / T) : 0.0;
-    }
+void DeltaRobot::update_lag_factors(double h) {  // e^(−h/2T), e^(−h/T), only when h changes
+  cached_h_ = h;
+  for (int i = 0; i < 3; ++i) {
+    const double T = p_.axes[i].motor.lag_time_constant;
+    lag_start_(i) = T > 0.0 ? 1.0 : 0.0;  // an ideal motor has the new torque from t0+
+    lag_half_(i) = T > 0.0 ? std::exp(-0.5 * h / T) : 0.0;
+    lag_full_(i) = T > 0.0 ? std::exp(-h / T) : 0.0;
   }
+}
+
+bool DeltaRobot::rk4(double h, const Vector3d& u) {
+  if (h != cached_h_) update_lag_factors(h);
+  if (!p_.use_reference_dynamics) return rk4_kernel(h, u);
   // motor torque at the stage times t0, t0 + h/2, t0 + h (exact solution of the lag under ZOH)
   const Vector3d d = state_.motor_torque - u;
   const Vector3d t_start = u + d.cwiseProduct(lag_start_);
@@ -160,46 +156,82 @@ bool DeltaRobot::rk4(double h, const Vector3d& u) {
   const Vector3d& v = state_.qd;
   Vector3d a1, a2, a3, a4;
   Vector3d v2, v3, v4;
-  if (p_.use_reference_dynamics) {
-    if (!acceleration(q, v, t_start, a1)) return false;
-    v2 = v + 0.5 * h * a1;
-    if (!acceleration(q + 0.5 * h * v, v2, t_mid, a2)) return false;
-    v3 = v + 0.5 * h * a2;
-    if (!acceleration(q + 0.5 * h * v2, v3, t_mid, a3)) return false;
-    v4 = v + h * a3;
-    if (!acceleration(q + h * v3, v4, t_end, a4)) return false;
-  } else {
-    // the plant kernel: sin/cos of q once, the stages' by angle addition
-    double s0[3], c0[3];
-    for (int i = 0; i < 3; ++i) {
-      s0[i] = std::sin(q(i));
-      c0[i] = std::cos(q(i));
-    }
-    const auto stage = [&](const Vector3d& dq, const Vector3d& vs, const Vector3d& tm, Vector3d& acc) {
-      double s[3], c[3];
-      Vector3d qs;
-      for (int i = 0; i < 3; ++i) {
-        qs(i) = q(i) + dq(i);
-        shifted_sincos(q(i), s0[i], c0[i], dq(i), s[i], c[i]);
-      }
-      const Vector3d tau = tm + passive_torque(qs, vs);
-      return forward_acceleration(kernel_, s, c, vs.data(), tau.data(), acc.data());
-    };
-    const Vector3d tau1 = t_start + passive_torque(q, v);
-    if (!forward_acceleration(kernel_, s0, c0, v.data(), tau1.data(), a1.data())) return false;
-    v2 = v + 0.5 * h * a1;
-    if (!stage(0.5 * h * v, v2, t_mid, a2)) return false;
-    v3 = v + 0.5 * h * a2;
-    if (!stage(0.5 * h * v2, v3, t_mid, a3)) return false;
-    v4 = v + h * a3;
-    if (!stage(h * v3, v4, t_end, a4)) return false;
-  }
+  if (!acceleration(q, v, t_start, a1)) return false;
+  v2 = v + 0.5 * h * a1;
+  if (!acceleration(q + 0.5 * h * v, v2, t_mid, a2)) return false;
+  v3 = v + 0.5 * h * a2;
+  if (!acceleration(q + 0.5 * h * v2, v3, t_mid, a3)) return false;
+  v4 = v + h * a3;
+  if (!acceleration(q + h * v3, v4, t_end, a4)) return false;
   const Vector3d q_new = q + (h / 6.0) * (v + 2.0 * v2 + 2.0 * v3 + v4);
   const Vector3d v_new = v + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   if (!q_new.allFinite() || !v_new.allFinite()) return false;
   state_.q = q_new;
   state_.qd = v_new;
   state_.motor_torque = t_end;
+  state_.time += h;
+  return true;
+}
+
+// The plant kernel path of rk4: the same operations as the Eigen path above (same order, so the
+// same rounding) on plain arrays, sin/cos of q once and the stages' by angle addition, the passive
+// torques and the kernel inlined (kernel_impl.hpp).
+bool DeltaRobot::rk4_kernel(double h, const Vector3d& u) {
+  const double hh = 0.5 * h, h6 = h / 6.0;
+  double q[3], v[3], s0[3], c0[3], t_start[3], t_mid[3], t_end[3];
+  for (int i = 0; i < 3; ++i) {
+    q[i] = state_.q(i);
+    v[i] = state_.qd(i);
+    s0[i] = std::sin(q[i]);
+    c0[i] = std::cos(q[i]);
+    const double d = state_.motor_torque(i) - u(i);
+    t_start[i] = u(i) + d * lag_start_(i);
+    t_mid[i] = u(i) + d * lag_half_(i);
+    t_end[i] = u(i) + d * lag_full_(i);
+  }
+  // one stage: acceleration at q + dq, velocity vs, motor torque tm
+  const auto stage = [&](const double* dq, const double* vs, const double* tm, double* acc) {
+    double s[3], c[3], tau[3];
+    for (int i = 0; i < 3; ++i) {
+      shifted_sincos(q[i], s0[i], c0[i], dq[i], s[i], c[i]);
+      tau[i] = tm[i] + passive_torque_axis(i, q[i] + dq[i], vs[i]);
+    }
+    return detail::forward_acceleration_impl(kernel_, s, c, vs, tau, acc);
+  };
+  double a1[3], a2[3], a3[3], a4[3], v2[3], v3[3], v4[3], dq[3];
+  {
+    double tau[3];
+    for (int i = 0; i < 3; ++i) tau[i] = t_start[i] + passive_torque_axis(i, q[i], v[i]);
+    if (!detail::forward_acceleration_impl(kernel_, s0, c0, v, tau, a1)) return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    v2[i] = v[i] + hh * a1[i];
+    dq[i] = hh * v[i];
+  }
+  if (!stage(dq, v2, t_mid, a2)) return false;
+  for (int i = 0; i < 3; ++i) {
+    v3[i] = v[i] + hh * a2[i];
+    dq[i] = hh * v2[i];
+  }
+  if (!stage(dq, v3, t_mid, a3)) return false;
+  for (int i = 0; i < 3; ++i) {
+    v4[i] = v[i] + h * a3[i];
+    dq[i] = h * v3[i];
+  }
+  if (!stage(dq, v4, t_end, a4)) return false;
+  double q_new[3], v_new[3];
+  bool finite = true;
+  for (int i = 0; i < 3; ++i) {
+    q_new[i] = q[i] + h6 * (((v[i] + 2.0 * v2[i]) + 2.0 * v3[i]) + v4[i]);
+    v_new[i] = v[i] + h6 * (((a1[i] + 2.0 * a2[i]) + 2.0 * a3[i]) + a4[i]);
+    finite = finite && std::isfinite(q_new[i]) && std::isfinite(v_new[i]);
+  }
+  if (!finite) return false;
+  for (int i = 0; i < 3; ++i) {
+    state_.q(i) = q_new[i];
+    state_.qd(i) = v_new[i];
+    state_.motor_torque(i) = t_end[i];
+  }
   state_.time += h;
   return true;
 }

@@ -44,8 +44,9 @@ IncrementalEncoder::IncrementalEncoder(const EncoderParams& p, double gear_ratio
   count_ = p.initial_count;
   history_.fill(p.initial_count);
   history_dt_.fill(0.0);
-  const std::int64_t m = line_ - index_line_;
-  index_ = (m - floor_div(m, p_.counts_per_rev) * p_.counts_per_rev) < p_.index_width;
+  for (int k = 0; k < 31; ++k)
+    if (p.counts_per_rev == (std::int32_t{1} << k)) cpr_shift_ = k;
+  index_ = index_level(line_);
 }
 
 std::int64_t IncrementalEncoder::line(double q) const {
@@ -63,35 +64,45 @@ void IncrementalEncoder::add_jump(std::int32_t counts) {
   count_ = reading(line_);
 }
 
+std::int64_t IncrementalEncoder::floor_div_cpr(std::int64_t a) const {
+  // a power-of-two grating (the default 2^17): an arithmetic shift is ⌊a / 2^k⌋ (C++20 semantics,
+  // which GCC/Clang implement in every mode)
+  return cpr_shift_ >= 0 ? (a >> cpr_shift_) : floor_div(a, p_.counts_per_rev);
+}
+
+bool IncrementalEncoder::index_level(std::int64_t l) const {
+  const std::int64_t m = l - index_line_;
+  return (m - floor_div_cpr(m) * p_.counts_per_rev) < p_.index_width;
+}
+
 void IncrementalEncoder::sample(double q, double dt) {
   const std::int64_t cpr = p_.counts_per_rev;
   const std::int64_t prev = line_;
   if (std::isfinite(q)) line_ = line(q);
   count_ = reading(line_);
-
-  const std::int64_t m = line_ - index_line_;
-  index_ = (m - floor_div(m, cpr) * cpr) < p_.index_width;
+  index_ = index_level(line_);
 
   // index marks crossed since the previous sample: marks in (min, max] of the two lines
   latched_ = false;
   if (line_ != prev) {
     const std::int64_t lo = std::min(prev, line_), hi = std::max(prev, line_);
-    const std::int64_t first = index_line_ + (floor_div(lo - index_line_, cpr) + 1) * cpr;
+    const std::int64_t first = index_line_ + (floor_div_cpr(lo - index_line_) + 1) * cpr;
     if (first <= hi) {
-      const std::int64_t last = index_line_ + floor_div(hi - index_line_, cpr) * cpr;
+      const std::int64_t last = index_line_ + floor_div_cpr(hi - index_line_) * cpr;
       latched_ = true;
       latch_count_ = reading(line_ > prev ? last : first);  // the last mark passed
     }
   }
 
   constexpr int kRing = kMaxVelocityWindow + 1;
-  head_ = (head_ + 1) % kRing;
+  head_ = head_ + 1 == kRing ? 0 : head_ + 1;
   history_[head_] = count_;
   history_dt_[head_] = dt;
   filled_ = std::min(filled_ + 1, p_.velocity_window);
   double elapsed = 0.0;
-  for (int k = 0; k < filled_; ++k) elapsed += history_dt_[(head_ - k + kRing) % kRing];
-  const std::int32_t old = history_[(head_ - filled_ + kRing) % kRing];
+  for (int k = 0, j = head_; k < filled_; ++k, j = j == 0 ? kRing - 1 : j - 1) elapsed += history_dt_[j];
+  const int oldest = head_ - filled_ < 0 ? head_ - filled_ + kRing : head_ - filled_;
+  const std::int32_t old = history_[oldest];
   const std::int32_t delta = wrap_to_int32(static_cast<std::int64_t>(count_) - old);
   if (elapsed > 0.0) {  // rounded to the nearest count/s (halves away from zero)
     const double v = std::clamp(static_cast<double>(delta) / elapsed, -2147483648.0, 2147483647.0);

@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -104,7 +105,20 @@ class DeltaRobot {
   bool acceleration(const Eigen::Vector3d& q, const Eigen::Vector3d& qd, const Eigen::Vector3d& tau_motor,
                     Eigen::Vector3d& qdd) const;
   [[nodiscard]] Eigen::Vector3d passive_torque(const Eigen::Vector3d& q, const Eigen::Vector3d& qd) const;
+  /// Friction + end stop of one joint (N·m): −Kv q̇ − Fc clamp(q̇/ε, ±1) + τstop.
+  [[nodiscard]] double passive_torque_axis(int i, double q, double qd) const {
+    double t = -kv_ * qd - fc_ * std::clamp(qd * inv_eps_, -1.0, 1.0);
+    const JointLimits& l = p_.axes[i].limits;
+    if (q < l.lower_stop) {  // pushes toward +θ
+      t += std::max(0.0, l.stop_stiffness * (l.lower_stop - q) - l.stop_damping * qd);
+    } else if (q > l.upper_stop) {  // pushes toward −θ
+      t -= std::max(0.0, l.stop_stiffness * (q - l.upper_stop) + l.stop_damping * qd);
+    }
+    return t;
+  }
+  void update_lag_factors(double h);
   bool rk4(double h, const Eigen::Vector3d& u);
+  bool rk4_kernel(double h, const Eigen::Vector3d& u);
   void sample(double dt);
 
   RobotPlantParams p_;
@@ -115,6 +129,7 @@ class DeltaRobot {
   std::array<bool, 3> enabled_{{true, true, true}};
   std::array<bool, 3> nan_{{false, false, false}};
   std::array<bool, 3> saturated_{{false, false, false}};
+  double kv_ = 0.0, fc_ = 0.0, inv_eps_ = 0.0;  // friction constants (Kv, Fc, 1/ε)
   // cached lag factors for the last sub-step length
   double cached_h_ = -1.0;
   Eigen::Vector3d lag_start_ = Eigen::Vector3d::Zero(), lag_half_ = Eigen::Vector3d::Zero(), lag_full_ = Eigen::Vector3d::Zero();

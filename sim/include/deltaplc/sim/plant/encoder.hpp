@@ -55,10 +55,13 @@ class IncrementalEncoder {
 
  private:
   [[nodiscard]] std::int32_t reading(std::int64_t line) const;
+  [[nodiscard]] std::int64_t floor_div_cpr(std::int64_t a) const;  ///< ⌊a / counts_per_rev⌋
+  [[nodiscard]] bool index_level(std::int64_t line) const;          ///< index signal at a line
 
   EncoderParams p_{};
   double lines_per_rad_ = 0.0;  // N·cpr/2π
   double resolution_ = 0.0;     // 1 / lines_per_rad_
+  int cpr_shift_ = -1;          // log2(counts_per_rev) if it is a power of two, else −1
   std::int64_t line0_ = 0;      // line at power-on
   std::int64_t index_line_ = 0; // line of one index mark
   std::int64_t line_ = 0;       // line at the last sample
