@@ -1,5 +1,6 @@
 // The deltaplc-runtime command line as a subprocess: graceful shutdown on SIGTERM/SIGINT, the JSON
 // summary, --watch, bad usage.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -41,7 +42,9 @@ Result run_cli(const std::vector<std::string>& args, int signal_after_ms = -1, i
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // These tests are about the front end with the fixture configuration; the default --app is delta.
   std::vector<std::string> full = {DELTAPLC_RUNTIME_EXE};
+  if (std::find(args.begin(), args.end(), "--app") == args.end()) full.insert(full.end(), {"--app", "fixture"});
   full.insert(full.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : full) argv.push_back(a.data());

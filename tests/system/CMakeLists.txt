@@ -1,0 +1,14 @@
+# System tests (issue 6): runtime + plc/ (C_DeltaPlc) + the simulated robot, on the simulated
+# clock. Test names start with "system." (`ctest -R '^system\.'`).
+include(GoogleTest)
+
+add_executable(test_system test_system.cpp)
+target_include_directories(test_system PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_system PRIVATE deltaplc_runtime_cli GTest::gtest_main)
+gtest_discover_tests(test_system TEST_PREFIX "system." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# The headless JSON run of deltaplc-runtime (the default application, delta).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME system.cli_headless
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_headless.py $<TARGET_FILE:deltaplc-runtime>)
+set_tests_properties(system.cli_headless PROPERTIES TIMEOUT 60)
