@@ -35,6 +35,8 @@ GOALS = [
     ("BM_CtcCycle", 2000.0),
     # issue 5: plant (8 drive cycles of 125 us) + compiled controller per simulated ms: >= 500x real time
     ("BM_ClosedLoop1ms", 2000.0),
+    # the same goal for the whole soft PLC: runtime cycle + plc/ C_DeltaPlc + plant, per simulated ms
+    ("BM_RuntimeClosedLoop1ms", 2000.0),
     # issue 6: the motion program's full scan (I/O, FK, trajectory, CTC, safety) in auto mode (bench/plc)
     ("BM_PlcMotionScan", 5000.0),
 ]
