@@ -105,6 +105,10 @@ inline bool forward_acceleration_impl(const DynamicsCoefficients& k, const doubl
   const double Zx = k.mb6_a * (0.5 * (cq1 + cq2) - cq0);
   const double Zy = k.mb6_a * S * (cq2 - cq1);
   const double Zz = -k.mb6_a * (s[0] * d0 + s[1] * d1 + s[2] * d2) - k.g_platform;
+  // Jᵀ Z, then the L_j (C is not needed after this)
+  const double JZ0 = g0 * (C0x * Zx + C0y * Zy + C0z * Zz);
+  const double JZ1 = g1 * (C1x * Zx + C1y * Zy + C1z * Zz);
+  const double JZ2 = g2 * (C2x * Zx + C2y * Zy + C2z * Zz);
   // L_j = σ g_j C_j + β u_j
   const double G0 = k.sigma * g0, G1 = k.sigma * g1, G2 = k.sigma * g2;
   const double bs0 = k.beta_a * s[0], bs1 = k.beta_a * s[1], bs2 = k.beta_a * s[2];
@@ -113,9 +117,9 @@ inline bool forward_acceleration_impl(const DynamicsCoefficients& k, const doubl
   const double L1x = G1 * C1x + 0.5 * bs1, L1y = G1 * C1y - S * bs1, L1z = G1 * C1z + bc1;
   const double L2x = G2 * C2x + 0.5 * bs2, L2y = G2 * C2y + S * bs2, L2z = G2 * C2z + bc2;
   // f = τ − h − G = τ + g a (…) cos θ − Lᵀ(σ av) − Jᵀ Z
-  const double f0 = tau[0] + k.g_arm * c[0] - (L0x * Ax + L0y * Ay + L0z * Az) - g0 * (C0x * Zx + C0y * Zy + C0z * Zz);
-  const double f1 = tau[1] + k.g_arm * c[1] - (L1x * Ax + L1y * Ay + L1z * Az) - g1 * (C1x * Zx + C1y * Zy + C1z * Zz);
-  const double f2 = tau[2] + k.g_arm * c[2] - (L2x * Ax + L2y * Ay + L2z * Az) - g2 * (C2x * Zx + C2y * Zy + C2z * Zz);
+  const double f0 = (tau[0] + k.g_arm * c[0] - JZ0) - (L0x * Ax + L0y * Ay + L0z * Az);
+  const double f1 = (tau[1] + k.g_arm * c[1] - JZ1) - (L1x * Ax + L1y * Ay + L1z * Az);
+  const double f2 = (tau[2] + k.g_arm * c[2] - JZ2) - (L2x * Ax + L2y * Ay + L2z * Az);
   // M = Ia I + LᵀL − β² UᵀU
   const double M00 = k.ia_minus + (L0x * L0x + L0y * L0y + L0z * L0z);
   const double M11 = k.ia_minus + (L1x * L1x + L1y * L1y + L1z * L1z);
