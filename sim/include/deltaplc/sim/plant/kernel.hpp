@@ -3,7 +3,7 @@
 // as straight-line scalar code for the RK4 stages of DeltaRobot, taking sin/cos of the joint angles
 // from the caller so that the stages can share them (angle addition, delta_robot.cpp), rearranged
 // to need fewer operations (M = Ia + LᵀL − β²UᵀU, no explicit J or Jx⁻¹; sim/src/plant/kernel_impl.hpp)
-// and solving the 3×3 system by the adjugate. ≈ 5× faster per call than forward_dynamics_fast;
+// and solving the 3×3 system by the adjugate. ≈ 3.5× faster per call than forward_dynamics_fast;
 // agreement with it (~1e-14 relative) and with the AD reference forward_dynamics (~1e-12) is
 // tested in tests/sim/test_plant_mechanics.cpp. Set RobotPlantParams::use_reference_dynamics to
 // integrate with forward_dynamics_fast itself.
