@@ -10,7 +10,7 @@
 // set-point is). The lag is integrated exactly, τm(t) = ū + (τm0 − ū)·e^(−t/T), and fed to the
 // mechanics at every RK4 stage; q, q̇ are integrated by the classical fixed-step RK4 with the
 // reference model's closed-form forward dynamics (forward_dynamics_fast, or its scalar twin in
-// kernel.hpp — the default, 3× faster per call), ceil(dt / max_substep) equal sub-steps per step (one at
+// kernel.hpp — the default, ≈ 3.5× faster per call), ceil(dt / max_substep) equal sub-steps per step (one at
 // 125 µs).
 // End stop (each side): penetration δ ≥ 0 past the stop, τstop = push·max(0, k·δ + c·δ̇) — a stiff
 // spring-damper that only pushes (no sticking). With the defaults (k = 2e6 N·m/rad, c = 900
