@@ -44,10 +44,9 @@ void BM_CtcCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_CtcCycle);
 
-/// One simulated millisecond of the experiment's loop as the experiments run it: controller +
-/// trajectory + 8 drive cycles of the plant + the metrics (FK of the true angles and the planned
-/// point at every 125 µs).
-void BM_ClosedLoop1ms_WithMetrics(benchmark::State& state) {
+/// Runs `one_ms(loop)` per iteration on a fresh loop, rebuilt outside the timing when it ends.
+template <class OneMs>
+void run_closed_loop(benchmark::State& state, OneMs one_ms) {
   auto loop = std::make_unique<ClosedLoop>(plan(), RunConfig{});
   for (auto _ : state) {
     if (loop->finished()) {
@@ -55,26 +54,26 @@ void BM_ClosedLoop1ms_WithMetrics(benchmark::State& state) {
       loop = std::make_unique<ClosedLoop>(plan(), RunConfig{});
       state.ResumeTiming();
     }
-    benchmark::DoNotOptimize(loop->step());
+    one_ms(*loop);
   }
   set_rate(state);
+}
+
+/// One simulated millisecond of the experiment's loop as the experiments run it: controller +
+/// trajectory + 8 drive cycles of the plant + the metrics (FK of the true angles and the planned
+/// point at every 125 µs).
+void BM_ClosedLoop1ms_WithMetrics(benchmark::State& state) {
+  run_closed_loop(state, [](ClosedLoop& loop) { benchmark::DoNotOptimize(loop.step()); });
 }
 BENCHMARK(BM_ClosedLoop1ms_WithMetrics);
 
 /// The closed loop of the goal (plant + compiled control code at 1 kHz): controller + trajectory +
 /// 8 drive cycles, no measurement for the report.
 void BM_ClosedLoop1ms(benchmark::State& state) {
-  auto loop = std::make_unique<ClosedLoop>(plan(), RunConfig{});
-  for (auto _ : state) {
-    if (loop->finished()) {
-      state.PauseTiming();
-      loop = std::make_unique<ClosedLoop>(plan(), RunConfig{});
-      state.ResumeTiming();
-    }
-    benchmark::DoNotOptimize(loop->control_only(loop->time()));
-    benchmark::DoNotOptimize(loop->plant_only());
-  }
-  set_rate(state);
+  run_closed_loop(state, [](ClosedLoop& loop) {
+    benchmark::DoNotOptimize(loop.control_only(loop.time()));
+    benchmark::DoNotOptimize(loop.plant_only());
+  });
 }
 BENCHMARK(BM_ClosedLoop1ms);
 
