@@ -19,7 +19,9 @@ constexpr double kRes = 2.0 * 3.14159265358979323846 / (16.0 * 131072.0);
 constexpr double kDt = 125e-6;
 
 struct Rig {
-  explicit Rig(DriveParams p = {}) : drive(p, kRated, kRes) { drive.publish(sensors); }
+  explicit Rig(DriveParams p = {}, BrakeParams b = BrakeParams{false}) : drive(p, kRated, kRes, b) {
+    drive.publish(sensors);
+  }
   DriveCommand cycle(std::uint16_t cw, std::int16_t torque = 0, std::int8_t mode = c4::kModeCyclicSyncTorque) {
     rx.controlword = cw;
     rx.target_torque = torque;
@@ -337,6 +339,101 @@ TEST(Cia402, QuickStopOptions) {
   DriveParams bad;
   bad.quick_stop_option_code = 5;
   EXPECT_THROW(Cia402Drive(bad, kRated, kRes), std::invalid_argument);
+}
+
+// Holding brake (default BrakeParams: release 50 ms = 400 cycles, engage 30 ms = 240 cycles),
+// as the drive switches it; statusword bit 14 shows it engaged.
+TEST(Cia402Brake, EngagedFromPowerOnReleasedOnlyAfterTheReleaseDelay) {
+  Rig r({}, BrakeParams{});
+  EXPECT_TRUE(r.drive.brake_engaged());
+  EXPECT_TRUE(r.sw() & c4::kSwBrakeEngaged);
+  r.cycle(c4::kDisableVoltage);
+  r.cycle(c4::kShutdown);
+  r.cycle(c4::kSwitchOn);
+  EXPECT_TRUE(r.drive.brake_engaged());
+  int n = 0;
+  while (r.cycle(c4::kEnableOperation, 500), r.state() != S::operation_enabled && n < 1000) {
+    ++n;
+    ASSERT_EQ(r.state(), S::switched_on);
+    ASSERT_TRUE(r.last.brake_engaged);
+    ASSERT_FALSE(r.last.power_stage);
+    ASSERT_EQ(r.last.torque, 0.0);
+    ASSERT_EQ(r.sw() & 0x6F, 0x23);  // shows Switched on
+  }
+  EXPECT_EQ(n, 400);
+  EXPECT_FALSE(r.last.brake_engaged);   // open from the cycle that enters Operation enabled
+  EXPECT_DOUBLE_EQ(r.last.torque, 0.5 * kRated);
+  EXPECT_EQ(r.sw(), 0x1237);            // no bit 14
+  // Ready → 0x000F (3 + 4): also waits in Switched on; a command in between cancels the release
+  Rig q({}, BrakeParams{});
+  reach(q, S::ready_to_switch_on);
+  for (int k = 0; k < 200; ++k) q.cycle(c4::kEnableOperation);
+  EXPECT_EQ(q.state(), S::switched_on);
+  q.cycle(c4::kSwitchOn);  // disable operation: no longer enabling, the coil is off again
+  for (int k = 0; k < 399; ++k) q.cycle(c4::kEnableOperation);
+  EXPECT_EQ(q.state(), S::switched_on);  // the delay started afresh
+  q.cycle(c4::kEnableOperation);
+  q.cycle(c4::kEnableOperation);
+  EXPECT_EQ(q.state(), S::operation_enabled);
+}
+
+TEST(Cia402Brake, ControlledStopHoldsUntilTheBrakeGripsFaultCutsThePowerAtOnce) {
+  for (std::uint16_t cw : {c4::kDisableVoltage, c4::kShutdown, c4::kDisableOperation}) {
+    Rig r({}, BrakeParams{});
+    reach(r, S::switched_on);
+    while (r.state() != S::operation_enabled) r.cycle(c4::kEnableOperation, 300);
+    r.cycle(c4::kEnableOperation, 300);
+    r.cycle(cw, 0);  // the state changes at once ...
+    EXPECT_NE(r.state(), S::operation_enabled);
+    for (int k = 0; k < 239; ++k) {  // ... but the last torque is held while the brake engages
+      ASSERT_TRUE(r.last.power_stage);
+      ASSERT_FALSE(r.last.brake_engaged);
+      ASSERT_NEAR(r.last.torque, 0.3 * kRated, 1e-12);  // still, at the same count: feed-forward only
+      r.cycle(cw, 0);
+    }
+    EXPECT_TRUE(r.last.power_stage);
+    r.cycle(cw, 0);
+    EXPECT_TRUE(r.last.brake_engaged);  // 240 cycles = 30 ms
+    EXPECT_FALSE(r.last.power_stage);
+    EXPECT_TRUE(r.sw() & c4::kSwBrakeEngaged);
+  }
+  // fault reaction: power off at once, the brake grips 30 ms later
+  Rig f({}, BrakeParams{});
+  reach(f, S::switched_on);
+  while (f.state() != S::operation_enabled) f.cycle(c4::kEnableOperation, 300);
+  f.drive.inject_fault(c4::kErrorOverCurrent);
+  int n = 0;
+  for (f.cycle(c4::kEnableOperation, 300); !f.last.brake_engaged && n < 1000; f.cycle(c4::kEnableOperation, 300)) {
+    ++n;
+    ASSERT_FALSE(f.last.power_stage);
+  }
+  EXPECT_EQ(n, 240);
+  EXPECT_EQ(f.state(), S::fault);
+}
+
+// Quick stop option 2 with a brake: braking with the coil on; at standstill the coil goes off and
+// the drive stays in Quick stop active, holding, until the brake grips; then Switch on disabled.
+TEST(Cia402Brake, QuickStopEndsWhenTheBrakeGrips) {
+  Rig r({}, BrakeParams{});
+  reach(r, S::switched_on);
+  while (r.state() != S::operation_enabled) r.cycle(c4::kEnableOperation);
+  r.sensors.velocity_counts = 200000;
+  r.cycle(c4::kQuickStop);
+  for (int k = 0; k < 100; ++k) {
+    r.cycle(c4::kQuickStop);
+    ASSERT_EQ(r.state(), S::quick_stop_active);
+    ASSERT_FALSE(r.last.brake_engaged);  // moving: the drive brakes, not the brake
+  }
+  r.sensors.velocity_counts = 10;  // standstill
+  int n = 0;
+  for (r.cycle(c4::kQuickStop); r.state() == S::quick_stop_active && n < 1000; r.cycle(c4::kQuickStop)) {
+    ++n;
+    ASSERT_TRUE(r.last.power_stage);
+  }
+  EXPECT_EQ(r.state(), S::switch_on_disabled);
+  EXPECT_EQ(n, 240);  // the first cycle after the brake gripped (cycle 240 after standstill)
+  EXPECT_TRUE(r.last.brake_engaged);
+  EXPECT_FALSE(r.last.power_stage);
 }
 
 // TxPDO values: torque actual in ‰ (rounded), position/velocity copied from the encoder, digital

@@ -26,13 +26,33 @@ void command_all(Plant& p, std::uint16_t cw, std::int16_t torque = 0) {
   }
 }
 
-/// Standard enable sequence, one cycle per command; all drives end in Operation enabled.
-void enable(Plant& p) {
-  for (std::uint16_t cw : {c4::kDisableVoltage, c4::kShutdown, c4::kSwitchOn, c4::kEnableOperation}) {
+bool all_in(const Plant& p, DriveState s) {
+  for (int i = 0; i < 3; ++i)
+    if (decode_statusword(p.txpdo(i).statusword) != s) return false;
+  return true;
+}
+
+/// Standard enable sequence, one cycle per command, then Enable operation until every drive is in
+/// Operation enabled (after the brake release delay); returns the cycles spent waiting for it.
+int enable(Plant& p) {
+  for (std::uint16_t cw : {c4::kDisableVoltage, c4::kShutdown, c4::kSwitchOn}) {
     command_all(p, cw);
-    ASSERT_EQ(p.step(), StepStatus::ok);
+    EXPECT_EQ(p.step(), StepStatus::ok);
   }
-  for (int i = 0; i < 3; ++i) ASSERT_EQ(decode_statusword(p.txpdo(i).statusword), DriveState::operation_enabled);
+  int n = 0;
+  command_all(p, c4::kEnableOperation);
+  do {
+    EXPECT_EQ(p.step(), StepStatus::ok);
+    ++n;
+  } while (!all_in(p, DriveState::operation_enabled) && n < 2000);
+  EXPECT_TRUE(all_in(p, DriveState::operation_enabled));
+  return n;
+}
+
+/// A config without holding brakes (the arms fall whenever the torque is off).
+PlantConfig without_brakes(PlantConfig c) {
+  for (AxisParams& a : c.robot.axes) a.brake.present = false;
+  return c;
 }
 
 /// Static holding torque at the current pose in ‰ of rated (what a controller would feed forward).
@@ -59,12 +79,17 @@ TEST(PlantFacade, DefaultsAndInitialTxPdo) {
   EXPECT_EQ(s.config().robot.robot.friction.Fc, 0.0);
 }
 
-// Torque off unless Operation enabled: in every other state the arms fall exactly as an unpowered
-// DeltaRobot does (bit for bit), whatever target torque is sent.
+// Torque off unless Operation enabled: in every other state the arms move exactly as an unpowered
+// DeltaRobot does (bit for bit), whatever target torque is sent — with brakes (held, the bare robot's
+// brakes engaged) and without (falling).
 TEST(PlantFacade, NoTorqueUnlessOperationEnabled) {
+  for (bool brakes : {false, true}) {
+  SCOPED_TRACE(brakes ? "brakes" : "no brakes");
   PlantConfig cfg = plant_config(ParameterSet::robot, true);
+  if (!brakes) cfg = without_brakes(cfg);
   Plant p(cfg);
   DeltaRobot free(cfg.robot, cfg.initial_q);
+  for (int i = 0; i < 3; ++i) free.set_brake_engaged(i, true);
   const std::vector<std::uint16_t> script = {c4::kDisableVoltage, c4::kShutdown, c4::kSwitchOn};
   for (std::uint16_t cw : script) {
     for (int k = 0; k < 40; ++k) {
@@ -78,18 +103,35 @@ TEST(PlantFacade, NoTorqueUnlessOperationEnabled) {
       }
     }
   }
-  // Switched on → Operation enabled: now the torque flows, through the 1 ms lag: 63 % after 8 cycles
+  if (brakes) {
+    EXPECT_LT((p.state().q - cfg.initial_q).cwiseAbs().maxCoeff(), 1e-4);  // held
+  } else {
+    EXPECT_GT((p.state().q - cfg.initial_q).cwiseAbs().maxCoeff(), 1e-3);  // fell
+  }
+  // Switched on → Operation enabled (at once without a brake, after the 50 ms release delay with
+  // one): now the torque flows, through the 1 ms lag: 63 % after 8 cycles
   command_all(p, c4::kEnableOperation, 500);
-  for (int k = 1; k <= 8; ++k) p.step();
+  int waited = 0;  // cycles in Switched on, no torque, before the one that enters Operation enabled
+  for (p.step(); !all_in(p, DriveState::operation_enabled) && waited < 1000; p.step()) {
+    ++waited;
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(p.txpdo(i).torque_actual_value, 0);
+  }
+  EXPECT_EQ(waited, brakes ? 400 : 0);
+  for (int k = 2; k <= 8; ++k) p.step();
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(decode_statusword(p.txpdo(i).statusword), DriveState::operation_enabled);
     EXPECT_EQ(p.txpdo(i).torque_actual_value, std::lround(500.0 * (1.0 - std::exp(-1.0))));  // 316
     EXPECT_NEAR(p.state().motor_torque(i), 0.5 * 36.358 * (1.0 - std::exp(-1.0)), 1e-9);
   }
-  // disable voltage: zero at once
+  // disable voltage: zero at once without a brake (with one the drive holds until it grips)
   command_all(p, c4::kDisableVoltage, 500);
   p.step();
+  if (!brakes) {
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(p.txpdo(i).torque_actual_value, 0);
+  }
+  for (int k = 0; k < 240; ++k) p.step();
   for (int i = 0; i < 3; ++i) EXPECT_EQ(p.txpdo(i).torque_actual_value, 0);
+  }
 }
 
 // Saturation through the PDOs: 2000 ‰ requested, 1500 ‰ delivered (bit 11); an injected drive
@@ -239,8 +281,9 @@ TEST(PlantFacade, InitialPoseAndSwitchesInTxPdo) {
 
 // Parameter set and friction change the physics: unpowered arms fall differently.
 TEST(PlantFacade, ParameterSetAndFrictionMatter) {
-  Plant robot(plant_config(ParameterSet::robot, false)), sim(plant_config(ParameterSet::sim_plant, false)),
-      fric(plant_config(ParameterSet::robot, true));
+  Plant robot(without_brakes(plant_config(ParameterSet::robot, false))),
+      sim(without_brakes(plant_config(ParameterSet::sim_plant, false))),
+      fric(without_brakes(plant_config(ParameterSet::robot, true)));
   for (int k = 0; k < 800; ++k) {
     robot.step();
     sim.step();
@@ -319,8 +362,202 @@ TEST(PlantFacade, HomingThroughPdosFindsTheOrigin) {
   }
 }
 
-/// A scripted run touching most of the model: enable, torque profile, saturation, a jump, a fault,
-/// a reset, a quick stop. Everything observable is appended as raw bytes.
+// ------------------------------------------------------------------------------ holding brakes
+
+/// Joint angle → motor-encoder counts (16 × 131072 / 2π per rad).
+constexpr double kCountsPerRad = 16.0 * 131072.0 / (2.0 * 3.14159265358979323846);
+
+// Power-up: the drives never enabled (Not ready, Switch on disabled, Ready, Switched on in turn,
+// 2 s): the brakes hold the arms at the initial pose to a few counts and do not creep; without
+// brakes the same arms fall onto the stops. Both parameter columns (the sim study's has the
+// largest gravity torque), no friction to help.
+TEST(PlantBrake, HoldsTheArmsAtPowerUpWithTheDrivesDisabled) {
+  for (ParameterSet set : {ParameterSet::robot, ParameterSet::sim_plant}) {
+    SCOPED_TRACE(static_cast<int>(set));
+    const PlantConfig cfg = plant_config(set, false);
+    Plant p(cfg), free(without_brakes(cfg));
+    std::array<std::int32_t, 3> c0{}, c1{};
+    for (int i = 0; i < 3; ++i) {
+      c0[i] = p.txpdo(i).position_actual_value;
+      EXPECT_TRUE(p.brake_engaged(i));
+      EXPECT_TRUE(p.txpdo(i).statusword & c4::kSwBrakeEngaged);
+    }
+    int worst = 0;
+    const std::uint16_t script[] = {c4::kDisableVoltage, c4::kShutdown, c4::kSwitchOn, c4::kShutdown};
+    for (int k = 0; k < 16000; ++k) {
+      command_all(p, script[k / 4000], 800);  // a torque request too: never applied
+      command_all(free, script[k / 4000], 800);
+      ASSERT_EQ(p.step(), StepStatus::ok);
+      ASSERT_EQ(free.step(), StepStatus::ok);
+      for (int i = 0; i < 3; ++i) {
+        worst = std::max(worst, std::abs(p.txpdo(i).position_actual_value - c0[i]));
+        ASSERT_TRUE(p.brake_engaged(i));
+        ASSERT_EQ(p.txpdo(i).torque_actual_value, 0);
+      }
+      if (k == 7999)
+        for (int i = 0; i < 3; ++i) c1[i] = p.txpdo(i).position_actual_value;
+    }
+    EXPECT_LE(worst, 5);  // the stick spring's deflection under gravity: G/kb ≤ 6.8e-6 rad = 2.3 counts
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(p.txpdo(i).position_actual_value, c1[i]) << "creeps, axis " << i;
+    EXPECT_GT((free.state().q - cfg.initial_q).cwiseAbs().maxCoeff(), 0.5);  // without brakes: fallen
+    RecordProperty("max_counts_from_initial_" + std::to_string(static_cast<int>(set)), worst);
+  }
+}
+
+// Enable: the drive stays in Switched on with the power stage off for the 50 ms brake release
+// delay — no torque (whatever is requested), no motion — and enters Operation enabled on the cycle
+// the brake opens; the torque flows from that cycle.
+TEST(PlantBrake, ReleaseDelayNoTorqueNoMotionBeforeItElapses) {
+  Plant p(plant_config(ParameterSet::robot, false));
+  for (std::uint16_t cw : {c4::kDisableVoltage, c4::kShutdown, c4::kSwitchOn}) {
+    command_all(p, cw, -1000);
+    p.step();
+  }
+  std::array<std::int32_t, 3> c0{};
+  for (int i = 0; i < 3; ++i) c0[i] = p.txpdo(i).position_actual_value;
+  command_all(p, c4::kEnableOperation, -1000);  // 36 N·m upward: would lift the arms at once
+  int k = 0;
+  for (; k < 1000; ++k) {
+    p.step();
+    if (all_in(p, DriveState::operation_enabled)) break;
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_EQ(decode_statusword(p.txpdo(i).statusword), DriveState::switched_on) << k;
+      ASSERT_TRUE(p.brake_engaged(i));
+      ASSERT_FALSE(p.robot().power_stage_enabled(i));
+      ASSERT_EQ(p.state().motor_torque(i), 0.0);
+      ASSERT_LE(std::abs(p.txpdo(i).position_actual_value - c0[i]), 3);
+    }
+  }
+  EXPECT_EQ(k, 400);  // 400 × 125 µs = the release delay
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FALSE(p.brake_engaged(i));
+    EXPECT_FALSE(p.txpdo(i).statusword & c4::kSwBrakeEngaged);
+    EXPECT_LT(p.state().motor_torque(i), -1.0);  // through the 1 ms lag
+  }
+  for (int n = 0; n < 80; ++n) p.step();
+  EXPECT_LT(p.state().qd.maxCoeff(), -0.5);  // now it moves up
+}
+
+// E-stop in motion, as the PLC does it (quick stop 0x0002, torque 0, held): the drives brake the
+// arms with their velocity loop, hold them until the brakes grip, then Switch on disabled with the
+// power off — and the platform stays where it stopped for 5 s. Without brakes it falls onto the stops.
+TEST(PlantBrake, EStopInMotionQuickStopThenTheBrakesHoldThePlatform) {
+  for (bool brakes : {true, false}) {
+    SCOPED_TRACE(brakes ? "brakes" : "no brakes");
+    PlantConfig cfg = plant_config(ParameterSet::robot, true);
+    if (!brakes) cfg = without_brakes(cfg);
+    Plant p(cfg);
+    enable(p);
+    for (int k = 0; k < 400; ++k) {  // 50 ms pushed down (θ grows) on top of gravity compensation
+      for (int i = 0; i < 3; ++i) {
+        p.rxpdo(i).controlword = c4::kEnableOperation;
+        p.rxpdo(i).target_torque = static_cast<std::int16_t>(hold_permille(p, i) + 300);
+      }
+      p.step();
+    }
+    ASSERT_GT(p.state().qd.minCoeff(), 1.0);
+    command_all(p, c4::kQuickStop, 0);
+    int n = 0, in_qsa_after_standstill = 0;
+    while (!all_in(p, DriveState::switch_on_disabled) && n < 16000) {
+      p.step();
+      ++n;
+      if (p.state().qd.cwiseAbs().maxCoeff() < 0.05) in_qsa_after_standstill += 1;
+    }
+    ASSERT_TRUE(all_in(p, DriveState::switch_on_disabled));
+    EXPECT_LT(n, 4000);
+    const Vector3d stopped = p.platform_position();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(p.brake_engaged(i), brakes);
+      EXPECT_FALSE(p.robot().power_stage_enabled(i));
+    }
+    if (brakes) {
+      EXPECT_GE(in_qsa_after_standstill, 230);  // the drive held during the engage delay
+    }
+    double worst = 0.0;
+    for (int k = 0; k < 40000; ++k) {  // 5 s, quick stop still commanded
+      p.step();
+      worst = std::max(worst, (p.platform_position() - stopped).norm());
+    }
+    if (brakes) {
+      EXPECT_LT(worst, 0.5e-3) << "m";
+      EXPECT_LT(p.state().qd.cwiseAbs().maxCoeff(), 1e-6);
+      RecordProperty("platform_drift_5s_m", testing::PrintToString(worst));
+    } else {
+      EXPECT_GT(worst, 0.05);
+    }
+  }
+}
+
+// Fault reaction: power stage off at once, the brake grips only after its 30 ms engage delay: the arm
+// falls during the delay (free, from rest under gravity), is then caught by the slipping brake and held.
+TEST(PlantBrake, FaultReactionTheArmFallsOnlyDuringTheEngageDelay) {
+  PlantConfig cfg = plant_config(ParameterSet::robot, false);
+  cfg.initial_q = Vector3d(0.3, 0.5, 0.4);  // arms near horizontal: a large gravity torque
+  Plant p(cfg);
+  enable(p);
+  for (int k = 0; k < 800; ++k) {  // 0.1 s holding against gravity
+    for (int i = 0; i < 3; ++i) p.rxpdo(i).target_torque = hold_permille(p, i);
+    p.step();
+  }
+  for (int i = 0; i < 3; ++i) p.inject_drive_fault(i, c4::kErrorOverCurrent);
+  const Vector3d q0 = p.state().q;
+  ASSERT_LT(p.state().qd.cwiseAbs().maxCoeff(), 0.05);
+  int gripped_at = -1;
+  double fall_at_grip = 0.0;
+  for (int k = 0; k < 2000 && gripped_at < 0; ++k) {
+    p.step();
+    for (int i = 0; i < 3; ++i) ASSERT_FALSE(p.robot().power_stage_enabled(i)) << k;  // off at once
+    if (p.brake_engaged(0)) {
+      gripped_at = k;
+      fall_at_grip = (p.state().q - q0).cwiseAbs().maxCoeff();
+    }
+  }
+  EXPECT_EQ(gripped_at, 240);  // 30 ms
+  EXPECT_GT(fall_at_grip, 2e-3);  // it did fall meanwhile (rad)
+  EXPECT_LT(fall_at_grip, 0.05);
+  for (int k = 0; k < 800; ++k) p.step();  // 0.1 s: caught
+  const Vector3d caught = p.state().q;
+  const Vector3d x_caught = p.platform_position();
+  EXPECT_LT((caught - q0).cwiseAbs().maxCoeff(), 2.0 * fall_at_grip);
+  for (int k = 0; k < 16000; ++k) p.step();  // then held for 2 s
+  EXPECT_LT((p.state().q - caught).cwiseAbs().maxCoeff() * kCountsPerRad, 3.0);
+  EXPECT_LT((p.platform_position() - x_caught).norm(), 1e-5);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(decode_statusword(p.txpdo(i).statusword), DriveState::fault);
+  RecordProperty("fall_during_engage_delay_rad", testing::PrintToString(fall_at_grip));
+}
+
+// A controlled disable from Operation enabled (Disable voltage, Shutdown, Disable operation): the new
+// state is shown at once, the drive holds with its hold loop until the brake grips, then the power
+// stage goes off; the arm has not moved.
+TEST(PlantBrake, ControlledDisableHoldsUntilTheBrakeGrips) {
+  for (std::uint16_t cw : {c4::kDisableVoltage, c4::kShutdown, c4::kDisableOperation}) {
+    PlantConfig cfg = plant_config(ParameterSet::robot, true);
+    cfg.initial_q = Vector3d(0.3, 0.5, 0.4);
+    Plant p(cfg);
+    enable(p);
+    for (int k = 0; k < 800; ++k) {
+      for (int i = 0; i < 3; ++i) p.rxpdo(i).target_torque = hold_permille(p, i);
+      p.step();
+    }
+    const Vector3d q0 = p.state().q;
+    command_all(p, cw, 0);
+    for (int k = 0; k < 240; ++k) {
+      p.step();
+      ASSERT_TRUE(p.robot().power_stage_enabled(0)) << k;
+      ASSERT_FALSE(p.brake_engaged(0));
+      ASSERT_NE(decode_statusword(p.txpdo(0).statusword), DriveState::operation_enabled);
+    }
+    p.step();
+    EXPECT_TRUE(p.brake_engaged(0));
+    p.step();
+    EXPECT_FALSE(p.robot().power_stage_enabled(0));
+    for (int k = 0; k < 4000; ++k) p.step();
+    EXPECT_LT((p.state().q - q0).cwiseAbs().maxCoeff(), 2e-4) << "controlword " << cw;
+  }
+}
+
+/// A scripted run touching most of the model: enable (brake release), torque profile, saturation, a
+/// jump, a fault (the brake grips), a reset, a quick stop (braking, then the brake). Everything observable is appended as raw bytes.
 std::vector<unsigned char> scripted_run(Plant* interleave, bool perturb = false) {
   PlantConfig cfg = plant_config(ParameterSet::sim_plant, true);
   cfg.initial_q = Vector3d(0.1, 0.25, -0.2);
@@ -340,7 +577,8 @@ std::vector<unsigned char> scripted_run(Plant* interleave, bool perturb = false)
       p.rxpdo(i).controlword = cw;
       p.rxpdo(i).modes_of_operation = c4::kModeCyclicSyncTorque;
       p.rxpdo(i).target_torque = static_cast<std::int16_t>(std::lround(300.0 * std::sin(20.0 * t + i)));
-      if (perturb && k == 100 && i == 1) p.rxpdo(i).target_torque += 1;  // 1 ‰ for one cycle
+      // 1 ‰ for one cycle (in Operation enabled: the brake release delay ends at k = 403)
+      if (perturb && k == 500 && i == 1) p.rxpdo(i).target_torque += 1;
       p.rxpdo(i).touch_probe_function = c4::kTpEnable | c4::kTpPositiveEdge | c4::kTpContinuous;
     }
     if (k == 1000) p.inject_drive_saturation(0, 100);

@@ -271,6 +271,126 @@ TEST(PlantEndStop, ImpactAtMaximumSpeed) {
   }
 }
 
+// ------------------------------------------------------------------------------ holding brakes
+
+/// H = T + V − uᵀq + Σ ½ kb (q − qa)² over the engaged brakes: conserved by everything but the
+/// brakes' slip and damper, which may only take energy out.
+double brake_energy_balance(const DeltaRobot& r, const Vector3d& u) {
+  double spring = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    if (!r.brake_engaged(i)) continue;
+    const double d = r.state().q(i) - r.state().brake_anchor(i);
+    spring += 0.5 * r.params().axes[i].brake.stiffness * d * d;
+  }
+  return r.mechanical_energy() - u.dot(r.state().q) + spring;
+}
+
+// Engaged and loaded below the holding torque (a step of 30 N·m against 40: the stick spring's
+// overshoot, ≈ 20 % with the arms coupled, must not break it loose; no gravity, no friction): held at
+// the deflection 30/kb = 15 µrad, no creep over 1 s; the brake torque balances the load.
+TEST(PlantBrakeElement, HoldsUpToTheHoldingTorque) {
+  RobotPlantParams p = ideal_params(ParameterSet::robot);
+  p.robot.gravity = 0.0;
+  const Vector3d q0(0.3, 0.5, 0.4), u(30.0, -30.0, 20.0);
+  DeltaRobot r(p, q0);
+  for (int i = 0; i < 3; ++i) r.set_brake_engaged(i, true);
+  Vector3d q_half;
+  for (int k = 0; k < 8000; ++k) {
+    ASSERT_EQ(r.step(u, kDt), StepStatus::ok);
+    if (k == 3999) q_half = r.state().q;
+    for (int i = 0; i < 3; ++i) ASSERT_FALSE(r.brake_slipping(i)) << k;
+  }
+  const double kb = p.axes[0].brake.stiffness;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.state().q(i) - q0(i), u(i) / kb, 1e-7) << i;
+    EXPECT_NEAR(r.state().q(i), q_half(i), 1e-12) << "creep, axis " << i;
+    EXPECT_NEAR(r.brake_torque()(i), -u(i), 1e-4);
+  }
+}
+
+// Overloaded (50 N·m > 40 N·m holding): the joint slips against the kinetic torque 32 N·m, the other
+// two stay held; H never grows, and what it loses is the kinetic friction work Tk·Δq (the spring and
+// the damper hold < 1 %).
+TEST(PlantBrakeElement, OverloadedBrakeSlipsButDissipates) {
+  RobotPlantParams p = ideal_params(ParameterSet::robot);
+  p.robot.gravity = 0.0;
+  const Vector3d q0(0.3, 0.5, 0.4), u(50.0, 0.0, 0.0);
+  DeltaRobot r(p, q0);
+  for (int i = 0; i < 3; ++i) r.set_brake_engaged(i, true);
+  double H = brake_energy_balance(r, u), worst_rise = 0.0;
+  const double H0 = H;
+  for (int k = 0; k < 800; ++k) {  // 0.1 s
+    ASSERT_EQ(r.step(u, kDt), StepStatus::ok);
+    const double Hn = brake_energy_balance(r, u);
+    worst_rise = std::max(worst_rise, Hn - H);
+    H = Hn;
+  }
+  const double slip = r.state().q(0) - q0(0);
+  EXPECT_GT(slip, 0.05);                        // it slipped (rad) ...
+  EXPECT_GT(r.state().qd(0), 1.0);              // ... and still accelerates under u − Tk
+  EXPECT_LT(std::abs(r.state().q(1) - q0(1)), 1e-4);  // the others held by their brakes
+  EXPECT_LT(std::abs(r.state().q(2) - q0(2)), 1e-4);
+  EXPECT_LT(worst_rise, 1e-9);                  // dissipative at every step (J)
+  const double Tk = p.axes[0].brake.kinetic_torque;
+  EXPECT_NEAR((H0 - H) / (Tk * slip), 1.0, 0.01);
+  EXPECT_NEAR(r.brake_torque()(0), -Tk, 1e-9);  // slipping: the kinetic torque against the motion
+  EXPECT_TRUE(r.brake_slipping(0));
+  EXPECT_FALSE(r.brake_slipping(1));
+  RecordProperty("slip_rad", testing::sci(slip));
+  RecordProperty("dissipated_over_Tk_slip", testing::sci((H0 - H) / (Tk * slip)));
+}
+
+// Engaged on a moving joint (3 rad/s, no torque, no gravity): it stops within ½·M·q̇²/Tk-ish, H only
+// decreases, and once stopped it stays stopped (the static torque takes over below stick_velocity).
+TEST(PlantBrakeElement, CatchesAMovingJointAndHoldsIt) {
+  RobotPlantParams p = ideal_params(ParameterSet::robot);
+  p.robot.gravity = 0.0;
+  DeltaRobot r(p, Vector3d(0.3, 0.5, 0.4), Vector3d(3.0, -2.0, 1.0));
+  for (int i = 0; i < 3; ++i) r.set_brake_engaged(i, true);
+  double H = brake_energy_balance(r, Vector3d::Zero()), worst_rise = 0.0;
+  for (int k = 0; k < 1600; ++k) {  // 0.2 s
+    ASSERT_EQ(r.step(Vector3d::Zero(), kDt), StepStatus::ok);
+    const double Hn = brake_energy_balance(r, Vector3d::Zero());
+    worst_rise = std::max(worst_rise, Hn - H);
+    H = Hn;
+  }
+  EXPECT_LT(worst_rise, 1e-9);
+  EXPECT_LT(r.state().qd.cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT(H, 1e-6);  // all kinetic energy gone (≈ 4 J at the start)
+  const Vector3d q = r.state().q;
+  for (int k = 0; k < 8000; ++k) r.step(Vector3d::Zero(), kDt);
+  EXPECT_LT((r.state().q - q).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// Released, or absent, the brake is no term at all: bit-identical trajectories (and the energy
+// tests above run with the default, released brakes). Engaging an absent brake does nothing.
+TEST(PlantBrakeElement, ReleasedOrAbsentChangesNothing) {
+  RobotPlantParams with = plant_params(ParameterSet::robot, true), without = with;
+  for (AxisParams& a : without.axes) a.brake.present = false;
+  ASSERT_TRUE(with.axes[0].brake.present);  // present by default
+  DeltaRobot a(with, Vector3d(0.1, 0.4, -0.3), Vector3d(2.0, -1.0, 0.5)), b(without, Vector3d(0.1, 0.4, -0.3), Vector3d(2.0, -1.0, 0.5));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FALSE(a.brake_engaged(i));  // the bare mechanism starts released
+    a.set_brake_engaged(i, true);
+    a.set_brake_engaged(i, false);
+    b.set_brake_engaged(i, true);
+    EXPECT_FALSE(b.brake_engaged(i));
+  }
+  for (int k = 0; k < 4000; ++k) {
+    const Vector3d tau(10.0 * std::sin(k * 1e-3), -5.0, 3.0);
+    ASSERT_EQ(a.step(tau, kDt), StepStatus::ok);
+    ASSERT_EQ(b.step(tau, kDt), StepStatus::ok);
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(a.state().q(i), b.state().q(i));
+    EXPECT_EQ(a.state().qd(i), b.state().qd(i));
+  }
+  EXPECT_EQ(a.brake_torque(), Vector3d::Zero());
+  RobotPlantParams bad = with;
+  bad.axes[2].brake.kinetic_torque = 50.0;  // > holding
+  EXPECT_THROW(DeltaRobot(bad, Vector3d::Zero()), std::invalid_argument);
+}
+
 TEST(PlantRobot, RejectsBadConfiguration) {
   const RobotPlantParams p = plant_params();
   EXPECT_THROW(DeltaRobot(p, Vector3d(0.0, 0.0, 2.0)), std::invalid_argument);

@@ -54,14 +54,18 @@ DriveState decode_statusword(std::uint16_t sw) {
   return DriveState::not_ready_to_switch_on;
 }
 
-Cia402Drive::Cia402Drive(const DriveParams& params, double rated_torque, double rad_per_count)
-    : p_(params), rated_torque_(rated_torque), rad_per_count_(rad_per_count) {
+Cia402Drive::Cia402Drive(const DriveParams& params, double rated_torque, double rad_per_count,
+                         const BrakeParams& brake)
+    : p_(params), rated_torque_(rated_torque), rad_per_count_(rad_per_count), brake_(brake),
+      brake_engaged_(brake.present) {
   if (p_.quick_stop_option_code != 0 && p_.quick_stop_option_code != 2 && p_.quick_stop_option_code != 6)
     throw std::invalid_argument("Cia402Drive: quick_stop_option_code must be 0, 2 or 6");
   if (!(rated_torque > 0.0) || !(rad_per_count > 0.0))
     throw std::invalid_argument("Cia402Drive: rated torque and resolution must be positive");
   if (p_.init_cycles < 0 || p_.fault_reaction_cycles < 0 || p_.max_torque > 32767)
     throw std::invalid_argument("Cia402Drive: bad cycle counts or max torque");
+  if (brake_.present && !(brake_.engage_delay >= 0.0 && brake_.release_delay >= 0.0))
+    throw std::invalid_argument("Cia402Drive: negative brake delays");
 }
 
 Cia402Drive::Command Cia402Drive::decode(std::uint16_t cw) {
@@ -74,6 +78,8 @@ Cia402Drive::Command Cia402Drive::decode(std::uint16_t cw) {
 }
 
 void Cia402Drive::enter(DriveState s) {
+  if (s == DriveState::operation_enabled || s == DriveState::quick_stop_active) hold_on_engage_ = false;
+  if (s == DriveState::quick_stop_active) qs_done_ = false;
   state_ = s;
   cycles_in_state_ = 0;
   time_in_state_ = 0.0;
@@ -116,6 +122,7 @@ DriveCommand Cia402Drive::cycle(const RxPdo& rx, const AxisSensors& s, double dt
     if (state_ != DriveState::fault_reaction_active && state_ != DriveState::fault) {
       error_code_ = pending_code_;
       enter(DriveState::fault_reaction_active);
+      hold_on_engage_ = false;  // power stage off at once, the brake grips after its delay
       if (p_.fault_reaction_cycles == 0) enter(DriveState::fault);  // 14 at once
     }
     fault_pending_ = false;
@@ -134,36 +141,40 @@ DriveCommand Cia402Drive::cycle(const RxPdo& rx, const AxisSensors& s, double dt
       if (c == Command::switch_on) {
         enter(DriveState::switched_on);  // 3
       } else if (c == Command::switch_on_enable_operation) {
-        enter(DriveState::switched_on);  // 3, then 4 at once
-        enter(DriveState::operation_enabled);
+        enter(DriveState::switched_on);  // 3, then 4 as soon as the brake is open (below)
       } else if (c == Command::disable_voltage || c == Command::quick_stop) {
         enter(DriveState::switch_on_disabled);  // 7
       }
       break;
     case DriveState::switched_on:
-      if (c == Command::switch_on_enable_operation) enter(DriveState::operation_enabled);  // 4
-      else if (c == Command::shutdown) enter(DriveState::ready_to_switch_on);             // 6
+      // 4 (switch_on_enable_operation): below, once the brake is open
+      if (c == Command::shutdown) enter(DriveState::ready_to_switch_on);             // 6
       else if (c == Command::disable_voltage || c == Command::quick_stop)
         enter(DriveState::switch_on_disabled);  // 10
       break;
     case DriveState::operation_enabled:
-      if (c == Command::switch_on) enter(DriveState::switched_on);                // 5
-      else if (c == Command::shutdown) enter(DriveState::ready_to_switch_on);     // 8
-      else if (c == Command::disable_voltage) enter(DriveState::switch_on_disabled);  // 9
-      else if (c == Command::quick_stop) {
+      if (c == Command::switch_on || c == Command::shutdown || c == Command::disable_voltage) {
+        enter(c == Command::switch_on  ? DriveState::switched_on           // 5
+              : c == Command::shutdown ? DriveState::ready_to_switch_on    // 8
+                                       : DriveState::switch_on_disabled);  // 9
+        hold_count_ = s.position_counts;  // controlled: hold here until the brake grips
+        hold_on_engage_ = true;
+      } else if (c == Command::quick_stop) {
         enter(DriveState::quick_stop_active);  // 11
-        qs_count_ = s.position_counts;
-        if (p_.quick_stop_option_code == 0) enter(DriveState::switch_on_disabled);  // 12 at once
+        hold_count_ = s.position_counts;
+        if (p_.quick_stop_option_code == 0) enter(DriveState::switch_on_disabled);  // 12 at once, torque off
       }
       break;
     case DriveState::quick_stop_active:
       if (c == Command::disable_voltage) {
         enter(DriveState::switch_on_disabled);  // 12
+        hold_on_engage_ = true;
       } else if (p_.quick_stop_option_code == 6 && c == Command::switch_on_enable_operation) {
         enter(DriveState::operation_enabled);  // 16
-      } else if (p_.quick_stop_option_code == 2 &&
-                 (std::abs(v) < p_.standstill_velocity || time_in_state_ >= p_.quick_stop_timeout - 1e-9)) {
-        enter(DriveState::switch_on_disabled);  // 12: the stop is finished
+      } else if (p_.quick_stop_option_code == 2) {
+        if (std::abs(v) < p_.standstill_velocity || time_in_state_ >= p_.quick_stop_timeout - 1e-9)
+          qs_done_ = true;  // the stop is finished: the brake engages (below), the loop holds meanwhile
+        if (qs_done_ && !brake_.present) enter(DriveState::switch_on_disabled);  // 12
       }
       break;
     case DriveState::fault_reaction_active:
@@ -177,7 +188,18 @@ DriveCommand Cia402Drive::cycle(const RxPdo& rx, const AxisSensors& s, double dt
       break;
   }
 
+  // the brake coil, then transition 4 once the brake is open
+  const bool enabling = state_ == DriveState::switched_on && c == Command::switch_on_enable_operation;
+  update_brake(state_ == DriveState::operation_enabled || (state_ == DriveState::quick_stop_active && !qs_done_) ||
+                   enabling,
+               dt);
+  if (enabling && !brake_engaged_) enter(DriveState::operation_enabled);  // 4
+  if (state_ == DriveState::quick_stop_active && qs_done_ && brake_engaged_)
+    enter(DriveState::switch_on_disabled);  // 12 on the cycle the brake grips
+  if (brake_engaged_ || !brake_.present) hold_on_engage_ = false;
+
   DriveCommand out;
+  out.brake_engaged = brake_engaged_;
   limiting_ = false;
   const double limit = static_cast<double>(torque_limit());
   if (state_ == DriveState::operation_enabled) {
@@ -187,16 +209,38 @@ DriveCommand Cia402Drive::cycle(const RxPdo& rx, const AxisSensors& s, double dt
       limiting_ = std::abs(t) > limit;
       out.torque = std::clamp(t, -limit, limit) * 1e-3 * rated_torque_;
     }
+    last_torque_ = out.torque;
   } else if (state_ == DriveState::quick_stop_active) {
     out.power_stage = true;
-    const double brake_limit = std::min(limit, static_cast<double>(p_.quick_stop_torque)) * 1e-3 * rated_torque_;
-    const double dq = static_cast<double>(wrap_to_int32(static_cast<std::int64_t>(s.position_counts) - qs_count_)) *
-                      rad_per_count_;
-    const double t = -p_.quick_stop_damping * (v + p_.quick_stop_hold_bandwidth * dq);
-    limiting_ = std::abs(t) > brake_limit;
-    out.torque = std::clamp(t, -brake_limit, brake_limit);
+    out.torque = hold_torque(s, v, limit, 0.0);
+  } else if (hold_on_engage_) {  // keeps the last torque (e.g. the gravity load) and holds the angle
+    out.power_stage = true;
+    out.torque = hold_torque(s, v, limit, last_torque_);
   }
   return out;
+}
+
+// The quick-stop velocity loop with its hold (integral) part about hold_count_, plus a feed-forward.
+double Cia402Drive::hold_torque(const AxisSensors& s, double v, double limit, double feed_forward) {
+  const double brake_limit = std::min(limit, static_cast<double>(p_.quick_stop_torque)) * 1e-3 * rated_torque_;
+  const double dq = static_cast<double>(wrap_to_int32(static_cast<std::int64_t>(s.position_counts) - hold_count_)) *
+                    rad_per_count_;
+  const double t = feed_forward - p_.quick_stop_damping * (v + p_.quick_stop_hold_bandwidth * dq);
+  limiting_ = std::abs(t) > brake_limit;
+  return std::clamp(t, -brake_limit, brake_limit);
+}
+
+// coil_time_ is the time since the coil switched at the start of this cycle: the brake opens on the
+// first cycle that begins release_delay after the coil was powered, grips engage_delay after it was cut.
+void Cia402Drive::update_brake(bool coil_on, double dt) {
+  if (!brake_.present) return;
+  if (coil_on != coil_on_) {
+    coil_on_ = coil_on;
+    coil_time_ = 0.0;
+  }
+  const double delay = coil_on_ ? brake_.release_delay : brake_.engage_delay;
+  if (brake_engaged_ == coil_on_ && coil_time_ >= delay - 1e-9) brake_engaged_ = !coil_on_;
+  coil_time_ += dt;
 }
 
 void Cia402Drive::update_touch_probe(std::uint16_t f, const AxisSensors& s) {
@@ -223,6 +267,7 @@ void Cia402Drive::publish(const AxisSensors& s) {
   }
   if (state_ == DriveState::operation_enabled && mode_display_ == kModeCyclicSyncTorque)
     sw |= kSwCstTargetTorqueUsed;
+  if (brake_engaged_) sw |= kSwBrakeEngaged;
   update_touch_probe(tp_function_, s);
 
   tx_.statusword = sw;

@@ -25,6 +25,11 @@ void check_params(const RobotPlantParams& p) {
     if (!(l.lower_stop < l.upper_stop)) throw std::invalid_argument("DeltaRobot: lower_stop >= upper_stop");
     if (!(l.stop_stiffness >= 0.0) || !(l.stop_damping >= 0.0))
       throw std::invalid_argument("DeltaRobot: negative end-stop constants");
+    const BrakeParams& b = a.brake;
+    if (b.present && !(b.holding_torque > 0.0 && b.kinetic_torque > 0.0 && b.kinetic_torque <= b.holding_torque &&
+                       b.stiffness > 0.0 && b.damping >= 0.0 && b.stick_velocity >= 0.0 &&
+                       b.engage_delay >= 0.0 && b.release_delay >= 0.0))
+      throw std::invalid_argument("DeltaRobot: bad brake parameters");
   }
 }
 
@@ -68,6 +73,46 @@ void DeltaRobot::set_power_stage_enabled(int axis, bool on) {
   }
 }
 
+void DeltaRobot::set_brake_engaged(int axis, bool engaged) {
+  if (!p_.axes[axis].brake.present) return;
+  if (engaged && !brake_on_[axis]) {  // grips where it is; slips if the joint moves
+    state_.brake_anchor(axis) = state_.q(axis);
+    brake_slipping_[axis] = std::abs(state_.qd(axis)) >= p_.axes[axis].brake.stick_velocity;
+  }
+  brake_on_[axis] = engaged;
+  if (!engaged) brake_bound_[axis] = 0.0;
+}
+
+void DeltaRobot::update_brake_bounds() {
+  for (int i = 0; i < 3; ++i) {
+    const BrakeParams& b = p_.axes[i].brake;
+    if (brake_slipping_[i] && std::abs(state_.qd(i)) < b.stick_velocity) brake_slipping_[i] = false;
+    brake_bound_[i] = !brake_on_[i] ? 0.0 : brake_slipping_[i] ? b.kinetic_torque : b.holding_torque;
+  }
+}
+
+void DeltaRobot::drag_brake_anchors() {
+  for (int i = 0; i < 3; ++i) {
+    if (!brake_on_[i]) continue;
+    const double reach = brake_bound_[i] / p_.axes[i].brake.stiffness;  // largest spring deflection
+    const double d = state_.q(i) - state_.brake_anchor(i);
+    if (std::abs(d) <= reach) continue;
+    state_.brake_anchor(i) = state_.q(i) - (d > 0.0 ? reach : -reach);
+    brake_slipping_[i] = true;
+  }
+}
+
+Vector3d DeltaRobot::brake_torque() const {
+  Vector3d tau = Vector3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const BrakeParams& b = p_.axes[i].brake;
+    if (!brake_on_[i]) continue;
+    const double bound = brake_slipping_[i] ? b.kinetic_torque : b.holding_torque;
+    tau(i) = -std::clamp(b.stiffness * (state_.q(i) - state_.brake_anchor(i)) + b.damping * state_.qd(i), -bound, bound);
+  }
+  return tau;
+}
+
 void DeltaRobot::inject_measurement_nan(int axis, bool on) {
   nan_[axis] = on;
   if (on) {
@@ -96,7 +141,15 @@ Vector3d DeltaRobot::friction_torque() const {
 }
 
 Vector3d DeltaRobot::end_stop_torque() const {
-  return passive_torque(state_.q, state_.qd) - friction_torque();
+  Vector3d tau;
+  for (int i = 0; i < 3; ++i) {  // the end-stop part of passive_torque_axis alone
+    const JointLimits& l = p_.axes[i].limits;
+    const double q = state_.q(i), qd = state_.qd(i);
+    tau(i) = q < l.lower_stop   ? std::max(0.0, l.stop_stiffness * (l.lower_stop - q) - l.stop_damping * qd)
+             : q > l.upper_stop ? -std::max(0.0, l.stop_stiffness * (q - l.upper_stop) + l.stop_damping * qd)
+                                : 0.0;
+  }
+  return tau;
 }
 
 double DeltaRobot::mechanical_energy() const {
@@ -249,11 +302,15 @@ StepStatus DeltaRobot::step(const Vector3d& torque_command, double dt) {
   const int n = std::max(1, static_cast<int>(std::ceil(dt / p_.max_substep - 1e-9)));
   const double h = dt / n;
   const RobotState saved = state_;
+  const std::array<bool, 3> saved_slipping = brake_slipping_;
   for (int k = 0; k < n; ++k) {
+    update_brake_bounds();
     if (!rk4(h, u)) {
       state_ = saved;
+      brake_slipping_ = saved_slipping;
       return StepStatus::dynamics_failed;
     }
+    drag_brake_anchors();
   }
   sample(dt);
   return StepStatus::ok;

@@ -27,7 +27,7 @@ PlantConfig plant_config(ParameterSet set, bool friction) {
 namespace {
 
 Cia402Drive make_drive(const PlantConfig& c, const DeltaRobot& r, int i) {
-  return Cia402Drive(c.drive, c.robot.axes[i].motor.rated_torque, r.encoder(i).resolution());
+  return Cia402Drive(c.drive, c.robot.axes[i].motor.rated_torque, r.encoder(i).resolution(), c.robot.axes[i].brake);
 }
 
 }  // namespace
@@ -36,7 +36,10 @@ Plant::Plant(const PlantConfig& config)
     : config_(config),
       robot_(config.robot, config.initial_q, config.initial_qd),
       drives_{{make_drive(config, robot_, 0), make_drive(config, robot_, 1), make_drive(config, robot_, 2)}} {
-  for (int i = 0; i < 3; ++i) drives_[i].publish(robot_.sensors(i));
+  for (int i = 0; i < 3; ++i) {
+    robot_.set_brake_engaged(i, drives_[i].brake_engaged());  // power-on: the brakes hold the initial pose
+    drives_[i].publish(robot_.sensors(i));
+  }
 }
 
 StepStatus Plant::step(double dt) {
@@ -45,6 +48,7 @@ StepStatus Plant::step(double dt) {
   for (int i = 0; i < 3; ++i) {
     const DriveCommand c = drives_[i].cycle(rx_[i], robot_.sensors(i), dt);
     robot_.set_power_stage_enabled(i, c.power_stage);
+    robot_.set_brake_engaged(i, c.brake_engaged);
     torque(i) = c.torque;
   }
   const StepStatus s = robot_.step(torque, dt);

@@ -30,6 +30,23 @@
 // 6: brake and stay in Quick stop active (holding). 0: remove torque at once, Switch on disabled.
 // Fault reaction (0x605E = 0): the power stage is switched off at once; the drive shows Fault reaction
 // active for fault_reaction_cycles cycles, then Fault.
+//
+// Holding brake (BrakeParams, if present; decision, as drives with brake control do it): the drive
+// powers the brake coil (releases the brake) only in Operation enabled, in Quick stop active while
+// it brakes (and while it holds, option 6), and while transition 4 waits for the brake; the brake
+// opens release_delay after the coil is powered and grips engage_delay after it is switched off
+// (brake_engaged() is that mechanical state, the drive's timing model of the brake).
+//  * Enable (4): the drive stays in Switched on, power stage off, until the brake is open, then enters
+//    Operation enabled: torque is never commanded into a closed brake, and a controller that waits
+//    for Operation enabled (as it must) needs no other change.
+//  * Controlled stop (5, 8, 9 from Operation enabled; the end of a quick stop, 12): the new state is
+//    shown at once (option 2: Quick stop active until the brake grips, then 12), but the power stage
+//    stays on with the quick-stop hold loop at the angle where the stop began until the brake grips
+//    (after 5, 8, 9 with the last applied torque as feed-forward, so the gravity load stays carried).
+//  * Fault reaction (13) and quick stop option 0: power stage off at once; the arm is free during the
+//    engage delay, then the brake catches it (slipping at its kinetic torque if it still moves).
+// Statusword bit 14 (manufacturer-specific) = the holding brake is engaged. Without a brake
+// (present = false) the drive behaves exactly as without this paragraph.
 #pragma once
 
 #include <cstdint>
@@ -70,6 +87,7 @@ inline constexpr std::uint16_t kSwRemote = 1u << 9;
 inline constexpr std::uint16_t kSwTargetReached = 1u << 10;
 inline constexpr std::uint16_t kSwInternalLimitActive = 1u << 11;  ///< the torque is being limited
 inline constexpr std::uint16_t kSwCstTargetTorqueUsed = 1u << 12;  ///< CST: target torque is the input
+inline constexpr std::uint16_t kSwBrakeEngaged = 1u << 14;  ///< manufacturer-specific: holding brake engaged
 
 // 0x6060 / 0x6061
 inline constexpr std::int8_t kModeNone = 0;
@@ -152,14 +170,17 @@ struct DriveParams {
 struct DriveCommand {
   double torque = 0.0;        ///< N·m at the joint
   bool power_stage = false;   ///< false: no torque at all
+  bool brake_engaged = false; ///< the holding brake grips during this cycle (always false without one)
 };
 
 class Cia402Drive {
  public:
   /// rated_torque: N·m at the joint (0x6076 scaled by the gear ratio); rad_per_count: joint radians
   /// per encoder count (IncrementalEncoder::resolution()). Throws std::invalid_argument on a
-  /// quick-stop option code other than 0, 2, 6 or non-positive scales.
-  Cia402Drive(const DriveParams& params, double rated_torque, double rad_per_count);
+  /// quick-stop option code other than 0, 2, 6 or non-positive scales. brake: the motor's holding
+  /// brake (default: none); engaged from power-on.
+  Cia402Drive(const DriveParams& params, double rated_torque, double rad_per_count,
+              const BrakeParams& brake = BrakeParams{false});
 
   /// Start of a drive cycle: take the RxPDO (state machine, mode, touch probe set-up), given the
   /// sensors sampled at the end of the previous cycle; returns the command for the power stage.
@@ -181,6 +202,8 @@ class Cia402Drive {
   [[nodiscard]] const TxPdo& txpdo() const { return tx_; }
   [[nodiscard]] DriveState state() const { return state_; }
   [[nodiscard]] const DriveParams& params() const { return p_; }
+  /// The holding brake grips (mechanically, after its delays); false without a brake.
+  [[nodiscard]] bool brake_engaged() const { return brake_engaged_; }
   /// The torque limit in force (‰): max_torque, or lower while a saturation fault is injected.
   [[nodiscard]] std::uint16_t torque_limit() const;
 
@@ -200,6 +223,8 @@ class Cia402Drive {
   static Command decode(std::uint16_t controlword);
   void enter(DriveState s);
   void update_touch_probe(std::uint16_t function, const AxisSensors& s);
+  void update_brake(bool coil_on, double dt);  // the brake's mechanical state for this cycle
+  [[nodiscard]] double hold_torque(const AxisSensors& s, double v, double limit, double feed_forward);
 
   DriveParams p_;
   double rated_torque_;
@@ -209,7 +234,14 @@ class Cia402Drive {
   double time_in_state_ = 0.0;
   std::uint16_t last_controlword_ = 0;
   std::int8_t mode_display_ = cia402::kModeNone;
-  std::int32_t qs_count_ = 0;  // position actual value when the quick stop began
+  std::int32_t hold_count_ = 0;  // position actual value where the quick stop / controlled stop began
+  BrakeParams brake_;
+  bool brake_engaged_ = false;  // mechanical state
+  bool coil_on_ = false;        // brake coil powered (release requested)
+  double coil_time_ = 0.0;      // s since the coil last switched, at the start of this cycle
+  bool qs_done_ = false;        // option 2: the quick stop has finished braking, the brake engages
+  bool hold_on_engage_ = false; // controlled stop: hold with the power stage until the brake grips
+  double last_torque_ = 0.0;    // N·m applied in the last Operation enabled cycle (the hold's feed-forward)
   bool limiting_ = false;
   std::uint16_t error_code_ = 0;
   bool fault_pending_ = false;

@@ -18,6 +18,15 @@
 // region; a stop hit at the maximum joint speed (39.3 rad/s) penetrates ≈ 5 mrad (measured).
 // When a drive's power stage is off (set_power_stage_enabled(i, false)) that motor's torque is zero
 // at once, and the lag restarts from zero when it is enabled again.
+// Holding brake (params.hpp BrakeParams; the drive switches it: set_brake_engaged): while engaged,
+//   τbrake = −clamp(kb·(q − qa) + cb·q̇, ±Tb),  qa the anchor (where the brake gripped). After every
+// sub-step the anchor is dragged so that |kb·(q − qa)| ≤ Tb: an elasto-plastic stick–slip element.
+// Sticking, Tb = the holding torque: held, deflection τload/kb, no creep. A drag (the load broke it
+// loose, or it was engaged on a moving joint, |q̇| ≥ stick_velocity) makes it slip: Tb = the kinetic
+// torque against the motion, until |q̇| < stick_velocity at the start of a sub-step (sticks again). Lipschitz in (q, q̇) and constant parameters within a sub-step (RK4-friendly), passive (the
+// spring stores ≤ Tb²/2kb = 0.4 mJ, the anchor drag and the damper only dissipate), deterministic.
+// Released (the default at construction, so that the bare mechanism is unbraked; Plant engages the
+// brakes from power-on through its drives) or absent: no term at all.
 //
 // Sensors are sampled at the end of each step (the drive samples once per drive cycle): the
 // encoder (encoder.hpp), the limit switches from the true joint angle, and the actual motor torque.
@@ -42,6 +51,7 @@ struct RobotState {
   Eigen::Vector3d q = Eigen::Vector3d::Zero();             ///< joint angles (rad)
   Eigen::Vector3d qd = Eigen::Vector3d::Zero();            ///< joint velocities (rad/s)
   Eigen::Vector3d motor_torque = Eigen::Vector3d::Zero();  ///< torque the motors apply at the joints (N·m)
+  Eigen::Vector3d brake_anchor = Eigen::Vector3d::Zero();  ///< stick position of each engaged brake (rad)
   double time = 0.0;                                       ///< s since construction
 };
 
@@ -88,12 +98,19 @@ class DeltaRobot {
   /// Power stage of one motor (a drive switches it): off → zero torque.
   void set_power_stage_enabled(int axis, bool on);
   [[nodiscard]] bool power_stage_enabled(int axis) const { return enabled_[axis]; }
+  /// Holding brake of one joint, mechanically engaged or open (the drive models its delays). On
+  /// engaging, the brake grips at the current angle. Ignored for an axis without a brake.
+  void set_brake_engaged(int axis, bool engaged);
+  [[nodiscard]] bool brake_engaged(int axis) const { return brake_on_[axis]; }
+  /// The engaged brake slips (kinetic torque) rather than sticks.
+  [[nodiscard]] bool brake_slipping(int axis) const { return brake_on_[axis] && brake_slipping_[axis]; }
 
   /// Kinetic + potential energy of the rigid body (J); motor and lag carry no energy here.
   [[nodiscard]] double mechanical_energy() const;
-  /// Friction and end-stop torques at the current state (N·m at the joints).
+  /// Friction, end-stop and holding-brake torques at the current state (N·m at the joints).
   [[nodiscard]] Eigen::Vector3d friction_torque() const;
   [[nodiscard]] Eigen::Vector3d end_stop_torque() const;
+  [[nodiscard]] Eigen::Vector3d brake_torque() const;
 
   // ---- fault injection (for tests of the controller) ----
   /// NaN in the SI measurement of one axis (position and velocity) while on.
@@ -105,9 +122,10 @@ class DeltaRobot {
   bool acceleration(const Eigen::Vector3d& q, const Eigen::Vector3d& qd, const Eigen::Vector3d& tau_motor,
                     Eigen::Vector3d& qdd) const;
   [[nodiscard]] Eigen::Vector3d passive_torque(const Eigen::Vector3d& q, const Eigen::Vector3d& qd) const;
-  /// Friction + end stop of one joint (N·m): −Kv q̇ − Fc clamp(q̇/ε, ±1) + τstop.
+  /// Friction + end stop + brake of one joint (N·m): −Kv q̇ − Fc clamp(q̇/ε, ±1) + τstop + τbrake.
   [[nodiscard]] double passive_torque_axis(int i, double q, double qd) const {
     double t = -kv_ * qd - fc_ * std::clamp(qd * inv_eps_, -1.0, 1.0);
+    if (brake_bound_[i] > 0.0) t -= brake_axis(i, q, qd);
     const JointLimits& l = p_.axes[i].limits;
     if (q < l.lower_stop) {  // pushes toward +θ
       t += std::max(0.0, l.stop_stiffness * (l.lower_stop - q) - l.stop_damping * qd);
@@ -116,6 +134,12 @@ class DeltaRobot {
     }
     return t;
   }
+  [[nodiscard]] double brake_axis(int i, double q, double qd) const {  // −τbrake while engaged
+    const BrakeParams& b = p_.axes[i].brake;
+    return std::clamp(b.stiffness * (q - state_.brake_anchor(i)) + b.damping * qd, -brake_bound_[i], brake_bound_[i]);
+  }
+  void update_brake_bounds();  // Tb of each engaged brake for the next sub-step
+  void drag_brake_anchors();   // after a sub-step: |kb (q − qa)| ≤ Tb
   void update_lag_factors(double h);
   bool rk4(double h, const Eigen::Vector3d& u);
   bool rk4_kernel(double h, const Eigen::Vector3d& u);
@@ -129,6 +153,9 @@ class DeltaRobot {
   std::array<bool, 3> enabled_{{true, true, true}};
   std::array<bool, 3> nan_{{false, false, false}};
   std::array<bool, 3> saturated_{{false, false, false}};
+  std::array<bool, 3> brake_on_{{false, false, false}};
+  std::array<double, 3> brake_bound_{{0.0, 0.0, 0.0}};  // Tb of the current sub-step, 0 while released
+  std::array<bool, 3> brake_slipping_{{false, false, false}};
   double kv_ = 0.0, fc_ = 0.0, inv_eps_ = 0.0;  // friction constants (Kv, Fc, 1/ε)
   // cached lag factors for the last sub-step length
   double cached_h_ = -1.0;

@@ -5,8 +5,8 @@
 // Encoder quantities are in counts of the motor-shaft encoder (131072 per motor revolution).
 // Sources: thesis digest §1 (Sanyo R2AA08075F, 131072 P/R, 16:1, rated output torque 36.358 N·m,
 // limit 1.5 × rated), §3.3 (first-order motor lag, 1 ms), table 3-2 (Kv = 2.3, Fc = 1.3). The joint
-// range, the switch and index positions and the end-stop constants are this model's choices (the
-// thesis gives none); they are documented in sim/README.md.
+// range, the switch and index positions, the end-stop constants and the holding brakes are this
+// model's choices (the thesis gives none); they are documented in sim/README.md.
 #pragma once
 
 #include <array>
@@ -47,10 +47,30 @@ struct JointLimits {
   double stop_damping = 900.0;    ///< end-stop damper (N·m·s/rad); the contact only ever pushes
 };
 
+/// Spring-applied holding brake on the motor shaft, switched by the drive (cia402.hpp): engaged
+/// whenever its coil is not powered. Torques at the joint (motor brake × 16). In the mechanism it
+/// is a stick–slip element (delta_robot.hpp): a stiff spring-damper anchored where the brake
+/// gripped, saturating at the static holding torque while it sticks; once the load breaks it loose
+/// it slips at the kinetic torque (the anchor is dragged along) until |q̇| < stick_velocity.
+/// Sizing: the worst static gravity torque over the whole joint box is 10.97 N·m for the robot
+/// (table 5-1) and 13.57 N·m for the sim study's plant column; 40 N·m (2.5 N·m at the motor, a
+/// usual brake for a 750 W servo) is 3.6× / 2.9× that, the kinetic 32 N·m still 2.9× / 2.4×.
+struct BrakeParams {
+  bool present = true;
+  double holding_torque = 40.0;  ///< static friction torque while held (N·m)
+  double kinetic_torque = 32.0;  ///< friction torque while slipping (N·m), ≤ holding_torque
+  double engage_delay = 30e-3;   ///< coil off → brake grips (s): the drive keeps holding meanwhile
+  double release_delay = 50e-3;  ///< coil on → brake open (s): the drive waits before torque
+  double stiffness = 2.0e6;      ///< stick spring (N·m/rad): ω·h ≤ 0.46 at 125 µs, like the end stop
+  double damping = 1000.0;       ///< stick damper (N·m·s/rad): ζ ≈ 0.9 at the smallest inertia 0.166 kg·m²
+  double stick_velocity = 0.01;  ///< a slipping brake sticks again below this |q̇| (rad/s)
+};
+
 struct AxisParams {
   MotorParams motor{};
   EncoderParams encoder{};
   JointLimits limits{};
+  BrakeParams brake{};
 };
 
 /// Everything DeltaRobot needs.

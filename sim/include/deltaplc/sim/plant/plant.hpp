@@ -5,6 +5,9 @@
 // state machine, the robot is integrated over dt with the drives' torque commands, the sensors are
 // sampled, and every drive publishes its TxPDO. So the TxPDO read after step() describes the state
 // at the end of the step, and an RxPDO written before step() acts over that step.
+// Holding brakes (BrakeParams, present by default): each drive switches its motor's brake
+// (cia402.hpp), the robot's brake element follows the drive's brake_engaged() every cycle; from
+// construction on the brakes grip, so the arms stay at initial_q until the drives are enabled.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,6 +50,8 @@ class Plant {
   void set_rxpdo(int axis, const RxPdo& rx) { rx_[axis] = rx; }
   [[nodiscard]] const TxPdo& txpdo(int axis) const { return drives_[axis].txpdo(); }
 
+  /// The holding brake of one axis grips (as the drive switches it; false without a brake).
+  [[nodiscard]] bool brake_engaged(int axis) const { return robot_.brake_engaged(axis); }
   [[nodiscard]] const DeltaRobot& robot() const { return robot_; }
   [[nodiscard]] DeltaRobot& robot() { return robot_; }
   [[nodiscard]] const Cia402Drive& drive(int axis) const { return drives_[axis]; }
