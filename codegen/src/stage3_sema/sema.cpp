@@ -64,6 +64,7 @@ class Sema {
   Sema(Ast& ast, Diagnostics& d, Project& p, const SemaOptions& o) : ast_(ast), diags_(d), proj_(p), opts_(o) {}
 
   bool run() {
+    declare_names();
     collect();
     for (auto& [name, sym] : type_syms_)
       if (sym->kind == SymKind::Type) resolve_type_decl(sym);
@@ -81,6 +82,50 @@ class Sema {
   }
 
  private:
+  // Every identifier the project declares, so that a mangled C++ name can avoid all of them.
+  void declare_names() {
+    CppNames& n = proj_.names;
+    std::function<void(const TypeSpec*)> spec = [&](const TypeSpec* ts) {
+      if (!ts) return;
+      for (const EnumValue& v : ts->values) n.declare(v.name);
+      for (const VarDecl* m : ts->members) {
+        n.declare(m->name);
+        spec(m->type);
+      }
+      spec(ts->elem);
+    };
+    auto blocks = [&](const std::vector<VarBlock*>& bs) {
+      for (const VarBlock* b : bs)
+        for (const VarDecl* v : b->vars) {
+          n.declare(v->name);
+          spec(v->type);
+        }
+    };
+    for (const CompilationUnit* cu : ast_.units) {
+      for (const TypeDecl* td : cu->types) {
+        n.declare(td->name);
+        spec(td->spec);
+      }
+      for (const Pou* p : cu->pous) {
+        n.declare(p->name);
+        spec(p->result);
+        blocks(p->blocks);
+      }
+      blocks(cu->globals);
+      for (const Configuration* c : cu->configs) {
+        n.declare(c->name);
+        blocks(c->globals);
+        for (const Resource* r : c->resources) {
+          n.declare(r->name);
+          blocks(r->globals);
+          for (const TaskDecl* t : r->tasks) n.declare(t->name);
+          for (const ProgramConfig* pc : r->programs) n.declare(pc->name);
+        }
+      }
+      for (const TestBlock* t : cu->tests) blocks(t->blocks);
+    }
+  }
+
   Ast& ast_;
   Diagnostics& diags_;
   Project& proj_;
@@ -156,7 +201,7 @@ class Sema {
         Symbol* s = proj_.new_symbol();
         s->kind = SymKind::Type;
         s->name = td->name;
-        s->cpp = cpp_identifier(td->name);
+        s->cpp = proj_.names.outer(td->name);
         s->loc = td->loc;
         s->type_decl = td;
         td->sym = s;
@@ -166,7 +211,7 @@ class Sema {
         Symbol* s = proj_.new_symbol();
         s->kind = SymKind::Pou;
         s->name = p->name;
-        s->cpp = p->builtin ? "iec::" + upper(p->name) : cpp_identifier(p->name);
+        s->cpp = p->builtin ? "iec::" + upper(p->name) : proj_.names.outer(p->name);
         s->loc = p->loc;
         s->pou = p;
         p->sym = s;
@@ -433,10 +478,10 @@ class Sema {
         }
         if (decl) {
           t->name = decl->name;
-          t->cpp = cpp_identifier(decl->name);
+          t->cpp = proj_.names.outer(decl->name);
         } else {
           t->name = "enumeration";
-          t->cpp = "stc_enum_" + std::to_string(++anon_enum_counter_);
+          t->cpp = "stc_enum" + std::to_string(++anon_enum_counter_);
         }
         int64_t next = 0;
         std::set<std::string> seen;
@@ -455,7 +500,7 @@ class Sema {
           Symbol* s = proj_.new_symbol();
           s->kind = SymKind::EnumValue;
           s->name = m.name;
-          s->cpp = t->cpp + "::" + cpp_identifier(m.name);
+          s->cpp = t->cpp + "::" + proj_.names.inner(m.name);
           s->loc = m.loc;
           s->type = t;
           s->enum_value = m.value;
@@ -472,7 +517,7 @@ class Sema {
         }
         Type* t = T.make(TypeKind::Struct);
         t->name = decl->name;
-        t->cpp = cpp_identifier(decl->name);
+        t->cpp = proj_.names.outer(decl->name);
         t->decl = decl;
         // Register before resolving members so that a self-reference is reported as recursive.
         std::set<std::string> seen;
@@ -519,7 +564,7 @@ class Sema {
     Symbol* s = proj_.new_symbol();
     s->kind = SymKind::Var;
     s->name = v->name;
-    s->cpp = cpp_identifier(v->name);
+    s->cpp = storage == Storage::Global ? proj_.names.outer(v->name) : proj_.names.inner(v->name);
     s->loc = v->loc;
     s->decl = v;
     s->section = v->section;
@@ -1154,7 +1199,7 @@ class Sema {
             Symbol* s = proj_.new_symbol();
             s->kind = SymKind::Var;
             s->name = m.name;
-            s->cpp = cpp_identifier(m.name);
+            s->cpp = proj_.names.inner(m.name);
             s->type = m.type;
             s->decl = m.decl;
             m.decl->sym = s;
@@ -2001,7 +2046,7 @@ class Sema {
       for (ProgramConfig* pc : r->programs) {
         ProgramInstanceModel pm;
         pm.decl = pc;
-        pm.cpp = cpp_identifier(pc->name);
+        pm.cpp = proj_.names.outer(pc->name);
         if (!inst_names.insert(upper(pc->name)).second) error(pc->loc, "duplicate declaration of " + q(pc->name));
         auto it = type_syms_.find(upper(pc->type));
         if (it == type_syms_.end() || it->second->kind != SymKind::Pou || it->second->pou->kind != PouKind::Program) {
@@ -2183,7 +2228,7 @@ bool analyze(Ast& ast, Diagnostics& diags, Project& project, const SemaOptions& 
   return Sema(ast, diags, project, opts).run();
 }
 
-std::string cpp_identifier(const std::string& n) {
+bool cpp_reserved(const std::string& n) {
   static const std::unordered_set<std::string> reserved = {
       "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
       "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
@@ -2195,16 +2240,37 @@ std::string cpp_identifier(const std::string& n) {
       "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
       "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
       // names the generated code or common headers use
-      "body", "iec", "std", "main", "assert", "errno", "EOF", "NAN", "INFINITY", "NULL", "stdin", "stdout",
+      "body", "iec", "stc", "std", "main", "assert", "errno", "EOF", "NAN", "INFINITY", "NULL", "stdin", "stdout",
       "stderr", "BUFSIZ", "CHAR_BIT", "INT_MAX", "INT_MIN", "M_PI", "TRUE", "FALSE", "unix", "linux",
   };
   std::string low;
   for (char c : n) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  bool clash = reserved.count(n) || low.rfind("stc_", 0) == 0 || (n.size() > 1 && n[0] == '_' &&
-                                                                    (n[1] == '_' || std::isupper(static_cast<unsigned char>(n[1])))) ||
+  // The generated code's own names start with `stc_` and never end in `_` or `_<digits>`.
+  std::size_t tail = n.find_last_not_of("0123456789");
+  bool generated_like = low.rfind("stc_", 0) == 0 && !(tail != std::string::npos && n[tail] == '_');
+  bool clash = reserved.count(n) || generated_like ||
+               (n.size() > 1 && n[0] == '_' && (n[1] == '_' || std::isupper(static_cast<unsigned char>(n[1])))) ||
                n.find("__") != std::string::npos;
-  return clash ? n + "_" : n;
+  return clash;
 }
+
+void CppNames::declare(const std::string& st_name) { declared_.insert(upper(st_name)); }
+
+std::string CppNames::mangle(const std::string& n) const {
+  std::string c = n + "_";
+  for (int k = 1; declared_.count(upper(c)); ++k) c = n + "_" + std::to_string(k);
+  return c;
+}
+
+std::string CppNames::inner(const std::string& n) const { return cpp_reserved(n) ? mangle(n) : n; }
+
+std::string CppNames::outer(const std::string& n) const {
+  // The members of the generated CONFIGURATION struct (emit_configs).
+  static const std::unordered_set<std::string> config_members = {"tasks", "task_count", "run_task", "describe"};
+  return cpp_reserved(n) || config_members.count(n) ? mangle(n) : n;
+}
+
+
 
 const char* prelude_source() {
   return R"ST(

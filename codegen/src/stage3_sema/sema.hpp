@@ -3,6 +3,7 @@
 #pragma once
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -74,8 +75,30 @@ struct TestModel {
   std::vector<TestBlock*> tests;
 };
 
+// C++ spellings of ST identifiers. A name keeps its ST spelling unless C++ or the generated code reserves
+// it; then it gets the first of `name_`, `name_1`, `name_2`, … that is no identifier the project declares
+// (ST compares case-insensitively, so neither does this). A spelling ending in `_` or `_<digits>` thus
+// comes from exactly one ST name, and no ST name of the project can be spelled like a mangled one: two
+// different symbols never meet under one C++ name, whatever scopes they are in. The generated code's own
+// names (`stc_*`, `body`) never end in `_` or `_<digits>`, and ST names starting with `stc_` are mangled.
+class CppNames {
+ public:
+  void declare(const std::string& st_name);  // every identifier of the project, before any lookup
+  // A name in an inner scope: a variable of a POU or test, a struct member, an enumeration value.
+  std::string inner(const std::string& st_name) const;
+  // A name at namespace scope (types, POUs, globals, configurations) or a program instance: these
+  // must also avoid the members of the generated CONFIGURATION struct (`tasks`, `run_task`, …) that
+  // would hide or clash with them there.
+  std::string outer(const std::string& st_name) const;
+
+ private:
+  std::string mangle(const std::string& st_name) const;
+  std::set<std::string> declared_;  // upper-case
+};
+
 struct Project {
   TypeTable types;
+  CppNames names;
   std::vector<const Type*> enums;         // user enumerations (incl. anonymous ones)
   std::vector<const Type*> aggregates;    // structs, FBs and programs in dependency order
   std::vector<Pou*> functions;
@@ -102,8 +125,8 @@ bool analyze(Ast& ast, Diagnostics& diags, Project& project, const SemaOptions& 
 // The standard function blocks, declared in ST and implemented by the support library.
 const char* prelude_source();
 
-// A name safe to use in C++ for an ST identifier.
-std::string cpp_identifier(const std::string& st_name);
+// Whether C++, the standard headers or the generated code reserve `name` (then CppNames mangles it).
+bool cpp_reserved(const std::string& name);
 
 // Standard functions recognised by the checker and emitted by stage 4.
 enum class Builtin {

@@ -90,7 +90,7 @@ class Emitter {
     const TestModel& tm = proj_.tests;
     int n = 0;
     for (TestBlock* t : tm.tests) {
-      out_ << "static void stc_test_" << n++ << "(stc::TestContext& stc_t) {\n";
+      out_ << "static void stc_test" << n++ << "(stc::TestContext& stc_t) {\n";
       indent_ = 1;
       fn_ = nullptr;
       in_test_ = true;
@@ -125,7 +125,7 @@ class Emitter {
     n = 0;
     for (TestBlock* tb : tm.tests) {
       out_ << "  t.run(" << cpp_string_literal(tb->name) << ", " << cpp_string_literal(sm_.file(tb->loc.file).path)
-           << ", " << tb->loc.line << ", " << opts_.ns << "::stc_test_" << n++ << ");\n";
+           << ", " << tb->loc.line << ", " << opts_.ns << "::stc_test" << n++ << ");\n";
     }
     out_ << "  return t.finish();\n}\n";
     return out_.str();
@@ -185,7 +185,7 @@ class Emitter {
         return "0";
       case TypeKind::Real: return vt->bits == 32 ? "0.0f" : "0.0";
       case TypeKind::Time: return "iec::TIME{0}";
-      case TypeKind::Enum: return vt->values.empty() ? "{}" : vt->cpp + "::" + cpp_identifier(vt->values[0].name);
+      case TypeKind::Enum: return vt->values.empty() ? "{}" : vt->cpp + "::" + proj_.names.inner(vt->values[0].name);
       case TypeKind::Array: {
         const Type* el = value_type(vt->elem);
         bool needs = (el->kind == TypeKind::Enum && !el->values.empty() && el->values[0].value != 0) ||
@@ -322,7 +322,7 @@ class Emitter {
         const Symbol* s = e->sym;
         std::string base = ex(e->lhs);
         if (s && s->storage == Storage::InOutMember) return "(*" + base + "." + s->cpp + ")";
-        return base + "." + (s ? s->cpp : cpp_identifier(e->text));
+        return base + "." + (s ? s->cpp : proj_.names.inner(e->text));
       }
       case ExprKind::Index: {
         std::string s = ex(e->lhs);
@@ -862,7 +862,7 @@ class Emitter {
       std::string s = "enum class " + t->cpp + " : " + base + " { ";
       for (std::size_t i = 0; i < t->values.size(); ++i) {
         if (i) s += ", ";
-        s += cpp_identifier(t->values[i].name) + " = " + int_literal(t->values[i].value, t->base);
+        s += proj_.names.inner(t->values[i].name) + " = " + int_literal(t->values[i].value, t->base);
       }
       line(s + " };");
     }
@@ -902,7 +902,7 @@ class Emitter {
       if (t->kind == TypeKind::Struct) {
         line("struct " + t->cpp + " {");
         ++indent_;
-        for (const StructMember& m : t->members) line(m.type->cpp + " " + cpp_identifier(m.name) + " = " + member_init(m) + ";");
+        for (const StructMember& m : t->members) line(m.type->cpp + " " + proj_.names.inner(m.name) + " = " + member_init(m) + ";");
         --indent_;
         line("};");
         out_ << "\n";
@@ -1119,7 +1119,7 @@ class Emitter {
       std::string r = ref;
       std::vector<std::string> idx;
       for (std::size_t d = 0; d < vt->dims.size(); ++d) {
-        std::string i = "i" + std::to_string(d);
+        std::string i = "stc_i" + std::to_string(d);  // cannot hide the variable described
         line("for (long long " + i + " = " + std::to_string(vt->dims[d].lo) + "; " + i + " <= " +
              std::to_string(vt->dims[d].hi) + "; ++" + i + ") {");
         ++indent_;
@@ -1164,7 +1164,7 @@ class Emitter {
       ++indent_;
       if (t->kind == TypeKind::Struct) {
         for (const StructMember& m : t->members)
-          describe_value(cpp_string_literal(m.name), "stc_x." + cpp_identifier(m.name), m.type, "");
+          describe_value(cpp_string_literal(m.name), "stc_x." + proj_.names.inner(m.name), m.type, "");
       } else {
         line("(void)stc_v; (void)stc_x;");
         for (const Symbol* s : proj_.pou_vars.at(t->pou)) {
@@ -1191,7 +1191,7 @@ class Emitter {
   // ------------------------------------------------------------ configuration
   void emit_configs() {
     for (const ConfigModel& c : proj_.configs) {
-      std::string name = cpp_identifier(c.decl->name);
+      std::string name = proj_.names.outer(c.decl->name);
       line("// CONFIGURATION " + c.decl->name + ": program instances and the task table");
       line("struct " + name + " {");
       ++indent_;

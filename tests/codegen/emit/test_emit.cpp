@@ -563,8 +563,8 @@ TEST(EmitShape, VariableTableEntries) {
 TEST(EmitShape, NothingIsEmittedForTestBlocksInTheHeader) {
   Emitted e = emit_files({kFixture}, true);
   ASSERT_TRUE(e.ok);
-  EXPECT_EQ(e.header.find("stc_test_"), std::string::npos);
-  EXPECT_NE(e.test_main.text.find("stc_test_0"), std::string::npos);
+  EXPECT_EQ(e.header.find("stc_test"), std::string::npos);
+  EXPECT_NE(e.test_main.text.find("stc_test0"), std::string::npos);
   EXPECT_NE(e.test_main.text.find("#include \"plc.hpp\""), std::string::npos);
   EXPECT_NE(e.test_main.text.find("t.run(\"F_Scale scales, clips and counts its calls\""), std::string::npos);
 }

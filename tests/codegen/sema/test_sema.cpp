@@ -480,6 +480,50 @@ TEST(SemaResolution, UnknownMemberAndParameter) {
       << c.rendered();
 }
 
+// ---------------------------------------------------------------- C++ names
+
+TEST(SemaCppNames, UnreservedNamesKeepTheirSpelling) {
+  CppNames n;
+  n.declare("Motor");
+  EXPECT_EQ(n.inner("Motor"), "Motor");
+  EXPECT_EQ(n.outer("x_1"), "x_1");
+  EXPECT_EQ(n.inner("stc_x_"), "stc_x_");    // no generated name ends in '_' ...
+  EXPECT_EQ(n.inner("stc_x_12"), "stc_x_12");  // ... or in '_<digits>'
+}
+
+TEST(SemaCppNames, MangledNamesAvoidEveryDeclaredName) {
+  CppNames n;
+  for (const char* d : {"new", "NEW_", "new_1", "auto", "stc_v", "body", "body_"}) n.declare(d);
+  EXPECT_EQ(n.inner("auto"), "auto_");
+  EXPECT_EQ(n.inner("new"), "new_2");  // new_ and new_1 are taken (case-insensitively)
+  EXPECT_EQ(n.inner("new_"), "new_");
+  EXPECT_EQ(n.inner("stc_v"), "stc_v_");
+  EXPECT_EQ(n.inner("stc"), "stc_");  // would hide namespace stc
+  EXPECT_EQ(n.inner("body"), "body_1");
+}
+
+TEST(SemaCppNames, ConfigurationMembersAreReservedOnlyAtNamespaceScope) {
+  CppNames n;
+  for (const char* d : {"tasks", "task_count", "run_task", "describe"}) n.declare(d);
+  for (const char* d : {"tasks", "task_count", "run_task", "describe"}) {
+    EXPECT_EQ(n.inner(d), d);
+    EXPECT_EQ(n.outer(d), std::string(d) + "_");
+  }
+}
+
+TEST(SemaCppNames, SymbolsOfOneScopeGetDistinctNames) {
+  Checked c = check_source(
+      "VAR_GLOBAL tasks : INT; tasks_ : INT; END_VAR\n"
+      "FUNCTION_BLOCK FB\nVAR_INPUT new : INT; new_ : INT; new_1 : INT; tasks : INT; END_VAR\nEND_FUNCTION_BLOCK\n");
+  ASSERT_TRUE(c.ok) << c.rendered();
+  EXPECT_EQ(c.var("FB", "new")->cpp, "new_2");
+  EXPECT_EQ(c.var("FB", "new_")->cpp, "new_");
+  EXPECT_EQ(c.var("FB", "new_1")->cpp, "new_1");
+  EXPECT_EQ(c.var("FB", "tasks")->cpp, "tasks");  // a member: only namespace-scope names avoid `tasks`
+  EXPECT_EQ(c.global("tasks")->cpp, "tasks_1");
+  EXPECT_EQ(c.global("tasks_")->cpp, "tasks_");
+}
+
 // ---------------------------------------------------------------- VAR_EXTERNAL
 
 TEST(SemaExternals, BindsToTheGlobalOfAnotherSource) {
