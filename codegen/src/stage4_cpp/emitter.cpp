@@ -1189,14 +1189,21 @@ class Emitter {
   }
 
   // ------------------------------------------------------------ configuration
+  // The struct's members are the program instances and `task_count`, `tasks`, `run_task`, `describe`.
+  // Instances may be named like anything at namespace scope (a global, a type, a function), so the code
+  // that evaluates ST expressions runs outside the struct, where no instance hides those names: the
+  // task bodies in `stc_run_task(Cfg&, index)`, overloaded per configuration.
   void emit_configs() {
     for (const ConfigModel& c : proj_.configs) {
       std::string name = proj_.names.outer(c.decl->name);
+      const std::string qual = "::" + opts_.ns + "::";
       line("// CONFIGURATION " + c.decl->name + ": program instances and the task table");
+      line("struct " + name + ";");
+      line("inline void stc_run_task(" + name + "& stc_c, std::size_t index);");
       line("struct " + name + " {");
       ++indent_;
       for (const ProgramInstanceModel& p : c.programs)
-        if (p.type) line(p.type->sym->cpp + " " + p.cpp + ";");
+        if (p.type) line(qual + p.type->sym->cpp + " " + p.cpp + ";");
       bool has_default = false;
       for (const ProgramInstanceModel& p : c.programs) has_default = has_default || p.task < 0;
       std::size_t ntasks = c.tasks.size() + (has_default ? 1 : 0);
@@ -1211,31 +1218,7 @@ class Emitter {
       if (ntasks == 0) tasks += "{\"<none>\", 0LL, 0, false}";
       line(tasks + "};");
       line("// Runs one cycle of every program instance assigned to task `index`, in declaration order.");
-      line("void run_task(std::size_t index) {");
-      ++indent_;
-      line("switch (index) {");
-      for (std::size_t i = 0; i < ntasks; ++i) {
-        int ti = i < c.tasks.size() ? static_cast<int>(i) : -1;
-        line("  case " + std::to_string(i) + ":");
-        ++indent_;
-        ++indent_;
-        for (const ProgramInstanceModel& p : c.programs) {
-          if (p.task != ti || !p.type) continue;
-          for (auto& [prm, arg] : p.connections)
-            if (prm->section == VarSection::Input) line(p.cpp + "." + prm->cpp + " = " + as(arg->value, prm->type) + ";");
-          line(p.cpp + ".body();");
-          for (auto& [prm, arg] : p.connections)
-            if (prm->section == VarSection::Output)
-              line(ex(arg->value) + " = " + as_text(p.cpp + "." + prm->cpp, prm->type, arg->value->type) + ";");
-        }
-        line("break;");
-        --indent_;
-        --indent_;
-      }
-      line("  default: break;");
-      line("}");
-      --indent_;
-      line("}");
+      line("void run_task(std::size_t index) { stc_run_task(*this, index); }");
       line("// The variable table: every program variable and global, by name.");
       line("template <class V> void describe(V& stc_v) {");
       ++indent_;
@@ -1250,6 +1233,33 @@ class Emitter {
       line("}");
       --indent_;
       line("};");
+      line("inline void stc_run_task(" + name + "& stc_c, std::size_t index) {");
+      ++indent_;
+      line("(void)stc_c;");
+      line("switch (index) {");
+      for (std::size_t i = 0; i < ntasks; ++i) {
+        int ti = i < c.tasks.size() ? static_cast<int>(i) : -1;
+        line("  case " + std::to_string(i) + ":");
+        ++indent_;
+        ++indent_;
+        for (const ProgramInstanceModel& p : c.programs) {
+          if (p.task != ti || !p.type) continue;
+          const std::string inst = "stc_c." + p.cpp;
+          for (auto& [prm, arg] : p.connections)
+            if (prm->section == VarSection::Input) line(inst + "." + prm->cpp + " = " + as(arg->value, prm->type) + ";");
+          line(inst + ".body();");
+          for (auto& [prm, arg] : p.connections)
+            if (prm->section == VarSection::Output)
+              line(ex(arg->value) + " = " + as_text(inst + "." + prm->cpp, prm->type, arg->value->type) + ";");
+        }
+        line("break;");
+        --indent_;
+        --indent_;
+      }
+      line("  default: break;");
+      line("}");
+      --indent_;
+      line("}");
       out_ << "\n";
     }
   }

@@ -387,6 +387,84 @@ int main() {
   EXPECT_EQ(out.status, 0) << out.output;
 }
 
+// Program instances and globals named like the members of the generated CONFIGURATION struct.
+TEST(EmitRuns, InstancesAndGlobalsNamedLikeConfigurationMembers) {
+  Emitted e = emit_source(R"(VAR_GLOBAL tasks : INT; describe : INT := 5; task_count_ : INT; END_VAR
+PROGRAM P
+  VAR_INPUT In : INT; END_VAR
+  VAR_OUTPUT Out : INT; END_VAR
+  VAR_EXTERNAL tasks : INT; END_VAR
+  VAR n : INT; END_VAR
+  n := n + 1;
+  Out := In + n;
+  tasks := tasks + 1;
+END_PROGRAM
+CONFIGURATION tasks_1
+  RESOURCE R ON PLC
+    TASK run_task(INTERVAL := T#1ms, PRIORITY := 1);
+    PROGRAM tasks WITH run_task : P(In := describe, Out => task_count_);
+    PROGRAM task_count WITH run_task : P;
+    PROGRAM run_task_ WITH run_task : P;
+    PROGRAM describe_ WITH run_task : P(In := tasks);
+    PROGRAM describe WITH run_task : P;
+    PROGRAM P WITH run_task : P;
+  END_RESOURCE
+END_CONFIGURATION
+)");
+  ASSERT_TRUE(e.ok) << e.diagnostics();
+  TempDir dir("config-names");
+  for (const EmittedFile& f : e.files) dir.write(f.name, f.text);
+  // The C++ spellings are in the header; the driver finds them through the variable table.
+  dir.write("driver.cpp", R"(#include "plc.hpp"
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+struct Collect {
+  std::vector<std::string> path;
+  std::map<std::string, int> ints;
+  void enter(const char* n) { path.push_back(n); }
+  void enter_index(const char*, std::initializer_list<long long>) { path.push_back("?"); }
+  void leave() { path.pop_back(); }
+  void var(const stc::VarRef& r) {
+    std::string s;
+    for (auto& p : path) s += p + ".";
+    ints[s + r.name] = *static_cast<const iec::INT*>(r.addr);
+  }
+};
+
+int main() {
+  static plc::tasks_1 cfg;
+  static_assert(plc::tasks_1::task_count == 1, "one task");
+  cfg.run_task(0);
+  cfg.run_task(0);
+  Collect c;
+  cfg.describe(c);
+  int fails = 0;
+  auto check = [&](const char* name, int want) {
+    if (c.ints[name] != want) { std::printf("%s = %d, want %d\n", name, c.ints[name], want); ++fails; }
+  };
+  check("tasks.n", 2);
+  check("tasks.In", 5);
+  check("tasks.Out", 7);
+  check("task_count.n", 2);
+  check("run_task_.n", 2);
+  check("describe.n", 2);
+  check("describe_.In", 9);  // connected to the global `tasks`, read before the fourth instance's second cycle
+  check("P.n", 2);
+  check("tasks", 12);         // six instances, two cycles
+  check("describe", 5);
+  check("task_count_", 7);
+  return fails;
+}
+)");
+  RunResult r = compile(dir, "driver.cpp", "-O0", "driver");
+  ASSERT_EQ(r.status, 0) << r.output.substr(0, 8000);
+  RunResult out = run("'" + (dir.path() / "driver").string() + "'", dir.path() / "driver.log");
+  EXPECT_EQ(out.status, 0) << out.output;
+}
+
 // ---------------------------------------------------------------- shape of the generated code
 
 TEST(EmitShape, NoHeapNoVirtualsNoRtti) {
