@@ -106,9 +106,10 @@ struct ClosedLoop::Impl {
 
   Impl(const MotionPlan& p, const RunConfig& c) : plan(p), cfg(c), plant(make_config(p, c)) {
     tot_history.assign(kDriveCyclesPerControl, 0.0);
-    // Drives: Shutdown, then Switch on + Enable operation in CST, zero torque (a few 125 µs cycles).
+    // Drives: Shutdown, then Switch on + Enable operation in CST, zero torque; Operation enabled once
+    // the holding brakes have opened (the drives' 50 ms release delay = 400 cycles).
     bool enabled = false;
-    for (int k = 0; k < 20 && !enabled; ++k) {
+    for (int k = 0; k < 1000 && !enabled; ++k) {
       for (int i = 0; i < 3; ++i) {
         const auto s = plant::decode_statusword(plant.txpdo(i).statusword);
         const std::uint16_t cw = s == plant::DriveState::switch_on_disabled ? plant::cia402::kShutdown
