@@ -5,9 +5,9 @@
 // i.e. ≤ 2 µs of wall time per simulated ms for the plant AND the controller; the counter
 // `realtime_factor` is simulated time per wall time (plant only, controller excluded).
 //
-// Every plant benchmark runs twice: on the current plant and, suffixed `_Baseline`, on the frozen copy
-// of the plant before the issue-5 speed work (bench/sim/baseline/, namespace plant_baseline), so that
-// one run of this binary gives the before/after ratio on the same machine state.
+// The speed work of issue 5 was measured against a frozen copy of the earlier plant in the same run
+// (518 → 451 ns per drive cycle, sim/README.md); the copy is gone (a second plant to maintain), the
+// figures stay in the README and in the history (commit 1519802).
 //
 // The arms are kept moving in the working region by a small PD law on the true state at 1 kHz
 // (every 8th cycle, a few flops: negligible next to a plant step) toward targets that change every
@@ -19,17 +19,15 @@
 #include <random>
 #include <vector>
 
-#include "baseline/plant.hpp"
 #include "deltaplc/sim/dynamics.hpp"
 #include "deltaplc/sim/plant/plant.hpp"
 
 namespace {
 
 namespace cur = deltaplc::sim::plant;
-namespace old = deltaplc::sim::plant_baseline;
 using Eigen::Vector3d;
 
-// The two plants have the same API in different namespaces.
+// The plant under test (a template parameter, so that another plant can be compared in one run).
 struct Current {
   using Plant = cur::Plant;
   using DeltaRobot = cur::DeltaRobot;
@@ -41,19 +39,6 @@ struct Current {
   static bool fa(const DynamicsCoefficients& k, const double* s, const double* c, const double* qd,
                  const double* tau, double* qdd) {
     return cur::forward_acceleration(k, s, c, qd, tau, qdd);
-  }
-};
-struct Baseline {
-  using Plant = old::Plant;
-  using DeltaRobot = old::DeltaRobot;
-  using RobotPlantParams = old::RobotPlantParams;
-  using DynamicsCoefficients = old::DynamicsCoefficients;
-  static old::PlantConfig config() { return old::plant_config(old::ParameterSet::robot, true); }
-  static RobotPlantParams robot_params() { return old::plant_params(old::ParameterSet::robot, true); }
-  static bool ok(old::StepStatus s) { return s == old::StepStatus::ok; }
-  static bool fa(const DynamicsCoefficients& k, const double* s, const double* c, const double* qd,
-                 const double* tau, double* qdd) {
-    return old::forward_acceleration(k, s, c, qd, tau, qdd);
   }
 };
 
@@ -70,6 +55,8 @@ struct Loop {
       }
       plant.step();
     }
+    // Operation enabled once the holding brakes have opened (the drives' release delay).
+    for (int n = 0; n < 1000 && plant.drive(0).state() != cur::DriveState::operation_enabled; ++n) plant.step();
   }
   /// PD + constant gravity offset in ‰, once per ms.
   void control() {
@@ -200,14 +187,10 @@ void BM_Plant_KernelReference(benchmark::State& state) {  // forward_dynamics_fa
 }
 
 BENCHMARK(BM_Plant_Step<Current>)->Name("BM_Plant_Step");
-BENCHMARK(BM_Plant_Step<Baseline>)->Name("BM_Plant_Step_Baseline");
 BENCHMARK(BM_Plant_SimulatedMillisecond<Current>)->Name("BM_Plant_SimulatedMillisecond");
-BENCHMARK(BM_Plant_SimulatedMillisecond<Baseline>)->Name("BM_Plant_SimulatedMillisecond_Baseline");
 BENCHMARK(BM_Plant_RobotStep<Current>)->Name("BM_Plant_RobotStep");
-BENCHMARK(BM_Plant_RobotStep<Baseline>)->Name("BM_Plant_RobotStep_Baseline");
 BENCHMARK(BM_Plant_RobotStep_ReferenceDynamics);
 BENCHMARK(BM_Plant_Kernel<Current>)->Name("BM_Plant_Kernel");
-BENCHMARK(BM_Plant_Kernel<Baseline>)->Name("BM_Plant_Kernel_Baseline");
 BENCHMARK(BM_Plant_KernelReference);
 
 }  // namespace
