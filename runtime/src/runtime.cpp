@@ -1,9 +1,11 @@
 #include "deltaplc/runtime/runtime.hpp"
 
 #include <pthread.h>
+#include <semaphore.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -94,8 +96,15 @@ struct Runtime::Impl {
   struct Task {
     std::size_t index = 0;
     TaskSpec spec;
-    bool scheduled = false;
+    bool scheduled = false;  // cyclic: released every `period`
     std::int64_t period = 0;
+    // SINGLE without INTERVAL: released once per rising edge of spec.trigger, which the I/O task
+    // samples at the end of each of its cycles (last_trigger is the I/O task's previous sample).
+    bool triggered = false;
+    bool last_trigger = false;
+    std::atomic<bool> pending{false};  // released, not yet run
+    sem_t wake{};                      // real-time: posted on each release (and by stop())
+    bool wake_init = false;
     Watchdog wd;
     int fifo_priority = 0;
 
@@ -215,12 +224,13 @@ struct Runtime::Impl {
         t->scheduled = true;
         t->period = opt.free_running_interval_ns;
         opt.log("task " + t->spec.name + " (programs without a task) runs every " + format_duration(t->period));
+      } else if (t->spec.trigger) {
+        t->triggered = true;
       } else {
         opt.log("warning: task " + t->spec.name +
-                " is SINGLE-triggered without an interval; the runtime cannot see its trigger, it never runs");
+                " is SINGLE-triggered without an interval and its trigger is not in the task table; it never runs");
       }
       t->wd = opt.watchdog;
-      if (t->wd.limit_ns <= 0) t->wd.limit_ns = t->period;
       tasks.push_back(std::move(t));
     }
     if (!opt.io_task.empty()) {
@@ -245,16 +255,53 @@ struct Runtime::Impl {
           io_task = t->index;
       }
     }
+    const bool have_io = io_task != std::numeric_limits<std::size_t>::max();
+    for (auto& t : tasks) {
+      if (t->wd.limit_ns <= 0) t->wd.limit_ns = default_limit(*t);
+      if (!t->triggered) continue;
+      if (have_io)
+        opt.log("task " + t->spec.name + " runs once per rising edge of its SINGLE trigger, sampled after each cycle of " +
+                tasks[io_task]->spec.name);
+      else
+        opt.log("warning: task " + t->spec.name + " is SINGLE-triggered but no cyclic task samples its trigger; it never runs");
+    }
     std::set<int> prios;
     for (auto& t : tasks)
-      if (t->scheduled) prios.insert(t->spec.priority);
+      if (t->scheduled || t->triggered) prios.insert(t->spec.priority);
     for (auto& t : tasks) {
       const int rank = static_cast<int>(std::distance(prios.begin(), prios.find(t->spec.priority)));
       t->fifo_priority = std::max(1, opt.rt_priority - rank);
     }
   }
 
+  // The watchdog limit when none is set: the interval; for a SINGLE task the I/O task's interval.
+  std::int64_t default_limit(const Task& t) const noexcept {
+    if (t.triggered && io_task < tasks.size()) return tasks[io_task]->period;
+    return t.period;
+  }
+
   bool faulted() const noexcept { return fault_state.load(std::memory_order_acquire) != 0; }
+
+  // At the end of each I/O task cycle (both clocks, in the I/O task's thread): a rising edge of a
+  // SINGLE task's trigger releases it once, at `now`. An edge while the previous release has not run
+  // yet is lost (counted as a skipped release): one execution per edge, no queue.
+  void sample_triggers(std::int64_t now) noexcept {
+    for (auto& p : tasks) {
+      Task& t = *p;
+      if (!t.triggered) continue;
+      const bool v = t.spec.trigger();
+      const bool rising = v && !t.last_trigger;
+      t.last_trigger = v;
+      if (!rising) continue;
+      if (t.pending.load(std::memory_order_acquire)) {
+        t.skipped.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
+      t.next_release = now;
+      t.pending.store(true, std::memory_order_release);
+      if (t.wake_init) sem_post(&t.wake);
+    }
+  }
 
   // ------------------------------------------------------------------ I/O arbitration
   // Every driver call and every change of the output area by the fault path happens while holding
@@ -361,6 +408,10 @@ struct Runtime::Impl {
       r.limit_ns = t.wd.limit_ns;
       raise_fault(r);
     }
+    if (t.triggered) {  // no period: nothing to overrun; ready for the next edge
+      t.pending.store(false, std::memory_order_release);
+      return;
+    }
     std::int64_t next = release + t.period;
     if (finish > next) {
       const std::int64_t missed = (finish - next + t.period - 1) / t.period;
@@ -391,7 +442,7 @@ struct Runtime::Impl {
     Task* best = nullptr;
     for (auto& p : tasks) {
       Task* t = p.get();
-      if (!t->scheduled) continue;
+      if (!t->scheduled && !t->pending.load(std::memory_order_relaxed)) continue;
       if (!best || t->next_release < best->next_release ||
           (t->next_release == best->next_release && t->spec.priority < best->spec.priority))
         best = t;
@@ -437,7 +488,10 @@ struct Runtime::Impl {
       t->exec.record(w1 - w0);
       t->jitter.record(start - release);
     }
-    if (t->index == io_task) app.io_cycle_done(online, release);
+    if (t->index == io_task) {
+      app.io_cycle_done(online, release);
+      sample_triggers(sim_now);
+    }
     after_cycle(*t, release, exec, sim_now, ran);
     return true;
   }
@@ -480,6 +534,10 @@ struct Runtime::Impl {
     os::set_thread_name("plc:" + t.spec.name);
     os::prefault_stack();
     ready.fetch_add(1);
+    if (t.triggered) {
+      triggered_main(t);
+      return;
+    }
     for (;;) {
       const std::int64_t release = t.next_release;
       sleep_or_stop(epoch + release);
@@ -495,7 +553,32 @@ struct Runtime::Impl {
         t.exec.record(end - start);
         t.jitter.record(start - (epoch + release));
       }
-      if (t.index == io_task) app.io_cycle_done(online, release);
+      if (t.index == io_task) {
+        app.io_cycle_done(online, release);
+        sample_triggers(end - epoch);
+      }
+      after_cycle(t, release, end - start, end - epoch, ran);
+    }
+  }
+
+  // A SINGLE task's thread: one cycle per release by sample_triggers().
+  void triggered_main(Task& t) {
+    for (;;) {
+      while (sem_wait(&t.wake) != 0 && errno == EINTR) {
+      }
+      if (stop_flag.load(std::memory_order_relaxed)) break;
+      const std::int64_t release = t.next_release;
+      const std::int64_t start = os::monotonic_ns();
+      t.busy_release.store(release, std::memory_order_relaxed);
+      t.busy_since.store(start, std::memory_order_release);
+      const bool ran = program_part(t, release, start - epoch);
+      output_part(t);
+      const std::int64_t end = os::monotonic_ns();
+      t.busy_since.store(0, std::memory_order_release);
+      if (ran) {
+        t.exec.record(end - start);
+        t.jitter.record(start - (epoch + release));
+      }
       after_cycle(t, release, end - start, end - epoch, ran);
     }
   }
@@ -517,7 +600,7 @@ struct Runtime::Impl {
       if (faulted()) continue;
       for (auto& p : tasks) {
         Task& t = *p;
-        if (!t.scheduled || !t.wd.enabled) continue;
+        if (!(t.scheduled || t.triggered) || !t.wd.enabled) continue;
         const std::int64_t since = t.busy_since.load(std::memory_order_acquire);
         if (since == 0 || now - since <= t.wd.limit_ns) continue;
         FaultReport r;
@@ -563,6 +646,8 @@ struct Runtime::Impl {
     for (auto& t : tasks) {
       t->next_release = 0;
       t->consecutive = 0;
+      t->pending.store(false);
+      if (t->triggered && !t->wake_init) t->wake_init = sem_init(&t->wake, 0, 0) == 0;
     }
     epoch = os::monotonic_ns() + std::max<std::int64_t>(1'000'000, opt.start_delay_ns);
     pthread_attr_t attr;
@@ -571,7 +656,11 @@ struct Runtime::Impl {
     int expected = 0;
     std::string create_error;
     for (auto& t : tasks) {
-      if (!t->scheduled) continue;
+      if (!t->scheduled && !t->triggered) continue;
+      if (t->triggered && !t->wake_init) {
+        create_error = "cannot create the semaphore of task " + t->spec.name + ": " + std::strerror(errno);
+        break;
+      }
       const int rc = pthread_create(&t->thread, &attr, &Impl::task_entry, t.get());
       if (rc != 0) {
         create_error = "cannot create the thread of task " + t->spec.name + ": " + std::strerror(rc);
@@ -623,10 +712,17 @@ struct Runtime::Impl {
     if (!running) return;
     stop_flag.store(true);
     for (auto& t : tasks)
+      if (t->thread_started && t->wake_init) sem_post(&t->wake);  // a SINGLE task waits for a release
+    for (auto& t : tasks) {
       if (t->thread_started) {
         pthread_join(t->thread, nullptr);
         t->thread_started = false;
       }
+      if (t->wake_init) {
+        sem_destroy(&t->wake);
+        t->wake_init = false;
+      }
+    }
     if (monitor_started) {
       pthread_join(monitor, nullptr);
       monitor_started = false;
@@ -709,6 +805,7 @@ std::optional<std::size_t> Runtime::find_task(std::string_view name) const {
 }
 std::size_t Runtime::io_task() const noexcept { return impl_->io_task; }
 bool Runtime::scheduled(std::size_t i) const { return impl_->task_at(i).scheduled; }
+bool Runtime::triggered(std::size_t i) const { return impl_->task_at(i).triggered; }
 std::int64_t Runtime::period_ns(std::size_t i) const { return impl_->task_at(i).period; }
 
 void Runtime::set_watchdog(std::size_t i, const Watchdog& w) {
@@ -716,7 +813,7 @@ void Runtime::set_watchdog(std::size_t i, const Watchdog& w) {
   if (w.limit_ns < 0 || w.overrun_limit < 0) throw std::invalid_argument("watchdog limits must be >= 0");
   Impl::Task& t = impl_->task_at(i);
   t.wd = w;
-  if (t.wd.limit_ns == 0) t.wd.limit_ns = t.period;
+  if (t.wd.limit_ns == 0) t.wd.limit_ns = impl_->default_limit(t);
 }
 Watchdog Runtime::watchdog(std::size_t i) const { return impl_->task_at(i).wd; }
 

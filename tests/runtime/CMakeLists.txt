@@ -19,3 +19,12 @@ target_compile_definitions(test_runtime_realtime PRIVATE DELTAPLC_RUNTIME_EXE="$
 add_dependencies(test_runtime_realtime deltaplc-runtime)
 gtest_discover_tests(test_runtime_realtime TEST_PREFIX "runtime." DISCOVERY_TIMEOUT 60
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 60)
+
+# SINGLE tasks: their own fixture (fixtures/single.st), so the main fixture's task table stays as is.
+stc_add_library(runtime_single
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/single.st
+  NAMESPACE runtime_single)
+add_executable(test_runtime_single test_single.cpp)
+target_link_libraries(test_runtime_single PRIVATE deltaplc_runtime runtime_single GTest::gtest_main)
+gtest_discover_tests(test_runtime_single TEST_PREFIX "runtime." DISCOVERY_TIMEOUT 60
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 60)

@@ -1200,8 +1200,17 @@ class Emitter {
       line("// CONFIGURATION " + c.decl->name + ": program instances and the task table");
       line("struct " + name + ";");
       line("inline void stc_run_task(" + name + "& stc_c, std::size_t index);");
+      // A SINGLE task's trigger, read by the runtime through the task table (overloaded per configuration).
+      for (std::size_t i = 0; i < c.tasks.size(); ++i)
+        if (c.tasks[i].decl && c.tasks[i].decl->single)
+          line("inline bool stc_trigger" + std::to_string(i) + "(const " + name + "*) { return " +
+               bare(as(c.tasks[i].decl->single, proj_.types.boolean())) + "; }");
       line("struct " + name + " {");
       ++indent_;
+      for (std::size_t i = 0; i < c.tasks.size(); ++i)
+        if (c.tasks[i].decl && c.tasks[i].decl->single)
+          line("static bool stc_single" + std::to_string(i) + "() { return stc_trigger" + std::to_string(i) +
+               "(static_cast<const " + name + "*>(nullptr)); }");
       for (const ProgramInstanceModel& p : c.programs)
         if (p.type) line(qual + p.type->sym->cpp + " " + p.cpp + ";");
       bool has_default = false;
@@ -1211,11 +1220,13 @@ class Emitter {
       std::string tasks = "static constexpr stc::TaskInfo tasks[" + std::to_string(std::max<std::size_t>(1, ntasks)) + "] = {";
       for (std::size_t i = 0; i < c.tasks.size(); ++i) {
         const TaskInfoModel& t = c.tasks[i];
+        const bool single = t.decl && t.decl->single;
         tasks += (i ? ", " : "") + std::string("{") + cpp_string_literal(t.name) + ", " + std::to_string(t.interval_ns) +
-                 "LL, " + std::to_string(t.priority) + ", " + (t.single ? "true" : "false") + "}";
+                 "LL, " + std::to_string(t.priority) + ", " + (single ? "true" : "false") + ", " +
+                 (single ? "&stc_single" + std::to_string(i) : std::string("nullptr")) + "}";
       }
-      if (has_default) tasks += std::string(c.tasks.empty() ? "" : ", ") + "{\"<default>\", 0LL, 2147483647, false}";
-      if (ntasks == 0) tasks += "{\"<none>\", 0LL, 0, false}";
+      if (has_default) tasks += std::string(c.tasks.empty() ? "" : ", ") + "{\"<default>\", 0LL, 2147483647, false, nullptr}";
+      if (ntasks == 0) tasks += "{\"<none>\", 0LL, 0, false, nullptr}";
       line(tasks + "};");
       line("// Runs one cycle of every program instance assigned to task `index`, in declaration order.");
       line("void run_task(std::size_t index) { stc_run_task(*this, index); }");

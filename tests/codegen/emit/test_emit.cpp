@@ -352,6 +352,14 @@ int main() {
   CHECK(plc::Cfg::tasks[2].single);
   CHECK(plc::Cfg::tasks[2].priority == 5);
   CHECK(std::strcmp(plc::Cfg::tasks[3].name, "<default>") == 0);
+  CHECK(plc::Cfg::tasks[0].trigger == nullptr);
+  CHECK(plc::Cfg::tasks[3].trigger == nullptr);
+  CHECK(plc::Cfg::tasks[2].trigger != nullptr);
+  plc::g_trigger = false;
+  CHECK(!plc::Cfg::tasks[2].trigger());
+  plc::g_trigger = true;
+  CHECK(plc::Cfg::tasks[2].trigger());  // the live value of the SINGLE variable
+  plc::g_trigger = false;
 
   plc::g_in = 3;
   cfg.run_task(0);  // Main: Out := In + G_SIZE + grid[1, 1], connected In := g_in, Out => g_out
@@ -623,10 +631,12 @@ TEST(EmitShape, HeaderListsItsSources) {
 TEST(EmitShape, TaskTableInTheHeader) {
   Emitted e = emit_files({kFixture}, true);
   ASSERT_TRUE(e.ok);
-  EXPECT_NE(e.header.find("static constexpr stc::TaskInfo tasks[4] = {{\"Fast\", 1000000LL, 1, false}, "
-                          "{\"Slow\", 100000000LL, 10, false}, {\"OnTrigger\", 0LL, 5, true}, "
-                          "{\"<default>\", 0LL, 2147483647, false}};"),
+  EXPECT_NE(e.header.find("static constexpr stc::TaskInfo tasks[4] = {{\"Fast\", 1000000LL, 1, false, nullptr}, "
+                          "{\"Slow\", 100000000LL, 10, false, nullptr}, {\"OnTrigger\", 0LL, 5, true, &stc_single2}, "
+                          "{\"<default>\", 0LL, 2147483647, false, nullptr}};"),
             std::string::npos);
+  // The SINGLE trigger is read at namespace scope, where no program instance can hide the global.
+  EXPECT_NE(e.header.find("inline bool stc_trigger2(const Cfg*) { return g_trigger; }"), std::string::npos);
 }
 
 TEST(EmitShape, VariableTableEntries) {

@@ -16,6 +16,7 @@ struct TaskInfo {
   long long interval_ns;
   int priority;  // 0 is the highest, as in IEC 61131-3
   bool single;
+  bool (*trigger)() = nullptr;  // SINGLE: the trigger's current value (the runtime looks for rising edges)
 };
 
 // One elementary variable in a program's variable table; `addr` points at the live value.

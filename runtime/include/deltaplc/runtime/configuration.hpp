@@ -19,6 +19,7 @@ struct TaskSpec {
   std::int64_t interval_ns;  // 0: not cyclic (SINGLE-triggered or the free-running default task)
   int priority;              // 0 is the highest, as in IEC 61131-3
   bool single;
+  bool (*trigger)() = nullptr;  // SINGLE: reads the trigger variable; without it a SINGLE task never runs
 };
 
 class Configuration {
@@ -39,7 +40,8 @@ class StcConfiguration final : public Configuration {
   std::vector<TaskSpec> tasks() const override {
     std::vector<TaskSpec> t;
     for (std::size_t i = 0; i < C::task_count; ++i)
-      t.push_back({C::tasks[i].name, C::tasks[i].interval_ns, C::tasks[i].priority, C::tasks[i].single});
+      t.push_back({C::tasks[i].name, C::tasks[i].interval_ns, C::tasks[i].priority, C::tasks[i].single,
+                   C::tasks[i].trigger});
     return t;
   }
   void run_task(std::size_t index) override { c_->run_task(index); }

@@ -13,6 +13,10 @@
 // HMIs to read), never latched back: two variables at one %M address do not alias. iec::now() is the release time since start, so timers count task
 // time, not jitter.
 //
+// SINGLE tasks without INTERVAL: the I/O task samples each trigger (TaskSpec::trigger) at the end of
+// its cycle; a rising edge releases the task once at that time (an edge while the previous release
+// has not run yet is counted as skipped). The trigger is not evaluated when an INTERVAL is given.
+//
 // Scheduling: task k is released at k * interval. A cycle that ends after its next release is an
 // overrun: the missed releases are skipped and counted, the next cycle starts at the first release
 // after the end — never back-to-back catch-up cycles.
@@ -127,7 +131,8 @@ class Runtime {
   const TaskSpec& task(std::size_t i) const;
   std::optional<std::size_t> find_task(std::string_view name) const;
   std::size_t io_task() const noexcept;
-  bool scheduled(std::size_t task) const;      // false: a SINGLE task without interval (never run)
+  bool scheduled(std::size_t task) const;      // cyclic (false: a SINGLE task without interval)
+  bool triggered(std::size_t task) const;      // a SINGLE task without interval, run per rising edge
   std::int64_t period_ns(std::size_t task) const;  // as scheduled (the default task: free-running interval)
   void set_watchdog(std::size_t task, const Watchdog& w);  // before start() (or between sim steps)
   Watchdog watchdog(std::size_t task) const;  // limit_ns resolved
