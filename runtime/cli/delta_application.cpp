@@ -267,9 +267,8 @@ SimulatedPlant* DeltaApplication::plant() {
 }
 
 void DeltaApplication::prepare(Runtime& rt) {
-  if (opt_.simulated_plant && rt.options().clock != Clock::Simulated)
-    throw std::invalid_argument("--io sim needs the simulated clock (the plant is stepped between cycles); "
-                                "use --clock simulated [--pace] or --io none");
+  // Real-time clock: nobody steps the plant between cycles, so it follows the wall clock itself.
+  if (io_) io_->follow_wall_clock(rt.options().clock != Clock::Simulated);
   if (!plc_->resolved) plc_->resolve(rt.variables());
 }
 
@@ -492,6 +491,10 @@ std::string DeltaApplication::summary_json(const Runtime& rt) {
       << ", \"error_id\": " << json_string(error_name(c.error_id)) << "}";
   }
   o << "],\n    \"position_m\": " << vec_json(truth) << ", \"commanded_position_m\": " << vec_json(st_.cmd_pos)
+    << ",\n    \"plant\": {\"time_s\": " << num(io_ ? io_->plant().time() : 0.0)
+    << ", \"drive_cycles\": " << (io_ ? io_->drive_cycles() : 0)
+    << ", \"follows_wall_clock\": " << b(io_ && io_->follows_wall_clock())
+    << ", \"clamped_wall_steps\": " << (io_ ? io_->clamped_wall_steps() : 0) << "}"
     << ",\n    \"request\": {\"pick\": " << vec_json(opt_.pick) << ", \"place\": " << vec_json(opt_.place)
     << ", \"height\": " << num(opt_.height) << ", \"period\": " << num(opt_.motion_time) << ", \"dwell\": " << num(opt_.dwell)
     << ", \"cycles\": " << opt_.cycles << "}}";

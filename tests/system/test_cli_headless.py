@@ -57,8 +57,22 @@ check(rc == 3 and json.loads(out)["application_summary"]["refused"] == "ErrHeigh
 for bad in (["--pick", "0.1,0"], ["--pick", "a,b,c"], ["--period", "fast"], ["--friction", "maybe"]):
     rc, out, err = run("--run-for", "1s", "--auto", *bad)
     check(rc == 2 and out == "" and "deltaplc-runtime:" in err, f"{bad} exits 2 with a message (got {rc}: {err})")
-rc, out, err = run("--clock", "realtime", "--run-for", "1s")
-check(rc == 2 and "simulated clock" in err, "the simulated plant refuses the real-time clock")
+
+# Real-time clock with the simulated robot (virtual commissioning): the plant follows the wall clock
+# in the I/O task; 3 s are enough to enable the drives and start the reference search (the arms rise
+# towards their negative limit switches: the platform moves up, z decreases). CI machines are shared
+# and not real-time capable, so the watchdog is relaxed: this checks the plant's clock, not jitter
+# (bench/runtime measures that).
+rc, out, err = run("--io", "sim", "--clock", "realtime", "--run-for", "3s", "--auto", "--json",
+                   "--watchdog", "100ms", "--overrun-limit", "0")
+check(rc == 0, f"real-time run exits 0 (got {rc}: {err})")
+d = json.loads(out)
+a = d["application_summary"]
+check(a["plant"]["follows_wall_clock"], "the plant follows the wall clock under --clock realtime")
+check(2.5 < a["plant"]["time_s"] < 4.5, f"plant time ~ wall time ({a['plant']['time_s']} s for a 3 s run)")
+check(d["fault"] is None and a["faults"]["error_stops"] == 0, f"no fault in real time ({d['fault']}, {a['faults']})")
+check(a["position_m"][2] < 0.695, f"homing moved the arms up (z {a['position_m'][2]})")
+check(d["shutdown"]["controlled_stop"] == "done" and d["shutdown"]["outputs_safe"], "graceful real-time shutdown")
 
 print("FAILED" if failures else "ok", len(failures))
 sys.exit(1 if failures else 0)
