@@ -2,9 +2,9 @@
 # clock. Test names start with "system." (`ctest -R '^system\.'`).
 include(GoogleTest)
 
-add_executable(test_system test_system.cpp)
+add_executable(test_system test_system.cpp test_manual.cpp)
 target_include_directories(test_system PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_system PRIVATE deltaplc_runtime_cli GTest::gtest_main)
+target_link_libraries(test_system PRIVATE deltaplc_runtime_cli deltaplc_plc GTest::gtest_main)
 gtest_discover_tests(test_system TEST_PREFIX "system." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # The headless JSON run of deltaplc-runtime (the default application, delta).
