@@ -2,7 +2,7 @@
 //   stc FILES... -o OUT_DIR [--name NAME] [--namespace NS]   C++17 for the project
 //   stc --plcopen-xml FILES... -o OUT.xml                    PLCopen TC6 XML
 //   stc --check FILES...                                     diagnostics only
-//   stc --fmt FILE                                           the file in canonical layout
+//   stc --fmt FILE...                                        the files in canonical layout, comments kept
 //   stc test FILES... [--keep DIR] [-v] [--filter TEXT]       compile and run TEST blocks
 #include <unistd.h>
 #include <sys/wait.h>
@@ -36,7 +36,7 @@ const char* kUsage =
     "usage: stc FILES... -o OUT_DIR [--name NAME] [--namespace NS]\n"
     "       stc --plcopen-xml FILES... -o OUT.xml\n"
     "       stc --check FILES...\n"
-    "       stc --fmt FILE\n"
+    "       stc --fmt FILE...\n"
     "       stc test FILES... [--keep DIR] [--filter TEXT] [-v]\n"
     "\n"
     "Compiles IEC 61131-3 Structured Text to readable C++17. The files of one invocation form one project:\n"
@@ -48,6 +48,10 @@ const char* kUsage =
     "  --namespace NS   C++ namespace of the generated code (default: the name)\n"
     "  --no-line        omit #line directives\n"
     "  -Wno-unused      do not warn about unused variables\n"
+    "  --fmt            print the files in the canonical layout (syntax only, no semantic check); every\n"
+    "                   comment and pragma is kept: before the line it precedes, or at the end of the line\n"
+    "                   it trails (one inside a one-line construct goes after that statement). The output\n"
+    "                   is a fixed point and parses to the same tree\n"
     "  test             compile the files with their TEST blocks and run them (needs a C++17 compiler:\n"
     "                   $CXX or c++); prints each failure and 'N passed, N failed'\n"
     "  --version, --help\n";
@@ -224,6 +228,7 @@ int main(int argc, char** argv) {
   if (a.fmt) {
     fo.analyze = false;
     fo.tests = true;
+    fo.comments = true;
     add_files(fe, a.files, fo);
     if (fe.diags.error_count() > 0) {
       fe.diags.print(std::cerr);

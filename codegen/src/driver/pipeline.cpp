@@ -12,6 +12,7 @@ void add_source(FrontEnd& fe, const std::string& path, std::string text, const F
   uint32_t id = fe.sm.add(path, std::move(text));
   ParseOptions po;
   po.allow_tests = opts.tests;
+  po.keep_comments = opts.comments;
   parse(fe.ast, fe.sm, id, fe.diags, po);
 }
 

@@ -22,6 +22,7 @@ struct FrontEndOptions {
   bool tests = false;  // accept TEST blocks
   bool analyze = true; // run stage 3
   bool warn_unused = true;
+  bool comments = false;  // keep comments in the units (`stc --fmt`)
 };
 
 // Adds a source from memory (used by the fuzzer and unit tests).

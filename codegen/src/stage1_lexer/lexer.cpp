@@ -55,8 +55,8 @@ bool is_date_prefix(const std::string& u) {
 
 class Lexer {
  public:
-  Lexer(const SourceManager& sm, uint32_t file, Diagnostics& d)
-      : src_(sm.file(file).text), file_(file), diags_(d) {}
+  Lexer(const SourceManager& sm, uint32_t file, Diagnostics& d, std::vector<Comment>* comments)
+      : src_(sm.file(file).text), file_(file), diags_(d), comments_(comments) {}
 
   std::vector<Token> run() {
     std::vector<Token> out;
@@ -74,6 +74,7 @@ class Lexer {
       if (lex_one(t)) {
         t.length = static_cast<uint32_t>(pos_ - start);
         if (t.spelling.empty()) t.spelling = src_.substr(start, pos_ - start);
+        if (comments_) token_seen(t, start);
         out.push_back(std::move(t));
       }
     }
@@ -85,6 +86,47 @@ class Lexer {
   Diagnostics& diags_;
   std::size_t pos_ = 0;
   uint32_t line_ = 1, col_ = 1;
+  // Comment collection (only when comments_ is set).
+  std::vector<Comment>* comments_;
+  std::size_t unanchored_ = 0;         // comments_[unanchored_..] still wait for their next token
+  uint32_t last_token_line_ = 0;       // the line of the last token (tokens never span lines)
+  bool comment_since_token_ = false;
+  uint32_t last_comment_end_line_ = 0;
+
+  void token_seen(const Token& t, std::size_t start) {
+    if (comment_since_token_ && t.loc.line > last_comment_end_line_ + 1 && line_above_is_blank(start))
+      comments_->back().blank_after = true;
+    for (; unanchored_ < comments_->size(); ++unanchored_) (*comments_)[unanchored_].next = t.loc;
+    last_token_line_ = t.loc.line;
+    comment_since_token_ = false;
+  }
+
+  // True when the line above the one holding `at` consists of blanks only.
+  bool line_above_is_blank(std::size_t at) const {
+    std::size_t ls = src_.rfind('\n', at == 0 ? 0 : at - 1);
+    if (ls == std::string::npos || ls == 0) return false;
+    for (std::size_t i = ls; i-- > 0;) {
+      char c = src_[i];
+      if (c == '\n') return true;
+      if (c != ' ' && c != '\t' && c != '\r') return false;
+    }
+    return true;
+  }
+
+  // Called after a comment or pragma [start, end) has been skipped.
+  void record(std::size_t start, std::size_t end, Loc at) {
+    if (!comments_) return;
+    Comment c;
+    c.loc = at;
+    c.text = src_.substr(start, end - start);
+    c.own_line = last_token_line_ < at.line;
+    c.joined = c.own_line && comment_since_token_ && last_comment_end_line_ == at.line;
+    c.blank_before = c.own_line && !c.joined && line_above_is_blank(start);
+    c.line_comment = c.text.compare(0, 2, "//") == 0;
+    comments_->push_back(std::move(c));
+    comment_since_token_ = true;
+    last_comment_end_line_ = line_;
+  }
 
   Loc here() const { return Loc{file_, line_, col_}; }
   char peek(std::size_t k = 0) const { return pos_ + k < src_.size() ? src_[pos_ + k] : '\0'; }
@@ -106,12 +148,25 @@ class Lexer {
       if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') {
         advance();
       } else if (c == '(' && peek(1) == '*') {
+        std::size_t start = pos_;
+        Loc at = here();
         block_comment("(*", "*)");
+        record(start, pos_, at);
       } else if (c == '/' && peek(1) == '*') {
+        std::size_t start = pos_;
+        Loc at = here();
         block_comment("/*", "*/");
+        record(start, pos_, at);
       } else if (c == '/' && peek(1) == '/') {
+        std::size_t start = pos_;
+        Loc at = here();
         while (pos_ < src_.size() && peek() != '\n') advance();
+        // A trailing '\r' of a CRLF line is line-ending, not comment text.
+        std::size_t end = pos_;
+        while (end > start && src_[end - 1] == '\r') --end;
+        record(start, end, at);
       } else if (c == '{') {
+        std::size_t start = pos_;
         Loc at = here();
         std::size_t depth = 0;
         do {
@@ -123,6 +178,7 @@ class Lexer {
           diags_.error(at, "unterminated pragma");
         else
           diags_.warning(at, "unknown pragma ignored");
+        record(start, pos_, at);  // kept by --fmt like a comment
       } else {
         return;
       }
@@ -462,8 +518,9 @@ bool parse_duration(const std::string& body_in, int64_t& ns) {
   return true;
 }
 
-std::vector<Token> lex(const SourceManager& sm, uint32_t file, Diagnostics& diags) {
-  return Lexer(sm, file, diags).run();
+std::vector<Token> lex(const SourceManager& sm, uint32_t file, Diagnostics& diags,
+                       std::vector<Comment>* comments) {
+  return Lexer(sm, file, diags, comments).run();
 }
 
 const char* tok_name(Tok t) {

@@ -37,6 +37,19 @@ struct Token {
   bool is_kw(const char* kw) const { return kind == Tok::Keyword && text == kw; }
 };
 
+// A comment or pragma as written (collected only on request, for `stc --fmt`). The token stream does not
+// change; the printer re-attaches comments by position: `next` is the first token after the comment.
+struct Comment {
+  Loc loc;                    // the opening delimiter
+  Loc next;                   // the first token after it; line 0 at the end of the file
+  std::string text;           // verbatim, delimiters included (a block comment may span lines)
+  bool own_line = false;      // no token before it on its line (else it trails code)
+  bool joined = false;        // own_line, and starts on the line where the previous comment ends
+  bool blank_before = false;  // own_line, and the line above it is empty
+  bool blank_after = false;   // an empty line separates it from the token that follows
+  bool line_comment = false;  // `// ...`: nothing may follow it on its line
+};
+
 const char* tok_name(Tok t);
 std::string describe(const Token& t);  // for "expected X, found Y"
 

@@ -1,5 +1,7 @@
 // The abstract syntax tree of a Structured Text project (stage 2 output).
 // Nodes live in an Ast arena; the tree holds plain pointers into it. Stage 3 fills the `sem` fields.
+// Locations of keywords that open or close a construct (kw_loc, end_loc, …) exist for the printer, which
+// re-attaches comments by position: every printed line is tagged with the location of its first token.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -7,6 +9,7 @@
 #include <vector>
 
 #include "common/source.hpp"
+#include "stage1_lexer/token.hpp"
 
 namespace stc {
 
@@ -92,6 +95,7 @@ struct TypeSpec {
   Expr* hi = nullptr;
   std::vector<EnumValue> values;  // Enum
   std::vector<VarDecl*> members;  // Struct
+  Loc end_loc;                    // Struct: END_STRUCT; Enum: the closing ')'
   const Type* resolved = nullptr; // stage 3
 };
 
@@ -137,6 +141,7 @@ struct VarBlock {
   Loc loc;
   bool constant = false, retain = false, non_retain = false;
   std::vector<VarDecl*> vars;
+  Loc end_loc;  // END_VAR
 };
 
 // ---------------------------------------------------------------- statements
@@ -154,6 +159,7 @@ struct CaseBranch {
   Loc loc;
 };
 struct IfBranch {
+  Loc loc;  // IF or ELSIF
   Expr* cond = nullptr;
   std::vector<Stmt*> body;
 };
@@ -175,6 +181,8 @@ struct Stmt {
   Expr* by = nullptr;
   Expr* cond = nullptr;               // While / Repeat
   std::vector<Stmt*> body;            // For / While / Repeat
+  Loc else_loc;                       // If, Case: ELSE; Repeat: UNTIL
+  Loc end_loc;                        // END_IF, END_CASE, END_FOR, END_WHILE, END_REPEAT
 };
 
 // ---------------------------------------------------------------- POUs, types, configuration
@@ -183,7 +191,8 @@ enum class PouKind { Function, FunctionBlock, Program };
 struct Pou {
   PouKind kind;
   std::string name;
-  Loc loc;
+  Loc loc;                     // the name
+  Loc kw_loc;                  // FUNCTION / FUNCTION_BLOCK / PROGRAM
   TypeSpec* result = nullptr;  // Function only
   std::vector<VarBlock*> blocks;
   std::vector<Stmt*> body;
@@ -198,11 +207,15 @@ struct TypeDecl {
   TypeSpec* spec = nullptr;
   Initializer* init = nullptr;
   Symbol* sym = nullptr;
+  // The TYPE … END_TYPE block it stands in: the printer keeps a block's declarations together.
+  bool opens_block = true, closes_block = true;
+  Loc block_loc, block_end_loc;  // TYPE (when opens_block), END_TYPE (when closes_block)
 };
 
 struct TaskDecl {
   std::string name;
   Loc loc;
+  Loc kw_loc;  // TASK
   Expr* interval = nullptr;
   Expr* priority = nullptr;
   Expr* single = nullptr;
@@ -211,6 +224,7 @@ struct TaskDecl {
 struct ProgramConfig {
   std::string name;  // instance
   Loc loc;
+  Loc kw_loc;        // PROGRAM
   std::string task;  // empty: runs in the resource's default (cyclic, free-running) task
   Loc task_loc;
   std::string type;
@@ -223,6 +237,7 @@ struct Resource {
   std::string name;
   Loc loc;
   std::string on;  // processor type after ON
+  Loc kw_loc, end_loc;  // RESOURCE, END_RESOURCE (unset for the implicit single resource)
   std::vector<VarBlock*> globals;
   std::vector<TaskDecl*> tasks;
   std::vector<ProgramConfig*> programs;
@@ -233,6 +248,7 @@ struct Configuration {
   Loc loc;
   std::vector<VarBlock*> globals;
   std::vector<Resource*> resources;  // a single-resource configuration gets one unnamed resource
+  Loc kw_loc, end_loc;               // CONFIGURATION, END_CONFIGURATION
 };
 
 // ---------------------------------------------------------------- unit tests (`stc test`)
@@ -244,6 +260,7 @@ struct TestBlock {
   Loc loc;
   std::vector<VarBlock*> blocks;
   std::vector<Stmt*> body;
+  Loc end_loc;  // END_TEST / END_SETUP / END_TEARDOWN
 };
 
 // A parsed file. Files of a project are checked together (order-independent).
@@ -261,6 +278,7 @@ struct CompilationUnit {
     void* ptr;
   };
   std::vector<Item> items;
+  std::vector<Comment> comments;  // in source order; only with ParseOptions::keep_comments
 };
 
 // Owns every node of a project.

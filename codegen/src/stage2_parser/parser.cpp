@@ -203,7 +203,9 @@ class Parser {
   }
 
   void type_block(CompilationUnit& cu) {
+    Loc block_loc = cur().loc;
     advance();  // TYPE
+    std::size_t first = cu.types.size();
     while (!at_end() && !is_kw("END_TYPE")) {
       if (is_pou_start()) {
         expected("'END_TYPE'");
@@ -234,8 +236,15 @@ class Parser {
           sync_statement();
         }
       }
+      td->opens_block = td->closes_block = false;
       cu.types.push_back(td);
       cu.items.push_back({CompilationUnit::ItemKind::Type, td});
+    }
+    if (cu.types.size() > first) {
+      cu.types[first]->opens_block = true;
+      cu.types[first]->block_loc = block_loc;
+      cu.types.back()->closes_block = true;
+      cu.types.back()->block_end_loc = cur().loc;
     }
     expect_kw("END_TYPE");
     panic_ = false;
@@ -256,6 +265,7 @@ class Parser {
         if (pos_ == before) advance();
         if (is_pou_start() || is_kw("END_TYPE")) break;
       }
+      ts->end_loc = cur().loc;
       expect_kw("END_STRUCT");
       return ts;
     }
@@ -351,6 +361,7 @@ class Parser {
       if (accept(Tok::Assign)) v.value = expression();
       ts.values.push_back(v);
     } while (accept(Tok::Comma));
+    ts.end_loc = cur().loc;
     expect(Tok::RParen);
   }
 
@@ -445,6 +456,7 @@ class Parser {
       if (!var_decl_line(b->vars, b->section, true)) sync_statement();
       if (pos_ == before) advance();
     }
+    b->end_loc = cur().loc;
     expect_kw("END_VAR");
     panic_ = false;
     for (VarDecl* v : b->vars) {
@@ -497,7 +509,7 @@ class Parser {
 
   Pou* pou() {
     auto* p = ast_.make<Pou>();
-    p->loc = cur().loc;
+    p->loc = p->kw_loc = cur().loc;
     const char* end_kw;
     if (is_kw("FUNCTION")) {
       p->kind = PouKind::Function;
@@ -531,16 +543,19 @@ class Parser {
 
   Configuration* configuration() {
     auto* c = ast_.make<Configuration>();
+    c->kw_loc = cur().loc;
     advance();
     c->name = expect_ident(&c->loc);
     while (is_kw("VAR_GLOBAL")) c->globals.push_back(var_block());
     if (is_kw("RESOURCE")) {
       while (is_kw("RESOURCE")) {
         auto* r = ast_.make<Resource>();
+        r->kw_loc = cur().loc;
         advance();
         r->name = expect_ident(&r->loc);
         if (accept_kw("ON")) r->on = expect_ident();
         resource_body(*r, "END_RESOURCE");
+        r->end_loc = cur().loc;
         expect_kw("END_RESOURCE");
         accept(Tok::Semicolon);
         c->resources.push_back(r);
@@ -555,6 +570,7 @@ class Parser {
       error_here("VAR_ACCESS and VAR_CONFIG are not supported");
       while (!at_end() && !is_kw("END_CONFIGURATION")) advance();
     }
+    c->end_loc = cur().loc;
     expect_kw("END_CONFIGURATION");
     panic_ = false;
     return c;
@@ -581,8 +597,9 @@ class Parser {
   }
 
   void task_decl(Resource& r) {
-    advance();
     auto* t = ast_.make<TaskDecl>();
+    t->kw_loc = cur().loc;
+    advance();
     t->name = expect_ident(&t->loc);
     if (!expect(Tok::LParen)) {
       sync_statement();
@@ -613,8 +630,9 @@ class Parser {
   }
 
   void program_config(Resource& r) {
-    advance();
     auto* p = ast_.make<ProgramConfig>();
+    p->kw_loc = cur().loc;
+    advance();
     if (accept_kw("RETAIN")) p->retain = true;
     else accept_kw("NON_RETAIN");
     p->name = expect_ident(&p->loc);
@@ -656,6 +674,7 @@ class Parser {
     }
     while (is_var_block_start()) t->blocks.push_back(var_block());
     t->body = statements([&] { return is_word(end_word); });
+    t->end_loc = cur().loc;
     if (is_word(end_word)) {
       advance();
     } else {
@@ -761,22 +780,26 @@ class Parser {
     Stmt* s = make_stmt(StmtKind::If, cur().loc);
     advance();
     IfBranch b;
+    b.loc = s->loc;
     b.cond = expression();
     expect_kw("THEN");
     b.body = statements([&] { return is_kw("ELSIF") || is_kw("ELSE") || is_kw("END_IF"); });
     s->branches.push_back(b);
     while (is_kw("ELSIF")) {
-      advance();
       IfBranch e;
+      e.loc = cur().loc;
+      advance();
       e.cond = expression();
       expect_kw("THEN");
       e.body = statements([&] { return is_kw("ELSIF") || is_kw("ELSE") || is_kw("END_IF"); });
       s->branches.push_back(e);
     }
+    s->else_loc = cur().loc;
     if (accept_kw("ELSE")) {
       s->has_else = true;
       s->else_body = statements([&] { return is_kw("END_IF"); });
     }
+    s->end_loc = cur().loc;
     if (expect_kw("END_IF")) end_statement();
     for (auto& br : s->branches)
       if (!br.cond) return nullptr;
@@ -844,10 +867,12 @@ class Parser {
       s->cases.push_back(br);
       if (pos_ == before) advance();
     }
+    s->else_loc = cur().loc;
     if (accept_kw("ELSE")) {
       s->has_else = true;
       s->else_body = statements([&] { return is_kw("END_CASE"); });
     }
+    s->end_loc = cur().loc;
     if (expect_kw("END_CASE")) end_statement();
     return s->selector ? s : nullptr;
   }
@@ -868,6 +893,7 @@ class Parser {
     if (accept_kw("BY")) s->by = expression();
     expect_kw("DO");
     s->body = statements([&] { return is_kw("END_FOR"); });
+    s->end_loc = cur().loc;
     if (expect_kw("END_FOR")) end_statement();
     return (s->from && s->to) ? s : nullptr;
   }
@@ -878,6 +904,7 @@ class Parser {
     s->cond = expression();
     expect_kw("DO");
     s->body = statements([&] { return is_kw("END_WHILE"); });
+    s->end_loc = cur().loc;
     if (expect_kw("END_WHILE")) end_statement();
     return s->cond ? s : nullptr;
   }
@@ -886,8 +913,10 @@ class Parser {
     Stmt* s = make_stmt(StmtKind::Repeat, cur().loc);
     advance();
     s->body = statements([&] { return is_kw("UNTIL"); });
+    s->else_loc = cur().loc;
     expect_kw("UNTIL");
     s->cond = expression();
+    s->end_loc = cur().loc;
     if (expect_kw("END_REPEAT")) end_statement();
     return s->cond ? s : nullptr;
   }
@@ -1215,8 +1244,10 @@ class Parser {
 
 CompilationUnit* parse(Ast& ast, const SourceManager& sm, uint32_t file, Diagnostics& diags,
                        const ParseOptions& opts) {
-  std::vector<Token> toks = lex(sm, file, diags);
+  std::vector<Comment> comments;
+  std::vector<Token> toks = lex(sm, file, diags, opts.keep_comments ? &comments : nullptr);
   CompilationUnit* cu = Parser(ast, std::move(toks), file, diags, opts).run();
+  cu->comments = std::move(comments);
   ast.units.push_back(cu);
   return cu;
 }

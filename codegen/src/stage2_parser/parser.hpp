@@ -9,6 +9,7 @@ namespace stc {
 
 struct ParseOptions {
   bool allow_tests = false;  // accept SETUP / TEARDOWN / TEST blocks (`stc test`)
+  bool keep_comments = false;  // record comments in CompilationUnit::comments (`stc --fmt`)
 };
 
 CompilationUnit* parse(Ast& ast, const SourceManager& sm, uint32_t file, Diagnostics& diags,

@@ -1,5 +1,6 @@
 #include "stage2_parser/printer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace stc {
@@ -51,15 +52,45 @@ std::string args_text(const std::vector<Arg>& args) {
   return s;
 }
 
+bool before(const Loc& a, const Loc& b) { return a.line < b.line || (a.line == b.line && a.col < b.col); }
+bool same(const Loc& a, const Loc& b) { return a.line == b.line && a.col == b.col; }
+
+// Comments are re-attached by position. Every code line is tagged with the location of its first
+// source token; the lines of a unit cover its tokens in source order. Before a line tagged `at` is
+// written, each comment located before `at` is placed:
+//   * a comment that stood on its own line and is directly followed by the token `at` leads that line
+//     (own line, same indentation; one level deeper before END_…/ELSE/ELSIF/UNTIL, as it closes a body);
+//   * any other (it trailed code, or stood inside a construct that prints on one line, such as a
+//     multi-line call) goes at the end of the previous code line, after the smallest enclosing statement
+//     or declaration. Nothing may follow a `//` comment on its line, so a later one goes on the next line.
+// Every comment is placed exactly once and in source order; what is left at the end follows the last line.
 class Printer {
  public:
+  explicit Printer(const std::vector<Comment>& comments) : comments_(comments) {}
+
   std::string out;
   int indent = 0;
 
-  void line(const std::string& s) {
-    out.append(static_cast<std::size_t>(indent) * 4, ' ');
+  // A code line whose first token is at `at` (line 0: a line with no source token of its own).
+  void line(const std::string& s, Loc at = {}, bool closer = false) {
+    if (at.line) place_comments_before(at, indent + (closer ? 1 : 0));
+    if (rows_) rows_->push_back({out.size(), static_cast<std::size_t>(indent) * 4 + s.size()});
+    spaces(indent);
     out += s;
     out += '\n';
+    code_end_ = out.size() - 1;
+    code_has_line_comment_ = false;
+    own_comment_last_ = false;
+  }
+  void blank() {
+    out += '\n';
+    own_comment_last_ = false;
+  }
+  void finish() {
+    while (next_ < comments_.size()) {
+      const Comment& c = comments_[next_++];
+      place(c, c.own_line && c.next.line == 0, 0);
+    }
   }
 
   std::string init_text(const Initializer* in) {
@@ -92,23 +123,27 @@ class Printer {
     std::string s = v->name;
     if (!v->located.empty()) s += " AT %" + v->located;
     if (v->type->kind == TypeSpecKind::Struct) {
-      line(s + " :");
+      line(s + " :", v->loc);
       ++indent;
-      struct_spec(v->type);
+      struct_spec(v->type, ";");
       --indent;
       return;
     }
     s += " : " + print_type_spec(v->type);
     if (v->init) s += " := " + init_text(v->init);
-    line(s + ";");
+    line(s + ";", v->loc);
   }
 
-  void struct_spec(const TypeSpec* t) {
-    line("STRUCT");
+  void struct_spec(const TypeSpec* t, const std::string& after_end) {
+    line("STRUCT", t->loc);
     ++indent;
+    Rows rows, *outer = rows_;
+    rows_ = &rows;
     for (const VarDecl* m : t->members) var_decl(m);
     --indent;
-    line("END_STRUCT");
+    rows_ = outer;
+    line("END_STRUCT" + after_end, t->end_loc, true);
+    align(rows);
   }
 
   void var_block(const VarBlock* b) {
@@ -116,11 +151,15 @@ class Printer {
     if (b->constant) head += " CONSTANT";
     if (b->retain) head += " RETAIN";
     if (b->non_retain) head += " NON_RETAIN";
-    line(head);
+    line(head, b->loc);
     ++indent;
+    Rows rows, *outer = rows_;
+    rows_ = &rows;
     for (const VarDecl* v : b->vars) var_decl(v);
     --indent;
-    line("END_VAR");
+    rows_ = outer;
+    line("END_VAR", b->end_loc, true);
+    align(rows);
   }
 
   void body(const std::vector<Stmt*>& stmts) {
@@ -131,21 +170,22 @@ class Printer {
 
   void stmt(const Stmt* s) {
     switch (s->kind) {
-      case StmtKind::Assign: line(print_expr(s->lhs) + " := " + print_expr(s->rhs) + ";"); break;
-      case StmtKind::Call: line(print_expr(s->call) + ";"); break;
+      case StmtKind::Assign: line(print_expr(s->lhs) + " := " + print_expr(s->rhs) + ";", s->loc); break;
+      case StmtKind::Call: line(print_expr(s->call) + ";", s->loc); break;
       case StmtKind::If:
         for (std::size_t i = 0; i < s->branches.size(); ++i) {
-          line(std::string(i == 0 ? "IF " : "ELSIF ") + print_expr(s->branches[i].cond) + " THEN");
+          line(std::string(i == 0 ? "IF " : "ELSIF ") + print_expr(s->branches[i].cond) + " THEN",
+               s->branches[i].loc, i > 0);
           body(s->branches[i].body);
         }
         if (s->has_else) {
-          line("ELSE");
+          line("ELSE", s->else_loc, true);
           body(s->else_body);
         }
-        line("END_IF;");
+        line("END_IF;", s->end_loc, true);
         break;
       case StmtKind::Case:
-        line("CASE " + print_expr(s->selector) + " OF");
+        line("CASE " + print_expr(s->selector) + " OF", s->loc);
         ++indent;
         for (const CaseBranch& b : s->cases) {
           std::string labels;
@@ -154,39 +194,39 @@ class Printer {
             labels += print_expr(b.labels[i].lo);
             if (b.labels[i].hi) labels += ".." + print_expr(b.labels[i].hi);
           }
-          line(labels + ":");
+          line(labels + ":", b.loc);
           body(b.body);
         }
         --indent;
         if (s->has_else) {
-          line("ELSE");
+          line("ELSE", s->else_loc, true);
           body(s->else_body);
         }
-        line("END_CASE;");
+        line("END_CASE;", s->end_loc, true);
         break;
       case StmtKind::For: {
         std::string h = "FOR " + print_expr(s->var) + " := " + print_expr(s->from) + " TO " + print_expr(s->to);
         if (s->by) h += " BY " + print_expr(s->by);
-        line(h + " DO");
+        line(h + " DO", s->loc);
         body(s->body);
-        line("END_FOR;");
+        line("END_FOR;", s->end_loc, true);
         break;
       }
       case StmtKind::While:
-        line("WHILE " + print_expr(s->cond) + " DO");
+        line("WHILE " + print_expr(s->cond) + " DO", s->loc);
         body(s->body);
-        line("END_WHILE;");
+        line("END_WHILE;", s->end_loc, true);
         break;
       case StmtKind::Repeat:
-        line("REPEAT");
+        line("REPEAT", s->loc);
         body(s->body);
-        line("UNTIL " + print_expr(s->cond));
-        line("END_REPEAT;");
+        line("UNTIL " + print_expr(s->cond), s->else_loc, true);
+        line("END_REPEAT;", s->end_loc, true);
         break;
-      case StmtKind::Exit: line("EXIT;"); break;
-      case StmtKind::Continue: line("CONTINUE;"); break;
-      case StmtKind::Return: line("RETURN;"); break;
-      case StmtKind::Empty: line(";"); break;
+      case StmtKind::Exit: line("EXIT;", s->loc); break;
+      case StmtKind::Continue: line("CONTINUE;", s->loc); break;
+      case StmtKind::Return: line("RETURN;", s->loc); break;
+      case StmtKind::Empty: line(";", s->loc); break;
     }
   }
 
@@ -196,33 +236,43 @@ class Printer {
                                                                      : "PROGRAM";
     std::string head = std::string(kw) + " " + p->name;
     if (p->result) head += " : " + print_type_spec(p->result);
-    line(head);
+    line(head, p->kw_loc);
     for (const VarBlock* b : p->blocks) var_block(b);
     body(p->body);
-    line(std::string("END_") + kw);
-    line("");
+    line(std::string("END_") + kw, p->end_loc, true);
+    blank();
   }
 
   void type_decl(const TypeDecl* t) {
-    line("TYPE");
+    if (t->opens_block) line("TYPE", t->block_loc);
     ++indent;
+    std::string init = t->init ? " := " + init_text(t->init) : "";
     if (t->spec->kind == TypeSpecKind::Struct) {
-      line(t->name + " :");
+      line(t->name + " :", t->loc);
       ++indent;
-      struct_spec(t->spec);
-      if (t->init) {
-        out.pop_back();  // `END_STRUCT := (…);`
-        out += " := " + init_text(t->init) + ";\n";
+      struct_spec(t->spec, init + ";");
+      --indent;
+    } else if (t->spec->kind == TypeSpecKind::Enum && has_comment_inside(t->spec->loc, t->spec->end_loc)) {
+      // An enumeration with comments among its values prints one value per line, so that each
+      // value keeps its comment.
+      line(t->name + " : " + (t->spec->name.empty() ? "" : t->spec->name + " ") + "(", t->loc);
+      ++indent;
+      for (std::size_t i = 0; i < t->spec->values.size(); ++i) {
+        const EnumValue& v = t->spec->values[i];
+        std::string s = v.name;
+        if (v.value) s += " := " + print_expr(v.value);
+        line(s + (i + 1 < t->spec->values.size() ? "," : ""), v.loc);
       }
       --indent;
+      line(")" + init + ";", t->spec->end_loc, true);
     } else {
-      std::string s = t->name + " : " + print_type_spec(t->spec);
-      if (t->init) s += " := " + init_text(t->init);
-      line(s + ";");
+      line(t->name + " : " + print_type_spec(t->spec) + init + ";", t->loc);
     }
     --indent;
-    line("END_TYPE");
-    line("");
+    if (t->closes_block) {
+      line("END_TYPE", t->block_end_loc, true);
+      blank();
+    }
   }
 
   void resource_body(const Resource* r) {
@@ -239,19 +289,19 @@ class Printer {
       add("SINGLE", t->single);
       add("INTERVAL", t->interval);
       add("PRIORITY", t->priority);
-      line(s + ");");
+      line(s + ");", t->kw_loc);
     }
     for (const ProgramConfig* p : r->programs) {
       std::string s = std::string("PROGRAM ") + (p->retain ? "RETAIN " : "") + p->name;
       if (!p->task.empty()) s += " WITH " + p->task;
       s += " : " + p->type;
       if (!p->args.empty()) s += "(" + args_text(p->args) + ")";
-      line(s + ";");
+      line(s + ";", p->kw_loc);
     }
   }
 
   void config(const Configuration* c) {
-    line("CONFIGURATION " + c->name);
+    line("CONFIGURATION " + c->name, c->kw_loc);
     ++indent;
     for (const VarBlock* b : c->globals) var_block(b);
     bool single = c->resources.size() == 1 && c->resources[0]->name.empty();
@@ -260,26 +310,93 @@ class Printer {
         resource_body(r);
         continue;
       }
-      line("RESOURCE " + r->name + (r->on.empty() ? "" : " ON " + r->on));
+      line("RESOURCE " + r->name + (r->on.empty() ? "" : " ON " + r->on), r->kw_loc);
       ++indent;
       resource_body(r);
       --indent;
-      line("END_RESOURCE");
+      line("END_RESOURCE", r->end_loc, true);
     }
     --indent;
-    line("END_CONFIGURATION");
-    line("");
+    line("END_CONFIGURATION", c->end_loc, true);
+    blank();
   }
 
   void test(const TestBlock* t) {
     const char* kw = t->kind == TestBlockKind::Test ? "TEST" : t->kind == TestBlockKind::Setup ? "SETUP" : "TEARDOWN";
-    line(std::string(kw) + (t->kind == TestBlockKind::Test ? " " + quote(t->name, false) : ""));
+    line(std::string(kw) + (t->kind == TestBlockKind::Test ? " " + quote(t->name, false) : ""), t->loc);
     ++indent;
     for (const VarBlock* b : t->blocks) var_block(b);
     --indent;
     body(t->body);
-    line(std::string("END_") + kw);
-    line("");
+    line(std::string("END_") + kw, t->end_loc, true);
+    blank();
+  }
+
+ private:
+  static constexpr std::size_t kTrailGap = 2;  // spaces between code and a trailing comment
+  // The lines of a VAR block or STRUCT (offset in `out`, length of the code) whose trailing comments
+  // are aligned in one column, as st_lib writes its unit comments. Collected while printing the block;
+  // aligned once the closing line has placed the last of them.
+  using Rows = std::vector<std::pair<std::size_t, std::size_t>>;
+  Rows* rows_ = nullptr;
+
+  void align(const Rows& rows) {
+    auto trails = [&](const std::pair<std::size_t, std::size_t>& r) { return out[r.first + r.second] == ' '; };
+    std::size_t width = 0;
+    for (const auto& r : rows)
+      if (trails(r)) width = std::max(width, r.second);
+    std::size_t added = 0;
+    for (auto r = rows.rbegin(); r != rows.rend(); ++r) {
+      if (!trails(*r) || r->second == width) continue;
+      out.insert(r->first + r->second, width - r->second, ' ');
+      added += width - r->second;
+    }
+    if (code_end_ != std::string::npos) code_end_ += added;
+  }
+  const std::vector<Comment>& comments_;
+  std::size_t next_ = 0;                        // the first comment not placed yet
+  std::size_t code_end_ = std::string::npos;    // the '\n' that ends the last code line in `out`
+  bool code_has_line_comment_ = false;          // that line ends with a `//` comment
+  bool own_comment_last_ = false;               // `out` ends with a comment on its own line
+
+  void spaces(int n) { out.append(static_cast<std::size_t>(n) * 4, ' '); }
+
+  void place_comments_before(const Loc& at, int own_indent) {
+    while (next_ < comments_.size() && before(comments_[next_].loc, at)) {
+      const Comment& c = comments_[next_++];
+      place(c, c.own_line && same(c.next, at), own_indent);
+    }
+  }
+
+  void place(const Comment& c, bool leading, int own_indent) {
+    if (!leading && code_end_ != std::string::npos) {
+      std::string ins = code_has_line_comment_ ? "\n" + std::string(static_cast<std::size_t>(own_indent) * 4, ' ')
+                                               : std::string(kTrailGap, ' ');
+      ins += c.text;
+      out.insert(code_end_, ins);
+      code_end_ += ins.size();
+      code_has_line_comment_ = c.line_comment;
+      return;
+    }
+    if (c.joined && own_comment_last_) {  // `(* a *) (* b *)` on one line stays so
+      out.pop_back();
+      out += ' ';
+    } else {
+      if (c.blank_before && !out.empty() && out.compare(out.size() - std::min<std::size_t>(2, out.size()),
+                                                        std::string::npos, "\n\n") != 0)
+        out += '\n';
+      spaces(own_indent);
+    }
+    out += c.text;
+    out += '\n';
+    own_comment_last_ = true;
+    if (c.blank_after) blank();
+  }
+
+  bool has_comment_inside(const Loc& from, const Loc& to) const {
+    for (std::size_t i = next_; i < comments_.size() && before(comments_[i].loc, to); ++i)
+      if (before(from, comments_[i].loc)) return true;
+    return false;
   }
 };
 
@@ -352,19 +469,20 @@ std::string print_expr(const Expr* e) {
 }
 
 std::string print_unit(const CompilationUnit& cu) {
-  Printer p;
+  Printer p(cu.comments);
   for (const auto& item : cu.items) {
     switch (item.kind) {
       case CompilationUnit::ItemKind::Type: p.type_decl(static_cast<const TypeDecl*>(item.ptr)); break;
       case CompilationUnit::ItemKind::Pou: p.pou(static_cast<const Pou*>(item.ptr)); break;
       case CompilationUnit::ItemKind::Globals:
         p.var_block(static_cast<const VarBlock*>(item.ptr));
-        p.line("");
+        p.blank();
         break;
       case CompilationUnit::ItemKind::Config: p.config(static_cast<const Configuration*>(item.ptr)); break;
       case CompilationUnit::ItemKind::Test: p.test(static_cast<const TestBlock*>(item.ptr)); break;
     }
   }
+  p.finish();
   return p.out;
 }
 

@@ -1,5 +1,7 @@
-// Prints an AST back as Structured Text in a canonical layout (`stc --fmt`). Comments are not kept;
-// the printed text parses to the same tree (the parse → print → parse test relies on that).
+// Prints an AST back as Structured Text in a canonical layout (`stc --fmt`). The comments of the unit
+// (CompilationUnit::comments, parsed with ParseOptions::keep_comments) are re-emitted in place, see
+// printer.cpp. The printed text parses to the same tree with the same comments, and printing it again
+// gives the same text (the parse → print → parse tests rely on that).
 #pragma once
 #include <string>
 

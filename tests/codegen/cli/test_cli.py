@@ -22,7 +22,7 @@ FUNCTION_BLOCK FB_Counter
   VAR_INPUT enable : BOOL; END_VAR
   VAR_OUTPUT count : INT; END_VAR
   IF enable THEN
-    count := count + 1;  (* comments are not kept by --fmt *)
+    count := count + 1;  (* comments are kept by --fmt *)
   END_IF;
 END_FUNCTION_BLOCK
 
@@ -313,8 +313,8 @@ class CliTest(unittest.TestCase):
         self.assertEqual(r.stderr, "")
         self.assertTrue(r.stdout.startswith("FUNCTION_BLOCK FB_Counter\nVAR_INPUT\n    enable : BOOL;\nEND_VAR\n"),
                         r.stdout)
-        self.assertIn("    IF enable THEN\n        count := count + 1;\n    END_IF;\n", r.stdout)
-        self.assertNotIn("comments", r.stdout)
+        self.assertIn("    IF enable THEN\n        count := count + 1;  (* comments are kept by --fmt *)\n    END_IF;\n",
+                      r.stdout)
         # The output is itself valid and a fixed point.
         again = self.write("again.st", r.stdout)
         r2 = self.stc("--fmt", again)

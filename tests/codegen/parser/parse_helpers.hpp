@@ -39,11 +39,12 @@ struct Parsed {
 };
 
 inline std::unique_ptr<Parsed> parse_text(const std::string& text, bool tests = false,
-                                          const std::string& path = "test.st") {
+                                          const std::string& path = "test.st", bool comments = false) {
   auto p = std::make_unique<Parsed>();
   uint32_t id = p->sm.add(path, text);
   ParseOptions o;
   o.allow_tests = tests;
+  o.keep_comments = comments;
   p->cu = parse(p->ast, p->sm, id, p->diags, o);
   return p;
 }

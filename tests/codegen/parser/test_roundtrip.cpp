@@ -4,7 +4,8 @@
 // without error (test blocks allowed), and:
 //   * the printed text parses without error and without any diagnostic the original did not have,
 //   * printing that second tree gives exactly the same text (the layout is a fixed point),
-//   * both trees are the same (a location-free dump of the whole unit), so printing loses nothing.
+//   * both trees are the same (a location-free dump of the whole unit), so printing loses nothing,
+//   * every comment of the original is printed, in order, next to the same code (comment_check.hpp).
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "ast_dump.hpp"
+#include "comment_check.hpp"
 
 namespace stc::test {
 namespace {
@@ -45,11 +47,11 @@ class RoundTrip : public ::testing::TestWithParam<std::string> {};
 TEST_P(RoundTrip, PrintParsePrintIsStable) {
   const std::string path = GetParam();
   std::string text = read_file(path);
-  auto first = parse_text(text, true, path);
+  auto first = parse_text(text, true, path, true);
   ASSERT_EQ(first->diags.error_count(), 0) << messages(*first);
 
   std::string printed = print_unit(*first->cu);
-  auto second = parse_text(printed, true, path + " (printed)");
+  auto second = parse_text(printed, true, path + " (printed)", true);
   EXPECT_EQ(second->diags.error_count(), 0) << messages(*second) << "\n--- printed text ---\n" << printed;
   for (const Diagnostic& d : second->diags.all()) {
     bool known = std::any_of(first->diags.all().begin(), first->diags.all().end(),
@@ -61,6 +63,7 @@ TEST_P(RoundTrip, PrintParsePrintIsStable) {
   std::string reprinted = print_unit(*second->cu);
   EXPECT_EQ(printed, reprinted);
   EXPECT_EQ(dump_unit(*first->cu), dump_unit(*second->cu));
+  EXPECT_EQ(check_comments_kept(text, printed), "") << "--- printed text ---\n" << printed;
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
