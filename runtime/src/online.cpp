@@ -17,12 +17,8 @@ Value OnlineAccess::read(std::string_view name) const { return vars_.at(name).lo
 
 namespace {
 void check_value(const Variable& v, const Value& value) {
-  if (value.code() != v.code)
-    throw BadValue(v.name + " is " + iec::type_name(v.code) + ", the value is " + iec::type_name(value.code()));
+  v.check(value);  // type, capacity, enumerator
   if (v.code == iec::TypeCode::STRING) {
-    if (value.text().size() > v.capacity)
-      throw BadValue(v.name + ": " + std::to_string(value.text().size()) + " characters exceed its capacity " +
-                     std::to_string(v.capacity));
     if (value.text().size() > detail::kMaxStringValue)
       throw BadValue(v.name + ": online writes and forces of STRINGs are limited to " +
                      std::to_string(detail::kMaxStringValue) + " characters");
@@ -32,7 +28,7 @@ void check_value(const Variable& v, const Value& value) {
 
 void OnlineAccess::write(std::string_view name, std::string_view text) {
   const Variable& v = vars_.at(name);
-  write(name, parse_value(v.code, v.capacity, text));
+  write(name, v.parse(text));
 }
 
 void OnlineAccess::write(std::string_view name, const Value& value) {
@@ -50,7 +46,7 @@ void OnlineAccess::enqueue_write(const Variable& v, const Value& value) {
 
 void OnlineAccess::force(std::string_view name, std::string_view text) {
   const Variable& v = vars_.at(name);
-  force(name, parse_value(v.code, v.capacity, text));
+  force(name, v.parse(text));
 }
 
 void OnlineAccess::force(std::string_view name, const Value& value) {
@@ -93,7 +89,8 @@ std::vector<OnlineAccess::Forced> OnlineAccess::forced() const {
     Value val = v.code == iec::TypeCode::STRING
                     ? Value::from_string(std::string(reinterpret_cast<const char*>(&e.w[1]),
                                                      static_cast<std::size_t>(e.w[0])))
-                    : Value::from_bits(v.code, e.w[0]);
+                    : v.enumeration ? Value::from_enum(v.enumeration, v.code, e.w[0])
+                                    : Value::from_bits(v.code, e.w[0]);
     out.push_back({v.name, std::move(val)});
   }
   return out;

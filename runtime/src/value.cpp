@@ -9,6 +9,7 @@
 #include <limits>
 
 #include <stc/iec_display.hpp>
+#include <stc/iec_meta.hpp>
 
 namespace deltaplc::runtime {
 
@@ -71,6 +72,27 @@ Value Value::from_string(std::string text) {
   return v;
 }
 
+Value Value::from_enum(const stc::EnumType* enumeration, TypeCode code, std::uint64_t bits) {
+  Value v = from_bits(code, bits);
+  v.enum_ = enumeration;
+  return v;
+}
+
+namespace {
+// The enumerator value an integer base's bits stand for (the representation of stc::EnumValue).
+long long enum_key(const Value& v) noexcept {
+  return is_signed_int(v.code()) ? static_cast<long long>(v.as_int()) : static_cast<long long>(v.as_uint());
+}
+}  // namespace
+
+const char* Value::enumerator() const noexcept {
+  if (!enum_) return nullptr;
+  const long long k = enum_key(*this);
+  for (std::size_t i = 0; i < enum_->count; ++i)
+    if (enum_->values[i].value == k) return enum_->values[i].name;
+  return nullptr;
+}
+
 std::int64_t Value::as_int() const noexcept {
   const std::size_t n = storage_size(code_);
   if (n == 0 || n >= 8) return static_cast<std::int64_t>(bits_);
@@ -121,6 +143,7 @@ std::string quote(const std::string& s) {
 }  // namespace
 
 std::string Value::to_string() const {
+  if (const char* name = enumerator()) return name;  // an unknown value falls through to its number
   switch (code_) {
     case TypeCode::BOOL: return iec::to_display(as_bool());
     case TypeCode::SINT:
@@ -428,6 +451,46 @@ Value parse_value(TypeCode code, std::uint32_t capacity, std::string_view text) 
     case TypeCode::TIME: return parse_time(s, text);
     default: return parse_int(code, s, text);
   }
+}
+
+std::string describe_enumeration(const stc::EnumType& e) {
+  std::string s = std::string(e.name) + " (";
+  for (std::size_t i = 0; i < e.count; ++i)
+    s += (i ? ", " : "") + std::string(e.values[i].name) + " = " + std::to_string(e.values[i].value);
+  return s + ")";
+}
+
+Value parse_enum_value(const stc::EnumType& e, TypeCode code, std::string_view text, std::string_view declared_type) {
+  std::string_view s = trim(text);
+  const std::size_t hash = s.find('#');
+  if (hash != std::string_view::npos) {
+    const std::string_view head = trim(s.substr(0, hash));
+    if (iequal(head, e.name) || (!declared_type.empty() && iequal(head, declared_type))) {
+      s = trim(s.substr(hash + 1));
+    } else if (!head.empty() && !std::isdigit(static_cast<unsigned char>(head[0]))) {
+      throw BadValue("'" + std::string(text) + "' is not a valid " + e.name + ": the literal is typed " +
+                     std::string(head) + "#, the variable is " + e.name);
+    }  // else a based integer literal (16#05)
+  }
+  const auto invalid = [&](const char* what) -> BadValue {
+    return BadValue("'" + std::string(text) + "' is not " + what + " of " + describe_enumeration(e));
+  };
+  if (s.empty()) throw invalid("an enumerator");
+  const char c0 = s.front();
+  if (std::isdigit(static_cast<unsigned char>(c0)) || c0 == '-' || c0 == '+') {
+    Value v;
+    try {
+      v = parse_value(code, 0, s);
+    } catch (const BadValue&) {
+      throw invalid("a value");  // malformed or beyond the base type: either way not an enumerator
+    }
+    v = Value::from_enum(&e, code, v.bits());
+    if (!v.enumerator()) throw invalid("a value");
+    return v;
+  }
+  for (std::size_t i = 0; i < e.count; ++i)
+    if (iequal(s, e.values[i].name)) return Value::from_enum(&e, code, static_cast<std::uint64_t>(e.values[i].value));
+  throw invalid("an enumerator");
 }
 
 }  // namespace deltaplc::runtime

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cstring>
 
+#include <stc/iec_meta.hpp>
+
 #include "string_layout.hpp"
 
 namespace deltaplc::runtime {
@@ -26,16 +28,27 @@ Value Variable::load() const {
     return Value::from_string(std::string(detail::string_chars(addr), detail::string_length(addr, capacity)));
   std::uint64_t bits = 0;
   std::memcpy(&bits, addr, storage_size(code));
-  return Value::from_bits(code, bits);
+  return enumeration ? Value::from_enum(enumeration, code, bits) : Value::from_bits(code, bits);
+}
+
+Value Variable::parse(std::string_view text) const {
+  if (enumeration) return parse_enum_value(*enumeration, code, text, iec_type);
+  return parse_value(code, capacity, text);
+}
+
+void Variable::check(const Value& v) const {
+  if (v.code() != code)
+    throw BadValue(name + " is " + iec::type_name(code) + ", the value is " + iec::type_name(v.code()));
+  if (code == iec::TypeCode::STRING && v.text().size() > capacity)
+    throw BadValue(name + ": " + std::to_string(v.text().size()) + " characters exceed its capacity " +
+                   std::to_string(capacity));
+  if (enumeration && !Value::from_enum(enumeration, code, v.bits()).enumerator())
+    throw BadValue(name + ": " + v.to_string() + " is not a value of " + describe_enumeration(*enumeration));
 }
 
 void Variable::store(const Value& v) const {
-  if (v.code() != code)
-    throw BadValue(name + " is " + iec::type_name(code) + ", the value is " + iec::type_name(v.code()));
+  check(v);
   if (code == iec::TypeCode::STRING) {
-    if (v.text().size() > capacity)
-      throw BadValue(name + ": " + std::to_string(v.text().size()) + " characters exceed its capacity " +
-                     std::to_string(capacity));
     detail::string_assign(addr, capacity, v.text().data(), v.text().size());
     return;
   }
@@ -83,7 +96,7 @@ void VariableTableBuilder::var(const stc::VarRef& r) {
     name += r.name;
   }
   vars_.push_back(Variable{std::move(name), r.code, r.addr, r.capacity, r.iec_type ? r.iec_type : "",
-                           r.located ? r.located : "", std::nullopt});
+                           r.located ? r.located : "", std::nullopt, r.enumeration});
 }
 
 // ----------------------------------------------------------------------------- table

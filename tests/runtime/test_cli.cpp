@@ -165,6 +165,27 @@ TEST(RuntimeCli, ForceAndWatchdogFaultFromTheCommandLine) {
   EXPECT_LE(ran, 2);
 }
 
+// Enumerations by name: --watch lines, the JSON summary's "watched" (a JSON string), --force/--set
+// by name, a value that is no enumerator refused with the valid ones.
+TEST(RuntimeCli, EnumerationsAreWatchedAndForcedByName) {
+  Result r = run_cli({"--run-for", "100ms", "--watch", "Main.state", "--watch-period", "100ms"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "[     0.100 s]  Main.state = S_Running\n")) << r.out;
+  r = run_cli({"--run-for", "100ms", "--json", "--force", "Main.state=E_State#S_Idle", "--watch", "Main.state"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "\"watched\": {\"Main.state\": \"S_Idle\"}")) << r.out;  // forced through the stop
+  r = run_cli({"--run-for", "50ms", "--set", "Main.state=s_stopping", "--watch", "Main.state", "--watch-period", "50ms"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "Main.state = S_Stopping\n")) << r.out;
+  r = run_cli({"--run-for", "50ms", "--force", "Main.state=9"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(has(r.err, "'9' is not a value of E_State (S_Idle = 0, S_Running = 1, S_Stopping = 2, S_Stopped = 3)"))
+      << r.err;
+  r = run_cli({"--list-vars"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("Main.state +E_State +S_Running\n"))) << r.out;
+}
+
 TEST(RuntimeCli, ListVarsPrintsTheVariableTable) {
   const Result r = run_cli({"--list-vars"});
   ASSERT_EQ(r.status, 0) << r.err;

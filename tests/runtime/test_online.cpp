@@ -165,3 +165,120 @@ TEST(RuntimeOnline, ForceSlotsAndWriteQueueAreBounded) {
   r.run_for(kMs);
   EXPECT_EQ(runtime_fixture::G_Speed, 3.0);
 }
+
+// Enumerated variables by name: read, write and force as Name, Type#Name or one of the values.
+TEST(RuntimeOnline, EnumerationsReadAndWriteByName) {
+  FixtureApp app;
+  rt::NullIoDriver drv;
+  rt::Runtime r(app, drv);
+  rt::OnlineAccess& on = r.online();
+  using runtime_fixture::E_State;
+  EXPECT_EQ(on.read_text("Main.state"), "S_Running");
+  const rt::Value v = on.read("Main.state");
+  ASSERT_NE(v.enumeration(), nullptr);
+  EXPECT_STREQ(v.enumeration()->name, "E_State");
+  EXPECT_EQ(v.code(), iec::TypeCode::DINT);  // still its integer base
+  EXPECT_EQ(v, rt::Value::from_bits(iec::TypeCode::DINT, 1));
+
+  on.write("Main.state", "S_Stopping");
+  r.run_for(kMs);  // T_Fast, the I/O task, applies the write
+  EXPECT_EQ(app.program().Main.state, E_State::S_Stopping);
+  EXPECT_EQ(on.read_text("Main.state"), "S_Stopping");
+  on.write("Main.state", "E_State#S_Idle");  // the IEC typed literal
+  r.run_for(kMs);
+  EXPECT_EQ(app.program().Main.state, E_State::S_Idle);
+  on.write("Main.state", " e_state # s_stopped ");  // ST names are case-insensitive
+  r.run_for(kMs);
+  EXPECT_EQ(app.program().Main.state, E_State::S_Stopped);
+  on.write("Main.state", "1");  // an integer that is one of the values
+  r.run_for(kMs);
+  EXPECT_EQ(app.program().Main.state, E_State::S_Running);
+  on.set<iec::DINT>("Main.state", 2);  // typed access to the base
+  r.run_for(kMs);
+  EXPECT_EQ(app.program().Main.state, E_State::S_Stopping);
+
+  // The program writes S_Stopping only when a stop is requested: a force must win over it.
+  on.force("Main.state", "S_Idle");
+  runtime_fixture::G_StopRequest = true;
+  r.run_for(3 * kMs);
+  EXPECT_EQ(app.program().Main.state, E_State::S_Idle);
+  const auto listed = on.forced();
+  ASSERT_EQ(listed.size(), 1u);
+  EXPECT_EQ(listed[0].value.to_string(), "S_Idle");
+  on.force("Main.state", "E_State#S_Stopped");
+  r.run_for(kMs);
+  EXPECT_EQ(app.program().Main.state, E_State::S_Stopped);
+  EXPECT_EQ(on.read_text("Main.state"), "S_Stopped");
+}
+
+TEST(RuntimeOnline, EnumerationsRefuseWhatIsNoEnumerator) {
+  FixtureApp app;
+  rt::NullIoDriver drv;
+  rt::Runtime r(app, drv);
+  rt::OnlineAccess& on = r.online();
+  auto message = [&](auto&& f) -> std::string {
+    try {
+      f();
+    } catch (const rt::BadValue& e) {
+      return e.what();
+    }
+    return "no BadValue";
+  };
+  const std::string valid = "E_State (S_Idle = 0, S_Running = 1, S_Stopping = 2, S_Stopped = 3)";
+  std::string m = message([&] { on.write("Main.state", "S_Walking"); });
+  EXPECT_NE(m.find("'S_Walking' is not an enumerator of " + valid), std::string::npos) << m;
+  m = message([&] { on.write("Main.state", "4"); });
+  EXPECT_NE(m.find("'4' is not a value of " + valid), std::string::npos) << m;
+  m = message([&] { on.force("Main.state", "-1"); });
+  EXPECT_NE(m.find("is not a value of E_State"), std::string::npos) << m;
+  m = message([&] { on.write("Main.state", "99999999999"); });  // beyond DINT too
+  EXPECT_NE(m.find("is not a value of E_State"), std::string::npos) << m;
+  m = message([&] { on.write("Main.state", "E_Other#S_Idle"); });
+  EXPECT_NE(m.find("the literal is typed E_Other#, the variable is E_State"), std::string::npos) << m;
+  m = message([&] { on.write("Main.state", "DINT#1"); });
+  EXPECT_NE(m.find("typed DINT#"), std::string::npos) << m;
+  m = message([&] { on.write("Main.state", ""); });
+  EXPECT_NE(m.find("is not an enumerator"), std::string::npos) << m;
+  m = message([&] { on.set<iec::DINT>("Main.state", 7); });
+  EXPECT_NE(m.find("Main.state: 7 is not a value of " + valid), std::string::npos) << m;
+  m = message([&] { on.force_value<iec::DINT>("Main.state", 4); });
+  EXPECT_NE(m.find("is not a value of E_State"), std::string::npos) << m;
+  EXPECT_TRUE(on.forced().empty());
+  r.run_for(kMs);
+  EXPECT_EQ(on.read_text("Main.state"), "S_Running");  // nothing was written
+}
+
+// A value no enumerator has (written by a bug, e.g. through memory) prints as its number; signed and
+// unsigned bases compare by their value.
+TEST(RuntimeOnline, EnumerationValuesOutsideTheTypePrintAsNumbers) {
+  static constexpr stc::EnumValue kSmall[] = {{"Neg", -128}, {"Zero", 0}, {"Top", 127}};
+  static constexpr stc::EnumType kSmallType{"E_Small", kSmall, 3};
+  static constexpr stc::EnumValue kWide[] = {{"Low", 1}, {"High", 40000}};
+  static constexpr stc::EnumType kWideType{"E_Wide", kWide, 2};
+  FakeApp app;
+  app.config.specs = {{"T", kMs, 1, false}};
+  iec::SINT small = -128;
+  iec::UINT wide = 40000;
+  app.config.refs = {{"small", iec::TypeCode::SINT, &small, 0, "E_Small", "", &kSmallType},
+                     {"wide", iec::TypeCode::UINT, &wide, 0, "E_Alias", "", &kWideType}};
+  rt::NullIoDriver drv;
+  rt::Runtime r(app, drv);
+  rt::OnlineAccess& on = r.online();
+  EXPECT_EQ(on.read_text("Fake.small"), "Neg");
+  EXPECT_EQ(on.read_text("Fake.wide"), "High");
+  small = 5;
+  wide = 2;
+  EXPECT_EQ(on.read_text("Fake.small"), "5");
+  EXPECT_EQ(on.read_text("Fake.wide"), "2");
+  EXPECT_EQ(on.read("Fake.small").enumerator(), nullptr);
+  on.write("Fake.small", "-128");
+  on.write("Fake.wide", "E_Alias#Low");  // the declared name of an alias is accepted too
+  r.run_for(kMs);
+  EXPECT_EQ(small, -128);
+  EXPECT_EQ(wide, 1);
+  on.write("Fake.wide", "16#9C40");  // 40000 as a based literal
+  r.run_for(kMs);
+  EXPECT_EQ(on.read_text("Fake.wide"), "High");
+  EXPECT_THROW(on.write("Fake.small", "128"), rt::BadValue);
+  EXPECT_THROW(on.write("Fake.wide", "-1"), rt::BadValue);
+}

@@ -11,8 +11,8 @@ namespace {
 Eigen::Vector3d joints(Rig& r) { return r.io().plant().state().q; }
 
 // E_JogMode as the variable table stores it (an enumeration is its DINT value online).
-void set_jog_mode(Rig& r, deltaplc_plc::E_JogMode m) {
-  r.online().set<iec::DINT>("G_HostCmd.JogMode", static_cast<iec::DINT>(m));
+void set_jog_mode(Rig& r, deltaplc_plc::E_JogMode m) {  // by name, as an operator or the HMI writes it
+  r.online().write("G_HostCmd.JogMode", m == deltaplc_plc::E_JogMode::JogCartesian ? "JogCartesian" : "JogJoint");
 }
 constexpr auto kJogJoint = deltaplc_plc::E_JogMode::JogJoint;
 constexpr auto kJogCartesian = deltaplc_plc::E_JogMode::JogCartesian;

@@ -865,6 +865,19 @@ class Emitter {
         s += proj_.names.inner(t->values[i].name) + " = " + int_literal(t->values[i].value, t->base);
       }
       line(s + " };");
+      // The names for the variable table (online access shows enumerators by name): stc_enum_<T>
+      // and its enumerators stc_enumv_<T> (neither prefix starts the other: no two types' names meet).
+      const std::string tab = "stc_enum_" + t->cpp, vtab = "stc_enumv_" + t->cpp;
+      std::string vals;
+      for (std::size_t i = 0; i < t->values.size(); ++i) {
+        const std::string n = proj_.names.inner(t->values[i].name);
+        vals += std::string(i ? ", " : "") + "{" + cpp_string_literal(t->values[i].name) +
+                ", static_cast<long long>(" + t->cpp + "::" + n + ")}";
+      }
+      if (!t->values.empty()) line("inline constexpr stc::EnumValue " + vtab + "[] = {" + vals + "};");
+      line("inline constexpr stc::EnumType " + tab + "{" + cpp_string_literal(t->name) + ", " +
+           (t->values.empty() ? std::string("nullptr") : vtab) + ", " + std::to_string(t->values.size()) +
+           "};");
     }
     if (!proj_.enums.empty()) out_ << "\n";
   }
@@ -1110,8 +1123,9 @@ class Emitter {
     if (vt->is_elementary() || vt->kind == TypeKind::Enum) {
       std::string code = vt->kind == TypeKind::Enum ? std::string(value_type(vt->base)->type_code) : vt->type_code;
       std::string cap = vt->kind == TypeKind::String ? std::to_string(vt->length) : "0";
+      const std::string enumeration = vt->kind == TypeKind::Enum ? ", &stc_enum_" + vt->cpp : "";
       line("stc_v.var(stc::VarRef{" + name_expr + ", iec::TypeCode::" + code + ", &" + ref + ", " + cap + ", " +
-           cpp_string_literal(t->name) + ", " + cpp_string_literal(located) + "});");
+           cpp_string_literal(t->name) + ", " + cpp_string_literal(located) + enumeration + "});");
       return;
     }
     if (vt->kind == TypeKind::Array) {

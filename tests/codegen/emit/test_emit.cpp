@@ -395,6 +395,129 @@ int main() {
   EXPECT_EQ(out.status, 0) << out.output;
 }
 
+// Enumerated variables carry their type's enumerator table: in a global, a struct, an array, an FB
+// instance inside a program; one table per type, shared by every entry (pointer identity).
+const char* const kEnumSource = R"(TYPE
+  E_Mode : (Idle, Running := 5, Stopped);
+  E_Small : SINT (Neg := -128, delete := 3, Top := 127);
+  E_Unused : (U1, U2);
+  ST_Rec : STRUCT
+    mode : E_Mode := Running;
+    modes : ARRAY[1..2] OF E_Mode;
+    count : INT;
+  END_STRUCT;
+END_TYPE
+VAR_GLOBAL
+  g_mode : E_Mode;
+  g_small : E_Small := delete;
+  g_rec : ST_Rec;
+  g_arr : ARRAY[0..2] OF E_Mode;
+  g_int : DINT;
+END_VAR
+FUNCTION_BLOCK FB_A
+  VAR m : E_Mode := Stopped; r : ST_Rec; END_VAR
+  r.mode := m;
+END_FUNCTION_BLOCK
+PROGRAM P
+  VAR a : FB_A; END_VAR
+  VAR_EXTERNAL g_arr : ARRAY[0..2] OF E_Mode; END_VAR
+  a();
+  g_arr[1] := E_Mode#Stopped;
+END_PROGRAM
+CONFIGURATION C
+  RESOURCE R ON PLC
+    TASK T(INTERVAL := T#1ms, PRIORITY := 1);
+    PROGRAM Main WITH T : P;
+  END_RESOURCE
+END_CONFIGURATION
+)";
+
+TEST(EmitRuns, EnumeratedVariablesCarryTheirEnumeratorTable) {
+  Emitted e = emit_source(kEnumSource);
+  ASSERT_TRUE(e.ok) << e.diagnostics();
+  TempDir dir("enum-table");
+  for (const EmittedFile& f : e.files) dir.write(f.name, f.text);
+  dir.write("driver.cpp", R"(#include "plc.hpp"
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+// Per variable: "<type>: name=value ... | current" from its table, or "-" without one.
+struct Collect {
+  std::vector<std::string> path;
+  std::map<std::string, std::string> text;
+  std::map<std::string, const stc::EnumType*> table;
+  void enter(const char* n) { path.push_back(n); }
+  void enter_index(const char* n, std::initializer_list<long long> idx) {
+    std::string s = n;
+    for (long long i : idx) s += "[" + std::to_string(i) + "]";
+    path.push_back(s);
+  }
+  void leave() { path.pop_back(); }
+  void var(const stc::VarRef& r) {
+    std::string s;
+    for (auto& p : path)
+      if (!p.empty()) s += (s.empty() ? "" : ".") + p;
+    if (*r.name) s += (s.empty() ? "" : ".") + std::string(r.name);
+    table[s] = r.enumeration;
+    if (!r.enumeration) {
+      text[s] = "-";
+      return;
+    }
+    long long cur = r.code == iec::TypeCode::SINT ? *static_cast<const iec::SINT*>(r.addr)
+                                                   : *static_cast<const iec::DINT*>(r.addr);
+    std::string t = std::string(r.enumeration->name) + ":";
+    for (std::size_t i = 0; i < r.enumeration->count; ++i)
+      t += std::string(" ") + r.enumeration->values[i].name + "=" + std::to_string(r.enumeration->values[i].value);
+    t += " | ";
+    for (std::size_t i = 0; i < r.enumeration->count; ++i)
+      if (r.enumeration->values[i].value == cur) t += r.enumeration->values[i].name;
+    text[s] = t;
+  }
+};
+
+int main() {
+  static plc::C cfg;
+  cfg.run_task(0);
+  Collect c;
+  cfg.describe(c);
+  int fails = 0;
+  auto check = [&](const std::string& name, const std::string& want) {
+    if (c.text[name] != want) {
+      std::printf("%s: '%s', want '%s'\n", name.c_str(), c.text[name].c_str(), want.c_str());
+      ++fails;
+    }
+  };
+  const std::string mode = "E_Mode: Idle=0 Running=5 Stopped=6 | ";
+  check("g_mode", mode + "Idle");
+  check("g_small", "E_Small: Neg=-128 delete=3 Top=127 | delete");
+  check("g_rec.mode", mode + "Running");
+  check("g_rec.modes[1]", mode + "Idle");
+  check("g_arr[0]", mode + "Idle");
+  check("g_arr[1]", mode + "Stopped");
+  check("Main.a.m", mode + "Stopped");
+  check("Main.a.r.mode", mode + "Stopped");
+  check("Main.a.r.modes[2]", mode + "Idle");
+  check("g_rec.count", "-");
+  check("g_int", "-");
+  // one table per type: every E_Mode entry points at the same one
+  if (c.table["g_mode"] != &plc::stc_enum_E_Mode || c.table["Main.a.r.modes[2]"] != &plc::stc_enum_E_Mode) ++fails;
+  static_assert(plc::stc_enum_E_Unused.count == 2, "a table for every enumerated type");
+  return fails == 0 ? 0 : 1;
+}
+)");
+  std::vector<std::string> compilers = {STC_TEST_CXX};
+  if (have_clang()) compilers.push_back("clang++");
+  for (const std::string& cxx : compilers) {
+    RunResult r = compile(dir, "driver.cpp", "-O0", "driver", cxx);
+    ASSERT_EQ(r.status, 0) << cxx << ": " << r.output.substr(0, 8000);
+    RunResult out = run("'" + (dir.path() / "driver").string() + "'", dir.path() / "driver.log");
+    EXPECT_EQ(out.status, 0) << cxx << ": " << out.output;
+  }
+}
+
 // Program instances and globals named like the members of the generated CONFIGURATION struct.
 TEST(EmitRuns, InstancesAndGlobalsNamedLikeConfigurationMembers) {
   Emitted e = emit_source(R"(VAR_GLOBAL tasks : INT; describe : INT := 5; task_count_ : INT; END_VAR
@@ -646,6 +769,25 @@ TEST(EmitShape, VariableTableEntries) {
                             "stc_v.var(stc::VarRef{\"g_counter\", iec::TypeCode::DINT, &g_counter, 0, \"DINT\", \"\"});",
                             "stc_v.var(stc::VarRef{\"name\", iec::TypeCode::STRING, &stc_x.name, 16, \"STRING[16]\", \"\"});"})
     EXPECT_NE(e.header.find(entry), std::string::npos) << entry;
+}
+
+TEST(EmitShape, OneEnumeratorTablePerEnumeratedType) {
+  Emitted e = emit_source(kEnumSource);
+  ASSERT_TRUE(e.ok) << e.diagnostics();
+  auto count = [&](const std::string& s) {
+    std::size_t n = 0;
+    for (std::size_t p = e.header.find(s); p != std::string::npos; p = e.header.find(s, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("inline constexpr stc::EnumType stc_enum_E_Mode{\"E_Mode\", stc_enumv_E_Mode, 3};"), 1u);
+  // the ST spelling of a mangled enumerator; the C++ one in the cast
+  EXPECT_EQ(count("{\"delete\", static_cast<long long>(E_Small::delete_)}"), 1u);
+  EXPECT_EQ(count("inline constexpr stc::EnumValue stc_enumv_"), 3u);
+  // entries point at the table; others keep the six fields
+  EXPECT_NE(e.header.find("stc_v.var(stc::VarRef{\"g_mode\", iec::TypeCode::DINT, &g_mode, 0, \"E_Mode\", \"\", &stc_enum_E_Mode});"),
+            std::string::npos);
+  EXPECT_NE(e.header.find("stc_v.var(stc::VarRef{\"g_int\", iec::TypeCode::DINT, &g_int, 0, \"DINT\", \"\"});"),
+            std::string::npos);
 }
 
 TEST(EmitShape, NothingIsEmittedForTestBlocksInTheHeader) {

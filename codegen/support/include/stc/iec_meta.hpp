@@ -19,6 +19,20 @@ struct TaskInfo {
   bool (*trigger)() = nullptr;  // SINGLE: the trigger's current value (the runtime looks for rising edges)
 };
 
+// One enumerator of an enumerated type: its ST spelling and value (the value of the integer base,
+// as long long: an unsigned 64-bit value above LLONG_MAX keeps its bits).
+struct EnumValue {
+  const char* name;
+  long long value;
+};
+// An enumerated type's names, emitted once per type as a constexpr table in the generated header
+// (stc_enum_<Type>); variable-table entries point at it, so describing costs no copies.
+struct EnumType {
+  const char* name;          // the ST type name, e.g. "E_Mode"
+  const EnumValue* values;   // in declaration order; nullptr when count == 0
+  std::size_t count;
+};
+
 // One elementary variable in a program's variable table; `addr` points at the live value.
 struct VarRef {
   const char* name;        // the last path component ("" for an array element)
@@ -27,6 +41,7 @@ struct VarRef {
   std::uint32_t capacity;  // STRING capacity; 0 otherwise
   const char* iec_type;    // the declared IEC type name, e.g. "LREAL", "E_Mode"
   const char* located;     // "IX0.1" for AT %IX0.1, "" otherwise
+  const EnumType* enumeration = nullptr;  // the enumerated type's names; nullptr for other types
 };
 // A variable-table visitor provides:
 //   void var(const VarRef&);  void enter(const char* name);

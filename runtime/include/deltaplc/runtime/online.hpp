@@ -10,8 +10,12 @@
 //        forcing does not override them.
 // release ends a force; the variable keeps its last value until the program or the I/O changes it.
 //
-// Bad input (unknown name, malformed or out-of-range value, STRING longer than its capacity or
-// than 248 characters) throws UnknownVariable / BadValue and changes nothing. The calls are
+// Values as text (value.hpp): read_text of an enumerated variable gives the enumerator name
+// (PhaseHomingSearch; a value outside the enumeration prints as its number); write and force take
+// Name, Type#Name or one of the enumeration's integer values.
+//
+// Bad input (unknown name, malformed or out-of-range value, a value that is no enumerator, STRING
+// longer than its capacity or than 248 characters) throws UnknownVariable / BadValue and changes nothing. The calls are
 // thread-safe among themselves (a mutex, never taken by the cycle) and lock-free towards the cycle.
 #pragma once
 

@@ -6,6 +6,9 @@
 // an IEC duration T#1h2m3s4ms5us6ns (prefix optional, last component may have a fraction, sign
 // allowed: T#-5s); STRING as a quoted IEC literal 'it$'s' ($$ $' $N $R $T $L $P $hh) or, unquoted,
 // the raw characters. An optional typed-literal prefix (INT#5) must name the variable's type.
+// Enumerations (variables whose table entry carries the type's enumerator names): printed as the
+// bare enumerator name (Running), or as the number when the value is none of the enumerators;
+// parsed from Name, Type#Name or an integer that is one of the enumerators' values.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +18,10 @@
 #include <type_traits>
 
 #include <stc/iec_types.hpp>
+
+namespace stc {
+struct EnumType;  // stc/iec_meta.hpp
+}
 
 namespace deltaplc::runtime {
 
@@ -35,6 +42,8 @@ class Value {
   // From the storage bits of a non-STRING type (zero-extended little-endian bytes of the C++ value).
   static Value from_bits(iec::TypeCode code, std::uint64_t bits);
   static Value from_string(std::string text);  // a STRING value
+  // A value of an enumerated type: the bits of its integer base (`code`) and the type's names.
+  static Value from_enum(const stc::EnumType* enumeration, iec::TypeCode code, std::uint64_t bits);
 
   iec::TypeCode code() const noexcept { return code_; }
   std::uint64_t bits() const noexcept { return bits_; }  // non-STRING only
@@ -46,9 +55,14 @@ class Value {
   double as_real() const noexcept;         // REAL, LREAL
   iec::TIME as_time() const noexcept { return iec::TIME{static_cast<std::int64_t>(bits_)}; }
 
-  // The IEC text form (iec::to_display: TRUE, 42, 1.5, T#1s500ms, 'abc').
+  const stc::EnumType* enumeration() const noexcept { return enum_; }  // nullptr unless enumerated
+  // The enumerator whose value this is; nullptr when not enumerated or none matches.
+  const char* enumerator() const noexcept;
+
+  // The IEC text form (iec::to_display: TRUE, 42, 1.5, T#1s500ms, 'abc'; enumerations: the name).
   std::string to_string() const;
 
+  // Compares the value (code, bits, text), not the enumeration it was read with.
   bool operator==(const Value& o) const noexcept {
     return code_ == o.code_ && bits_ == o.bits_ && text_ == o.text_;
   }
@@ -58,11 +72,19 @@ class Value {
   iec::TypeCode code_ = iec::TypeCode::BOOL;
   std::uint64_t bits_ = 0;
   std::string text_;
+  const stc::EnumType* enum_ = nullptr;
 };
 
 // Parses `text` for a variable of type `code` (capacity: STRING capacity). Throws BadValue with
 // the reason, e.g. "300 is out of range for SINT (-128..127)".
 Value parse_value(iec::TypeCode code, std::uint32_t capacity, std::string_view text);
+// Parses an enumerated value (base type `code`): Name, Type#Name (Type: the enumeration's name or
+// `declared_type`, an alias of it) or an integer that is one of its values, case-insensitively.
+// Anything else throws BadValue naming the valid enumerators.
+Value parse_enum_value(const stc::EnumType& e, iec::TypeCode code, std::string_view text,
+                       std::string_view declared_type = {});
+// "E_Mode (Idle = 0, Running = 5, Stopped = 6)", for messages.
+std::string describe_enumeration(const stc::EnumType& e);
 
 // The C++ storage type of each code, for typed access.
 template <class T>

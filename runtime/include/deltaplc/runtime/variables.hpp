@@ -37,10 +37,17 @@ struct Variable {
   std::string iec_type;     // declared type name ("LREAL", "E_State", "STRING[16]")
   std::string located;      // "IX0.1" for AT %IX0.1, "" otherwise
   std::optional<IoAddress> address;  // parsed `located`
+  const stc::EnumType* enumeration = nullptr;  // enumerated types: their names (static, generated)
 
   std::size_t size() const noexcept;  // bytes of storage
-  Value load() const;                 // reads the live value (not synchronised with the cycle)
-  // Writes the live value at once; v.code() must equal code (BadValue otherwise). Not synchronised:
+  // Reads the live value (not synchronised with the cycle); an enumeration's value carries its names.
+  Value load() const;
+  // The value of `text` for this variable (value.hpp: enumerations by name too); throws BadValue.
+  Value parse(std::string_view text) const;
+  // Throws BadValue unless `v` suits this variable: its code, STRING capacity, and for an
+  // enumeration one of its values.
+  void check(const Value& v) const;
+  // Writes the live value at once after check(v) (BadValue). Not synchronised:
   // while tasks run, use OnlineAccess::write, which the I/O task applies between cycles.
   void store(const Value& v) const;
 };
