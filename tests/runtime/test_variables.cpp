@@ -61,6 +61,8 @@ TEST(RuntimeVariables, TableHoldsEveryFixtureVariableWithTypeAndAddress) {
     EXPECT_EQ(v->iec_type, e.iec_type) << name;
     EXPECT_EQ(v->located, e.located) << name;
     EXPECT_EQ(v->address.has_value(), *e.located != '\0') << name;
+    // only the enumerated variable carries the generated table of names
+    EXPECT_EQ(v->enumeration, name == "Main.state" ? &runtime_fixture::stc_enum_E_State : nullptr) << name;
   }
   EXPECT_EQ(t.at("Slow.label").capacity, 8u);
   EXPECT_EQ(t.at("G_Name").capacity, 16u);
