@@ -59,6 +59,97 @@ TEST 'deliberately wrong'
 END_TEST
 """
 
+_ST_TOKEN = re.compile(r"""
+    (?P<space>\s+)
+  | (?P<line>//[^\n]*)
+  | (?P<based>\d+\#[0-9A-Fa-f_]+)
+  | (?P<num>\d[\d_]*(?:\.\d[\d_]*)?(?:[eE][+-]?\d+)?)
+  | (?P<word>[A-Za-z_]\w*\#?)
+  | (?P<str>'(?:\$.|[^'$\n])*'|"(?:\$.|[^"$\n])*")
+  | (?P<punct>:=|=>|\.\.|\*\*|<=|>=|<>|.)
+""", re.X)
+
+
+def st_tokens(text):
+    """Code tokens (key, line, is_word) and comments (text, line, own_line, tokens before it) of ST source.
+    Comments (* *) and /* */ nest; pragmas {...} count as comments. Keys normalise what the printer
+    normalises: the case of words, numbers by value, & as AND."""
+    toks, comments = [], []
+    i, line, last_tok_line = 0, 1, 0
+    while i < len(text):
+        for opener, closer in (("(*", "*)"), ("/*", "*/"), ("{", "}")):
+            if text.startswith(opener, i):
+                depth, j = 0, i
+                while j < len(text):
+                    if text.startswith(opener, j):
+                        depth, j = depth + 1, j + len(opener)
+                    elif text.startswith(closer, j):
+                        depth, j = depth - 1, j + len(closer)
+                        if depth == 0:
+                            break
+                    else:
+                        j += 1
+                comments.append((text[i:j], line, last_tok_line < line, len(toks)))
+                line += text.count("\n", i, j)
+                i = j
+                break
+        else:
+            m = _ST_TOKEN.match(text, i)
+            kind, s = m.lastgroup, m.group()
+            if kind == "line":
+                comments.append((s.rstrip("\r"), line, last_tok_line < line, len(toks)))
+            elif kind != "space":
+                if kind == "based":
+                    base, digits = s.split("#")
+                    key = str(int(digits.replace("_", ""), int(base)))
+                elif kind == "num":
+                    key = s.replace("_", "")
+                    key = repr(float(key)) if ("." in key or "e" in key.lower()) else str(int(key))
+                elif kind == "word":
+                    key = s.upper()
+                else:
+                    key = "AND" if s == "&" else s
+                toks.append((key, line, kind in ("based", "num", "word", "str") or s == "&"))
+                last_tok_line = line
+            line += s.count("\n")
+            i = m.end()
+    return toks, comments
+
+
+def comment_problems(original, printed):
+    """The check of tests/codegen/parser/comment_check.hpp, from the text alone: the same comments in the
+    same order; a comment on its own line in the printed text is followed by the token that followed it
+    in the original; one after code shares its line with the word just before it in the original (or, if
+    that word is not on the line of the token just before the comment, with the word just after it)."""
+    ot, oc = st_tokens(original)
+    pt, pc = st_tokens(printed)
+    if [c[0] for c in oc] != [c[0] for c in pc]:
+        return ["comments differ: %d in the original, %d printed" % (len(oc), len(pc))]
+    problems = []
+    for n, ((text, oline, _, on), (_, pline, p_own, pn)) in enumerate(zip(oc, pc)):
+        key = lambda toks, k: toks[k][0] if k < len(toks) else "<eof>"
+        ok = p_own and key(ot, on) == key(pt, pn)
+        line, trails = pline, not p_own
+        if not ok and p_own and n > 0:  # on the line after a trailing // comment
+            q = pc[n - 1]
+            if q[0].startswith("//") and not q[2] and q[1] + 1 == pline:
+                trails, line = True, q[1]
+        if not ok and trails:
+            near = []
+            prev = next((k for k in range(on - 1, -1, -1) if ot[k][2]), None)
+            if prev is not None:
+                near.append(ot[prev][0])
+            if prev is None or ot[prev][1] != ot[on - 1][1]:
+                nxt = next((k for k in range(on, len(ot)) if ot[k][2]), None)
+                if nxt is not None:
+                    near.append(ot[nxt][0])
+            ok = any(t[0] in near for t in pt if t[1] == line)
+        if not ok:
+            problems.append("comment at line %d moved away from its code (printed at line %d): %s"
+                            % (oline, pline, text))
+    return problems
+
+
 DIAG = re.compile(r"^(?P<file>[^:\n]+):(?P<line>\d+):(?P<col>\d+): (?P<sev>error|warning): (?P<msg>.*)$", re.M)
 
 
@@ -335,6 +426,33 @@ class CliTest(unittest.TestCase):
                 r2 = self.stc("--fmt", printed)
                 self.assertEqual(r2.returncode, 0, r2.stderr)
                 self.assertEqual(r2.stdout, r.stdout)
+                # Every comment of the original survives, in order, next to the same code.
+                with open(path, encoding="utf-8") as f:
+                    self.assertEqual(comment_problems(f.read(), r.stdout), [])
+
+    def test_fmt_keeps_comments_in_place(self):
+        src = self.write("c.st", "(* header *)\nFUNCTION_BLOCK FB\nVAR_INPUT\n  v : LREAL; (* m/s *)\n"
+                                 "  ok : BOOL; (* - *)\nEND_VAR\n// lead\nIF ok THEN x := f(1, (* mid *)\n 2);\n"
+                                 "(* end of then *)\nEND_IF;\nEND_FUNCTION_BLOCK\n")
+        r = self.stc("--fmt", src)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout, "(* header *)\nFUNCTION_BLOCK FB\nVAR_INPUT\n    v : LREAL;  (* m/s *)\n"
+                                   "    ok : BOOL;  (* - *)\nEND_VAR\n    // lead\n    IF ok THEN\n"
+                                   "        x := f(1, 2);  (* mid *)\n        (* end of then *)\n    END_IF;\n"
+                                   "END_FUNCTION_BLOCK\n\n")
+        with open(src, encoding="utf-8") as f:
+            self.assertEqual(comment_problems(f.read(), r.stdout), [])
+        # The check can fail: a unit comment moved to the other variable, a comment lost.
+        moved = r.stdout.replace("  (* m/s *)", "").replace("BOOL;  (* - *)", "BOOL;  (* - *) (* m/s *)")
+        self.assertTrue(comment_problems(r.stdout, moved))
+        self.assertTrue(comment_problems(r.stdout, r.stdout.replace("(* mid *)", "")))
+
+    def test_fmt_of_an_unterminated_comment(self):
+        src = self.write("bad.st", "PROGRAM P\n  (* never closed\nEND_PROGRAM\n")
+        r = self.stc("--fmt", src)
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(r.stdout, "")
+        self.assertIn(f"{src}:2:3: error: unterminated comment", r.stderr)
 
     def test_fmt_keeps_test_blocks(self):
         src = self.write("t.st", TESTS_MIXED)

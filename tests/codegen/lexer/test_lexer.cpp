@@ -721,3 +721,61 @@ TEST(Lexer, DescribeNamesTheToken) {
 
 }  // namespace
 }  // namespace stc
+
+namespace stc {
+namespace {
+
+// ---------------------------------------------------------------- comment records (stc --fmt)
+
+TEST(LexerComments, RecordsTextPositionAndPlacement) {
+  const std::string src = "(* head *)\n\nx := 1; // tail\n  (* a *) (* b *)\n\ny\n{ p }";
+  SourceManager sm;
+  Diagnostics diags(sm);
+  uint32_t id = sm.add("t.st", src);
+  std::vector<Comment> c;
+  std::vector<Token> with = lex(sm, id, diags, &c);
+  ASSERT_EQ(c.size(), 5u);
+  EXPECT_EQ(c[0].text, "(* head *)");
+  EXPECT_TRUE(c[0].own_line);
+  EXPECT_TRUE(c[0].blank_after);
+  EXPECT_EQ(c[0].next.line, 3u);
+  EXPECT_EQ(c[1].text, "// tail");
+  EXPECT_FALSE(c[1].own_line);
+  EXPECT_TRUE(c[1].line_comment);
+  EXPECT_EQ((c[1].loc.line), 3u);
+  EXPECT_EQ((c[1].loc.col), 9u);
+  EXPECT_TRUE(c[2].own_line);
+  EXPECT_FALSE(c[2].joined);
+  EXPECT_TRUE(c[3].own_line);
+  EXPECT_TRUE(c[3].joined);  // on the line where (* a *) ends
+  EXPECT_TRUE(c[3].blank_after);
+  EXPECT_EQ(c[3].next.line, 6u);
+  EXPECT_EQ(c[4].text, "{ p }");  // pragmas are kept like comments
+  EXPECT_EQ(c[4].next.line, 0u);  // nothing follows
+  // Collecting changes nothing in the token stream.
+  std::vector<Token> without = lex(sm, id, diags);
+  ASSERT_EQ(with.size(), without.size());
+  for (std::size_t i = 0; i < with.size(); ++i) {
+    EXPECT_EQ(with[i].kind, without[i].kind);
+    EXPECT_EQ(with[i].loc.line, without[i].loc.line);
+    EXPECT_EQ(with[i].loc.col, without[i].loc.col);
+  }
+}
+
+TEST(LexerComments, NestedAndMultiLineCommentsAreOneRecord) {
+  SourceManager sm;
+  Diagnostics diags(sm);
+  uint32_t id = sm.add("t.st", "a (* x (* y *)\n z *) b\r\n// crlf\r\nc\n\n(* blank above *)\nd");
+  std::vector<Comment> c;
+  lex(sm, id, diags, &c);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].text, "(* x (* y *)\n z *)");
+  EXPECT_FALSE(c[0].own_line);
+  EXPECT_EQ(c[0].next.line, 2u);
+  EXPECT_EQ(c[1].text, "// crlf");  // without the '\r'
+  EXPECT_TRUE(c[2].blank_before);
+  EXPECT_FALSE(c[1].blank_before);
+}
+
+}  // namespace
+}  // namespace stc

@@ -17,7 +17,7 @@ foreach(f ${_stc_roundtrip_files})
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/roundtrip_files.inc CONTENT "${_stc_roundtrip_list}")
 
-add_executable(test_stc_parser test_parser.cpp test_roundtrip.cpp)
+add_executable(test_stc_parser test_parser.cpp test_roundtrip.cpp test_fmt_comments.cpp)
 target_include_directories(test_stc_parser PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(test_stc_parser PRIVATE DELTAPLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(test_stc_parser PRIVATE stc_stage2_parser GTest::gtest_main)

@@ -3,11 +3,14 @@
 //   * each comment stays next to the same code token:
 //       - on its own line in the printed text: the token after it is the one that followed it in the
 //         original (a leading comment still leads the same declaration or statement);
-//       - after code: its printed line holds the word (identifier, keyword or literal) just before it
-//         or just after it in the original (a trailing comment still trails the same code; one from
-//         inside a construct printed on one line ends that line). A comment on the line after a trailing
+//       - after code: its printed line holds the word (identifier, keyword or literal) just before it in
+//         the original (a trailing comment still trails the same code; one from inside a construct printed
+//         on one line ends that line). When that word is not on the line of the token just before the
+//         comment (`)` or `;` alone on a line), the word just after it may stand instead. A comment on the line after a trailing
 //         `//` comment counts as trailing that code line (nothing may follow `//` on its line).
 // Tokens compare by meaning (a number by value, `&` as AND), since the printer normalises spelling.
+// The check is local: a trailing comment moved to another line that holds the same word (`a : INT; (* m *)`
+// to `b : INT;`) would pass; the printer unit tests pin such layouts exactly.
 #pragma once
 #include <string>
 #include <vector>
@@ -116,12 +119,14 @@ inline std::string check_comments_kept(const std::string& original, const std::s
     }
     if (!ok && trails) {
       std::vector<std::string> near;
+      bool prev_on_its_line = false;
       for (std::size_t k = on; k-- > 0;)
         if (is_word(a.toks[k])) {
           near.push_back(token_key(a.toks[k]));
+          prev_on_its_line = a.toks[k].loc.line == a.toks[on - 1].loc.line;
           break;
         }
-      for (std::size_t k = on; k < a.toks.size(); ++k)
+      for (std::size_t k = on; !prev_on_its_line && k < a.toks.size(); ++k)
         if (is_word(a.toks[k])) {
           near.push_back(token_key(a.toks[k]));
           break;
