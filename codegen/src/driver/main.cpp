@@ -36,7 +36,7 @@ const char* kUsage =
     "usage: stc FILES... -o OUT_DIR [--name NAME] [--namespace NS]\n"
     "       stc --plcopen-xml FILES... -o OUT.xml\n"
     "       stc --check FILES...\n"
-    "       stc --fmt FILE...\n"
+    "       stc --fmt [--no-comments] FILE...\n"
     "       stc test FILES... [--keep DIR] [--filter TEXT] [-v]\n"
     "\n"
     "Compiles IEC 61131-3 Structured Text to readable C++17. The files of one invocation form one project:\n"
@@ -52,6 +52,7 @@ const char* kUsage =
     "                   comment and pragma is kept: before the line it precedes, or at the end of the line\n"
     "                   it trails (one inside a one-line construct goes after that statement). The output\n"
     "                   is a fixed point and parses to the same tree\n"
+    "  --no-comments    with --fmt: drop comments and pragmas (the bare canonical form, for comparing code)\n"
     "  test             compile the files with their TEST blocks and run them (needs a C++17 compiler:\n"
     "                   $CXX or c++); prints each failure and 'N passed, N failed'\n"
     "  --version, --help\n";
@@ -100,6 +101,7 @@ int run_command(const std::vector<std::string>& argv) {
 struct Args {
   std::vector<std::string> files;
   std::string out, name = "plc", ns, keep, filter;
+  bool no_comments = false;
   bool check = false, fmt = false, xml = false, test = false, verbose = false, no_line = false, no_unused = false;
 };
 
@@ -203,6 +205,8 @@ int main(int argc, char** argv) {
       a.check = true;
     } else if (s == "--fmt") {
       a.fmt = true;
+    } else if (s == "--no-comments") {
+      a.no_comments = true;
     } else if (s == "--plcopen-xml") {
       a.xml = true;
     } else if (s == "--no-line") {
@@ -220,6 +224,7 @@ int main(int argc, char** argv) {
     }
   }
   if (a.files.empty()) return fail_usage("no input files");
+  if (a.no_comments && !a.fmt) return fail_usage("--no-comments needs --fmt");
   if (a.test) return do_test(a);
 
   FrontEnd fe;
@@ -228,7 +233,7 @@ int main(int argc, char** argv) {
   if (a.fmt) {
     fo.analyze = false;
     fo.tests = true;
-    fo.comments = true;
+    fo.comments = !a.no_comments;
     add_files(fe, a.files, fo);
     if (fe.diags.error_count() > 0) {
       fe.diags.print(std::cerr);

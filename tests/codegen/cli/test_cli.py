@@ -447,6 +447,16 @@ class CliTest(unittest.TestCase):
         self.assertTrue(comment_problems(r.stdout, moved))
         self.assertTrue(comment_problems(r.stdout, r.stdout.replace("(* mid *)", "")))
 
+    def test_fmt_no_comments_prints_the_bare_code(self):
+        src = self.write("n.st", "(* header *)\nFUNCTION F : INT\nVAR_INPUT\n  v : INT; (* m *)\nEND_VAR\n"
+                                 "// lead\nF := v; {pragma}\nEND_FUNCTION\n")
+        r = self.stc("--fmt", "--no-comments", src)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout, "FUNCTION F : INT\nVAR_INPUT\n    v : INT;\nEND_VAR\n    F := v;\nEND_FUNCTION\n\n")
+        r = self.stc("--no-comments", src)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--no-comments needs --fmt", r.stderr)
+
     def test_fmt_of_an_unterminated_comment(self):
         src = self.write("bad.st", "PROGRAM P\n  (* never closed\nEND_PROGRAM\n")
         r = self.stc("--fmt", src)

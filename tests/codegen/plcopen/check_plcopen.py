@@ -825,7 +825,16 @@ def fmt_items(text):
         if line == end:
             header = cur[0].split()
             if key == "TYPE":
-                name = ("TYPE", cur[1].split()[0].upper())
+                # one item per declaration (a TYPE block may hold several; the export regroups them)
+                decls = []
+                for l in cur[1:-1]:
+                    if l.startswith("    ") and not l.startswith("     ") or not decls:
+                        decls.append([l])
+                    else:
+                        decls[-1].append(l)
+                for d in decls:
+                    items[("TYPE", d[0].split()[0].upper())] = "TYPE\n" + "\n".join(d) + "\nEND_TYPE\n"
+                name = None
             elif key == "VAR_GLOBAL":
                 name = ("GVL", cur[1].split()[0].upper())
             elif key == "CONFIGURATION":
@@ -855,9 +864,10 @@ def run(cmd):
 
 
 def check_fidelity(rep, stc, files, root, recon_path):
-    orig = run([stc, "--fmt"] + files)
+    # code only: the XML carries comments as <documentation> of POUs and variables, not in bodies
+    orig = run([stc, "--fmt", "--no-comments"] + files)
     rep.check(orig.returncode == 0, "stc --fmt of the sources failed:\n" + orig.stderr)
-    back = run([stc, "--fmt", recon_path])
+    back = run([stc, "--fmt", "--no-comments", recon_path])
     rep.check(back.returncode == 0, "stc --fmt of the reconstruction failed:\n" + back.stderr)
     if orig.returncode or back.returncode:
         return
@@ -946,7 +956,7 @@ def escaping(args):
     root = ET.fromstring(data)
     pou = root.find("ppx:types/ppx:pous/ppx:pou", NS)
     body = body_text(pou)
-    fmt = run([args.stc, "--fmt", src])
+    fmt = run([args.stc, "--fmt", "--no-comments", src])
     expected = fmt_body(fmt_items(fmt.stdout)[("POU", "F_TEXT")])
     rep.eq("body with XML-hostile string literals", expected, body)
     v = {x.get("name"): x for x in pou.iter(q("ppx:variable"))}
