@@ -108,11 +108,13 @@ TEST(Studies, OptimisedProfileLowersThePeakTorque) {
 // Saturation only where the plan itself needs (nearly) all of the torque limit.
 TEST(Studies, NoRunReachesTheLimitUnlessThePlanAsksForIt) {
   for (const Study* s : {&results().control, &results().trajectory, &results().optimised, &results().mismatch})
-    for (const experiments::Run& r : s->runs)
-      if (r.result.saturated_cycles > 0)
+    for (const experiments::Run& r : s->runs) {
+      if (r.result.saturated_cycles > 0) {
         EXPECT_TRUE(r.plan_needs_the_limit())
             << s->id << " " << r.key << " " << r.label << ": " << r.result.saturated_cycles << " saturated cycles, plan "
             << r.planned_peak_pct << " %";
+      }
+    }
   // and the easy periods of study 1 do not saturate at all
   EXPECT_EQ(get(results().control, "CTC", period_key(0.35)).result.saturated_cycles, 0);
   EXPECT_EQ(get(results().control, "cascade", period_key(0.30)).result.saturated_cycles, 0);
