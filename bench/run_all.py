@@ -76,9 +76,12 @@ def main() -> int:
             summary.append({"ratio": f"{num}/{den}", "value": r, "goal": goal, "verdict": verdict})
             print(f"ratio {num} / {den} = {r:.3f} (goal <= {goal}) {verdict}")
     for name, goal_ns in GOALS:
-        if name in medians:
-            b = medians[name]
-            v = b["cpu_time"] * UNIT_NS[b.get("time_unit", "ns")]
+        # a benchmark that times only part of its loop (UseManualTime) is judged on that manual time
+        manual = name + "/manual_time"
+        if name in medians or manual in medians:
+            b = medians.get(name) or medians[manual]
+            t = b["real_time"] if b is medians.get(manual) else b["cpu_time"]
+            v = t * UNIT_NS[b.get("time_unit", "ns")]
             verdict = "ok" if v <= goal_ns else "ABOVE GOAL"
             summary.append({"benchmark": name, "value_ns": v, "goal_ns": goal_ns, "verdict": verdict})
             print(f"{name} = {v:.0f} ns CPU (goal <= {goal_ns:.0f} ns) {verdict}")
