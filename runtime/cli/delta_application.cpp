@@ -325,6 +325,12 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
   const Plc::Block& home = p.blocks[Plc::kHome];
   const Plc::Block& move = p.blocks[Plc::kMove];
   const Plc::Block& stop = p.blocks[Plc::kStop];
+  // A command that ended in Error or CommandAborted: refused when it never got Busy (the PLC rejected
+  // it at once, nothing moved; its ErrorID is kept for the exit status), else aborted.
+  const auto failed = [this](const Plc::Block& b) {
+    if (!cmd_busy_seen_ && b.error_now()) refused_error_ = b.error_id_now();
+    return cmd_busy_seen_ || !b.error_now() ? HostStep::Aborted : HostStep::Refused;
+  };
   switch (step_) {
     case HostStep::Idle:
       if (opt_.auto_sequence && !stop_requested_) {
@@ -360,8 +366,7 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
         step_ = HostStep::Auto;
       } else if (home.error_now() || home.aborted_now()) {
         online.set<bool>("G_HostCmd.Home", false);
-        if (!cmd_busy_seen_ && home.error_now()) refused_error_ = home.error_id_now();
-        step_ = cmd_busy_seen_ || !home.error_now() ? HostStep::Aborted : HostStep::Refused;
+        step_ = failed(home);
       }
       break;
     case HostStep::Auto:
@@ -371,8 +376,7 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
         step_ = HostStep::Done;
       } else if (move.error_now() || move.aborted_now()) {
         online.set<bool>("G_HostCmd.Auto", false);
-        if (!cmd_busy_seen_ && move.error_now()) refused_error_ = move.error_id_now();
-        step_ = cmd_busy_seen_ || !move.error_now() ? HostStep::Aborted : HostStep::Refused;
+        step_ = failed(move);
       }
       break;
     case HostStep::Stopping: {
