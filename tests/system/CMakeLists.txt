@@ -12,3 +12,10 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME system.cli_headless
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_headless.py $<TARGET_FILE:deltaplc-runtime>)
 set_tests_properties(system.cli_headless PROPERTIES TIMEOUT 60)
+
+# `make run` (scripts/demo.sh) against this build: paced run with status lines, stopped by DEMO_SECONDS
+# and by SIGINT (Ctrl-C), both ending in the controlled stop and the summary.
+add_test(NAME system.make_run_demo
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_demo.py ${PROJECT_SOURCE_DIR}/scripts/demo.sh
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(system.make_run_demo PROPERTIES TIMEOUT 90)
