@@ -323,11 +323,19 @@ class CliTest(unittest.TestCase):
         self.assertEqual(r.returncode, 1)
         self.assertIn(f"{missing}: error: cannot read file", r.stderr)
 
-    @unittest.skipIf(hasattr(os, "geteuid") and os.geteuid() == 0, "root can read a mode-000 file")
     def test_file_without_read_permission(self):
         src = self.write("secret.st", GOOD)
         os.chmod(src, 0)
-        r = self.stc("--check", src)
+        cmd = [STC, "--check", src]
+        if hasattr(os, "geteuid") and os.geteuid() == 0:
+            # root reads a mode-000 file anyway (CI runs as root): run stc as nobody (util-linux setpriv,
+            # essential on Debian), with the directory open to it, so that the permission really is missing
+            setpriv = shutil.which("setpriv")
+            self.assertIsNotNone(setpriv, "setpriv (util-linux) is needed to drop root for this check")
+            os.chmod(self.tmp, 0o755)
+            stc = shutil.copy(STC, os.path.join(self.tmp, "stc"))  # reachable whatever the build dir's mode
+            cmd = [setpriv, "--reuid=65534", "--regid=65534", "--clear-groups", stc, "--check", src]
+        r = subprocess.run(cmd, capture_output=True, text=True, cwd=self.tmp, timeout=60)
         self.assertEqual(r.returncode, 1)
         self.assertIn(f"{src}: error: cannot read file", r.stderr)
 
