@@ -45,18 +45,6 @@ std::string controlled_stop_text(const ShutdownReport& s) {
   return s.controlled_stop_done ? "done" : "timeout";
 }
 
-const char* program_fault_name(iec::Fault f) {
-  switch (f) {
-    case iec::Fault::None: return "none";
-    case iec::Fault::DivisionByZero: return "division by zero";
-    case iec::Fault::IndexOutOfRange: return "index out of range";
-    case iec::Fault::MuxOutOfRange: return "MUX selector out of range";
-    case iec::Fault::ConversionOverflow: return "conversion overflow";
-    case iec::Fault::StringOverflow: return "string overflow";
-    case iec::Fault::User: return "user fault";
-  }
-  return "?";
-}
 
 }  // namespace
 
@@ -108,7 +96,7 @@ void write_summary_json(std::ostream& os, const Runtime& rt, const RunInfo& info
     if (s.first_program_fault == iec::Fault::None) {
       os << "null";
     } else {
-      os << "{\"kind\": " << json_string(program_fault_name(s.first_program_fault))
+      os << "{\"kind\": " << json_string(iec::to_string(s.first_program_fault))
          << ", \"file\": " << json_string(s.first_fault_file ? s.first_fault_file : "") << ", \"line\": " << s.first_fault_line
          << "}";
     }

@@ -56,21 +56,6 @@ const char* to_string(FaultCause c) noexcept {
   return "?";
 }
 
-namespace {
-const char* program_fault_name(iec::Fault f) {
-  switch (f) {
-    case iec::Fault::None: return "none";
-    case iec::Fault::DivisionByZero: return "division by zero";
-    case iec::Fault::IndexOutOfRange: return "index out of range";
-    case iec::Fault::MuxOutOfRange: return "MUX selector out of range";
-    case iec::Fault::ConversionOverflow: return "conversion overflow";
-    case iec::Fault::StringOverflow: return "string overflow";
-    case iec::Fault::User: return "user fault";
-  }
-  return "?";
-}
-}  // namespace
-
 std::string describe(const FaultReport& r) {
   std::string s = std::string(to_string(r.cause)) + " in task " + r.task_name + " (cycle " + std::to_string(r.cycle) +
                   ", released at " + format_duration(r.release_ns) + ")";
@@ -83,7 +68,7 @@ std::string describe(const FaultReport& r) {
       break;
     case FaultCause::ConsecutiveOverruns: s += ": " + std::to_string(r.overruns) + " overruns in a row"; break;
     case FaultCause::ProgramFault:
-      s += std::string(": ") + program_fault_name(r.program_fault);
+      s += std::string(": ") + iec::to_string(r.program_fault);
       if (r.file) s += std::string(" at ") + r.file + ":" + std::to_string(r.line);
       break;
     case FaultCause::None: break;

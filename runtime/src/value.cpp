@@ -114,34 +114,6 @@ double Value::as_real() const noexcept {
   return d;
 }
 
-namespace {
-// The IEC literal form of a string, as iec::to_display prints it.
-std::string quote(const std::string& s) {
-  static const char hex[] = "0123456789ABCDEF";
-  std::string r = "'";
-  for (const char ch : s) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '\'': r += "$'"; break;
-      case '$': r += "$$"; break;
-      case '\n': r += "$N"; break;
-      case '\r': r += "$R"; break;
-      case '\t': r += "$T"; break;
-      case '\f': r += "$P"; break;
-      default:
-        if (c < 0x20 || c >= 0x7F) {
-          r += '$';
-          r += hex[c >> 4];
-          r += hex[c & 15];
-        } else {
-          r += ch;
-        }
-    }
-  }
-  return r + "'";
-}
-}  // namespace
-
 std::string Value::to_string() const {
   if (const char* name = enumerator()) return name;  // an unknown value falls through to its number
   switch (code_) {
@@ -153,7 +125,7 @@ std::string Value::to_string() const {
     case TypeCode::REAL: return iec::to_display(static_cast<float>(as_real()));
     case TypeCode::LREAL: return iec::to_display(as_real());
     case TypeCode::TIME: return iec::to_display(as_time());
-    case TypeCode::STRING: return quote(text_);
+    case TypeCode::STRING: return iec::quote_iec(text_.data(), text_.size());
     default: return iec::to_display(static_cast<iec::ULINT>(as_uint()));
   }
 }

@@ -18,14 +18,14 @@
 
 namespace iec {
 
-namespace detail {
-inline std::string quote_iec(StrView s) {
+// A string as an IEC literal: quoted, with $-escapes for quotes, dollars and non-printing bytes.
+inline std::string quote_iec(const char* p, std::size_t n) {
   static const char hex[] = "0123456789ABCDEF";
   std::string r;
-  r.reserve(s.n + 2);
+  r.reserve(n + 2);
   r.push_back('\'');
-  for (std::size_t i = 0; i < s.n; ++i) {
-    const unsigned char c = static_cast<unsigned char>(s.p[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned char c = static_cast<unsigned char>(p[i]);
     switch (c) {
       case '\'': r += "$'"; break;
       case '$': r += "$$"; break;
@@ -46,7 +46,6 @@ inline std::string quote_iec(StrView s) {
   r.push_back('\'');
   return r;
 }
-} // namespace detail
 
 template <class T>
 std::string to_display(const T& v) {
@@ -60,7 +59,8 @@ std::string to_display(const T& v) {
                                 static_cast<double>(v));
     return std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0u);
   } else if constexpr (detail::is_string<T>::value) {
-    return detail::quote_iec(detail::view(v));
+    const detail::StrView s = detail::view(v);
+    return quote_iec(s.p, s.n);
   } else if constexpr (detail::is_array<T>::value) {
     std::string r = "[";
     for (long long i = T::lower; i <= T::upper; ++i) {
@@ -74,6 +74,9 @@ std::string to_display(const T& v) {
   }
 }
 
-inline std::string to_display(const char* s) { return detail::quote_iec(detail::view(s)); }
+inline std::string to_display(const char* s) {
+  const detail::StrView v = detail::view(s);
+  return quote_iec(v.p, v.n);
+}
 
 } // namespace iec

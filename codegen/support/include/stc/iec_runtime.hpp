@@ -19,6 +19,20 @@ enum class Fault : std::uint32_t {
   User                // raised by user code
 };
 
+// A fault's name for people (logs, status, JSON).
+constexpr const char* to_string(Fault f) noexcept {
+  switch (f) {
+    case Fault::None: return "none";
+    case Fault::DivisionByZero: return "division by zero";
+    case Fault::IndexOutOfRange: return "index out of range";
+    case Fault::MuxOutOfRange: return "MUX selector out of range";
+    case Fault::ConversionOverflow: return "conversion overflow";
+    case Fault::StringOverflow: return "string overflow";
+    case Fault::User: return "user fault";
+  }
+  return "?";
+}
+
 struct FaultState {
   Fault first;      // the first fault since the last clear_faults()
   std::uint32_t count; // number of faults raised (saturates at 2^32-1)
