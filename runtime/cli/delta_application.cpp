@@ -267,8 +267,6 @@ SimulatedPlant* DeltaApplication::plant() {
 }
 
 void DeltaApplication::prepare(Runtime& rt) {
-  // Real-time clock: nobody steps the plant between cycles, so it follows the wall clock itself.
-  if (io_) io_->follow_wall_clock(rt.options().clock != Clock::Simulated);
   if (!plc_->resolved) plc_->resolve(rt.variables());
 }
 
@@ -496,9 +494,7 @@ std::string DeltaApplication::summary_json(const Runtime& rt) {
   }
   o << "],\n    \"position_m\": " << vec_json(truth) << ", \"commanded_position_m\": " << vec_json(st_.cmd_pos)
     << ",\n    \"plant\": {\"time_s\": " << num(io_ ? io_->plant().time() : 0.0)
-    << ", \"drive_cycles\": " << (io_ ? io_->drive_cycles() : 0)
-    << ", \"follows_wall_clock\": " << b(io_ && io_->follows_wall_clock())
-    << ", \"clamped_wall_steps\": " << (io_ ? io_->clamped_wall_steps() : 0) << "}"
+    << ", \"drive_cycles\": " << (io_ ? io_->drive_cycles() : 0) << "}"
     << ",\n    \"request\": {\"pick\": " << vec_json(opt_.pick) << ", \"place\": " << vec_json(opt_.place)
     << ", \"height\": " << num(opt_.height) << ", \"period\": " << num(opt_.motion_time) << ", \"dwell\": " << num(opt_.dwell)
     << ", \"cycles\": " << opt_.cycles << "}}";

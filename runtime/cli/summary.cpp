@@ -63,6 +63,7 @@ void write_summary_json(std::ostream& os, const Runtime& rt, const RunInfo& info
     os << "  \"realtime\": {\"memory_locked\": " << b(st.memory_locked) << ", \"sched_fifo\": " << b(st.sched_fifo)
        << ", \"timer_slack\": " << b(st.timer_slack) << ", \"pinned\": " << b(st.pinned)
        << ", \"cpu_dma_latency_0\": " << b(st.cpu_dma_latency)
+       << ", \"plant_gaps_clamped\": " << st.plant_gaps_clamped
        << ", \"degraded\": " << b(st.degraded()) << ", \"warnings\": [";
     for (std::size_t i = 0; i < st.warnings.size(); ++i) os << (i ? ", " : "") << json_string(st.warnings[i]);
     os << "]},\n";

@@ -1,8 +1,6 @@
 // deltaplc-runtime: PlantIo — the plant's PDOs copied to and from the process image.
 #include "deltaplc/runtime/plant_io.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -29,20 +27,6 @@ T get(const std::uint8_t* area, std::size_t size, std::size_t offset) {
 PlantIo::PlantIo(const sim::plant::PlantConfig& config) : plant_(config) {}
 
 void PlantIo::read_inputs(IoImage& image) {
-  if (follow_wall_) {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    const std::int64_t now = std::int64_t(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-    if (last_read_ns_ >= 0) {
-      std::int64_t dt = now - last_read_ns_;
-      if (dt > kMaxWallStepNs) {
-        dt = kMaxWallStepNs;
-        ++clamped_;
-      }
-      if (dt > 0) advance(dt);
-    }
-    last_read_ns_ = now;
-  }
   std::uint8_t* in = image.data(IoArea::Input);
   const std::size_t n = image.size(IoArea::Input);
   for (int i = 0; i < 3; ++i) {

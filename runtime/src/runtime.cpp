@@ -527,22 +527,7 @@ struct Runtime::Impl {
       const std::int64_t release = t.next_release;
       sleep_or_stop(epoch + release);
       if (stop_flag.load(std::memory_order_relaxed)) break;
-      const std::int64_t start = os::monotonic_ns();
-      t.busy_release.store(release, std::memory_order_relaxed);
-      t.busy_since.store(start, std::memory_order_release);
-      const bool ran = program_part(t, release, start - epoch);
-      output_part(t);
-      const std::int64_t end = os::monotonic_ns();
-      t.busy_since.store(0, std::memory_order_release);
-      if (ran) {
-        t.exec.record(end - start);
-        t.jitter.record(start - (epoch + release));
-      }
-      if (t.index == io_task) {
-        app.io_cycle_done(online, release);
-        sample_triggers(end - epoch);
-      }
-      after_cycle(t, release, end - start, end - epoch, ran);
+      realtime_cycle(t, release);
     }
   }
 
@@ -552,20 +537,44 @@ struct Runtime::Impl {
       while (sem_wait(&t.wake) != 0 && errno == EINTR) {
       }
       if (stop_flag.load(std::memory_order_relaxed)) break;
-      const std::int64_t release = t.next_release;
-      const std::int64_t start = os::monotonic_ns();
-      t.busy_release.store(release, std::memory_order_relaxed);
-      t.busy_since.store(start, std::memory_order_release);
-      const bool ran = program_part(t, release, start - epoch);
-      output_part(t);
-      const std::int64_t end = os::monotonic_ns();
-      t.busy_since.store(0, std::memory_order_release);
-      if (ran) {
-        t.exec.record(end - start);
-        t.jitter.record(start - (epoch + release));
-      }
-      after_cycle(t, release, end - start, end - epoch, ran);
+      realtime_cycle(t, t.next_release);
     }
+  }
+
+  // One cycle on the real-time clock, released at `release` (task time since the epoch).
+  void realtime_cycle(Task& t, std::int64_t release) {
+    const std::int64_t start = os::monotonic_ns();
+    t.busy_release.store(release, std::memory_order_relaxed);
+    t.busy_since.store(start, std::memory_order_release);
+    const bool io = t.index == io_task;
+    if (io) advance_plant_to_wall(start - epoch);
+    const bool ran = program_part(t, release, start - epoch);
+    output_part(t);
+    const std::int64_t end = os::monotonic_ns();
+    t.busy_since.store(0, std::memory_order_release);
+    if (ran) {
+      t.exec.record(end - start);
+      t.jitter.record(start - (epoch + release));
+    }
+    if (io) {
+      app.io_cycle_done(online, release);
+      sample_triggers(end - epoch);
+    }
+    after_cycle(t, release, end - start, end - epoch, ran);
+  }
+
+  // Real-time clock with a simulated plant (virtual commissioning): nothing steps it between cycles,
+  // so the I/O task brings it to the wall-clock time before reading its inputs. Its cost is part of
+  // the cycle; a gap longer than kMaxPlantGapNs (a stopped process, a debugger) is simulated as
+  // kMaxPlantGapNs and counted.
+  static constexpr std::int64_t kMaxPlantGapNs = 100'000'000;
+  void advance_plant_to_wall(std::int64_t now) {
+    if (!plant) return;
+    if (now - plant_time > kMaxPlantGapNs) {
+      plant_time = now - kMaxPlantGapNs;
+      ++status.plant_gaps_clamped;
+    }
+    advance_plant(now);
   }
 
   void monitor_main() {

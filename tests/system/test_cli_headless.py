@@ -68,8 +68,8 @@ rc, out, err = run("--io", "sim", "--clock", "realtime", "--run-for", "3s", "--a
 check(rc == 0, f"real-time run exits 0 (got {rc}: {err})")
 d = json.loads(out)
 a = d["application_summary"]
-check(a["plant"]["follows_wall_clock"], "the plant follows the wall clock under --clock realtime")
-check(2.5 < a["plant"]["time_s"] < 4.5, f"plant time ~ wall time ({a['plant']['time_s']} s for a 3 s run)")
+check(d["clock"] == "realtime" and d["realtime"]["plant_gaps_clamped"] == 0, "real-time clock, no plant gap")
+check(2.5 < a["plant"]["time_s"] < 4.5, f"the plant follows the wall clock ({a['plant']['time_s']} s in a 3 s run)")
 check(d["fault"] is None and a["faults"]["error_stops"] == 0, f"no fault in real time ({d['fault']}, {a['faults']})")
 check(a["position_m"][2] < 0.695, f"homing moved the arms up (z {a['position_m'][2]})")
 check(d["shutdown"]["controlled_stop"] == "done" and d["shutdown"]["outputs_safe"], "graceful real-time shutdown")

@@ -31,7 +31,9 @@
 // otherwise, the plant is advanced between cycles; optionally paced to the wall clock.
 // Realtime — one thread per task sleeping with clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME),
 // SCHED_FIFO and mlockall when permitted (otherwise a warning and a degraded mode), timer slack
-// 1 ns, /dev/cpu_dma_latency held at 0, plus a watchdog thread that catches hung cycles.
+// 1 ns, /dev/cpu_dma_latency held at 0, plus a watchdog thread that catches hung cycles; a
+// simulated plant (virtual commissioning) is advanced to the wall clock by the I/O task before it
+// reads the inputs.
 #pragma once
 
 #include <cstddef>
@@ -90,6 +92,9 @@ struct RealtimeStatus {
   bool timer_slack = false;  // PR_SET_TIMERSLACK 1 accepted by every task thread
   bool pinned = false;
   bool cpu_dma_latency = false;  // deep idle states held off
+  // With a simulated plant: I/O cycles that found the plant more than 100 ms behind the wall clock
+  // (simulated as 100 ms).
+  std::uint64_t plant_gaps_clamped = 0;
   bool degraded() const noexcept { return !memory_locked || !sched_fifo; }
   std::vector<std::string> warnings;
 };

@@ -3,13 +3,8 @@
 //   inputs  drive i (0-based) TxPDO at byte 32·i, e-stop circuit closed at %IX96.0,
 //   outputs drive i RxPDO at byte 16·i.
 // advance(ns) steps the plant in whole 125 µs drive cycles (a remainder is carried over), so one
-// 1 ms I/O cycle is 8 drive cycles. The simulated clock calls advance() between cycles. Under the
-// real-time clock nothing calls advance(): with follow_wall_clock(true) read_inputs() itself first
-// steps the plant by the CLOCK_MONOTONIC time since the previous read (virtual commissioning: the
-// plant runs in the I/O task's thread, its cost is part of the cycle, and release jitter reaches
-// the physics as it would on a real machine). A gap longer than kMaxWallStepNs (a stopped process,
-// a debugger) is simulated as kMaxWallStepNs and counted. Not thread-safe beyond what the runtime
-// guarantees for drivers (one caller at a time).
+// 1 ms I/O cycle is 8 drive cycles. The runtime calls it between cycles on the simulated clock and
+// from the I/O task before read_inputs on the real-time clock; one caller at a time.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,12 +32,6 @@ class PlantIo final : public IoDriver, public SimulatedPlant {
   void read_inputs(IoImage& image) override;
   void write_outputs(const IoImage& image) override;
   void advance(std::int64_t ns) override;
-
-  static constexpr std::int64_t kMaxWallStepNs = 100'000'000;
-  // Real-time clock: step the plant by wall time at each read_inputs (see above).
-  void follow_wall_clock(bool on) noexcept { follow_wall_ = on; last_read_ns_ = -1; }
-  bool follows_wall_clock() const noexcept { return follow_wall_; }
-  std::uint64_t clamped_wall_steps() const noexcept { return clamped_; }
 
   // The e-stop circuit: open (pressed) reads %IX96.0 = FALSE from the next read_inputs on.
   void set_estop_pressed(bool pressed) noexcept { estop_pressed_ = pressed; }
@@ -74,9 +63,6 @@ class PlantIo final : public IoDriver, public SimulatedPlant {
   double peak_torque_ = 0.0;
   std::uint64_t failed_steps_ = 0;
   std::uint64_t steps_ = 0;
-  bool follow_wall_ = false;
-  std::int64_t last_read_ns_ = -1;
-  std::uint64_t clamped_ = 0;
 };
 
 }  // namespace deltaplc::runtime
