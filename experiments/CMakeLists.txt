@@ -8,7 +8,7 @@ add_library(deltaplc_experiments STATIC
   src/figures.cpp
 )
 target_include_directories(deltaplc_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(deltaplc_experiments PUBLIC deltaplc_st deltaplc_plant PRIVATE deltaplc_plot)
+target_link_libraries(deltaplc_experiments PUBLIC deltaplc_st deltaplc_plant PRIVATE deltaplc_plot deltaplc_st_eigen)
 
 add_executable(deltaplc-experiments src/main.cpp)
 target_link_libraries(deltaplc-experiments PRIVATE deltaplc_experiments)

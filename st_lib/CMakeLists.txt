@@ -6,3 +6,8 @@ list(SORT _st_lib_sources)
 set(DELTAPLC_ST_LIB_SOURCES ${_st_lib_sources} CACHE INTERNAL "st_lib sources")
 
 stc_add_library(deltaplc_st SOURCES ${DELTAPLC_ST_LIB_SOURCES} NAMESPACE deltaplc_st)
+
+# Eigen ↔ deltaplc_st conversions for the C++ that calls st_lib (header only).
+add_library(deltaplc_st_eigen INTERFACE)
+target_include_directories(deltaplc_st_eigen INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/interop/include)
+target_link_libraries(deltaplc_st_eigen INTERFACE deltaplc_st Eigen3::Eigen)

@@ -24,12 +24,13 @@
 
 #include "deltaplc/sim/dynamics.hpp"
 #include "deltaplc/sim/kinematics.hpp"
-#include "deltaplc_st.hpp"
+#include "deltaplc/st_eigen.hpp"
 
 namespace {
 
 using Eigen::Vector3d;
-using Joint3 = iec::Array<iec::LREAL, 1, 3>;
+using deltaplc::st_eigen::Joint3;
+using deltaplc::st_eigen::to_joint;
 
 constexpr std::size_t kRing = 1024;  // power of two: the index wraps with a mask
 
@@ -40,14 +41,6 @@ struct Sample {
   deltaplc_st::ST_Vec3 sX, sXd, sXdd;
   Joint3 sq, sqd, sqdd;
 };
-
-Joint3 joint(const Vector3d& v) {
-  Joint3 a{};
-  a[1] = v(0);
-  a[2] = v(1);
-  a[3] = v(2);
-  return a;
-}
 
 const deltaplc::sim::RobotParams kParams = deltaplc::sim::robot_params();
 const deltaplc_st::ST_DeltaGeometry kGeo = deltaplc_st::F_DeltaGeometryThesis();
@@ -77,9 +70,9 @@ const std::vector<Sample>& samples() {
       s.sX = deltaplc_st::F_Vec3(s.X(0), s.X(1), s.X(2));
       s.sXd = deltaplc_st::F_Vec3(s.Xd(0), s.Xd(1), s.Xd(2));
       s.sXdd = deltaplc_st::F_Vec3(s.Xdd(0), s.Xdd(1), s.Xdd(2));
-      s.sq = joint(s.q);
-      s.sqd = joint(s.qd);
-      s.sqdd = joint(s.qdd);
+      s.sq = to_joint(s.q);
+      s.sqd = to_joint(s.qd);
+      s.sqdd = to_joint(s.qdd);
       out.push_back(s);
     }
     return out;

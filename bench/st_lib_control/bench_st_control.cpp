@@ -18,12 +18,13 @@
 #include <vector>
 
 #include "deltaplc/sim/kinematics.hpp"
-#include "deltaplc_st.hpp"
+#include "deltaplc/st_eigen.hpp"
 
 namespace {
 
 using Eigen::Vector3d;
-using Joint3 = iec::Array<iec::LREAL, 1, 3>;
+using deltaplc::st_eigen::Joint3;
+using deltaplc::st_eigen::to_joint;
 
 constexpr std::size_t kRing = 1024;  // power of two: the index wraps with a mask
 
@@ -32,14 +33,6 @@ struct Sample {
   Joint3 q, qd;                     // measured
   Joint3 qdes;                      // IK of the desired position (cascade set point)
 };
-
-Joint3 joint(const Vector3d& v) {
-  Joint3 a{};
-  a[1] = v(0);
-  a[2] = v(1);
-  a[3] = v(2);
-  return a;
-}
 
 const std::vector<Sample>& samples() {
   static const std::vector<Sample> ring = [] {
@@ -59,9 +52,9 @@ const std::vector<Sample>& samples() {
       s.Vd = deltaplc_st::F_Vec3(2.0 * u(rng), 2.0 * u(rng), 0.5 * u(rng));
       s.Ad = deltaplc_st::F_Vec3(30.0 * u(rng), 30.0 * u(rng), 10.0 * u(rng));
       const double a = u(rng), b = u(rng), c = u(rng);
-      s.qd = joint(5.0 * Vector3d(a, b, c));
-      s.q = joint(ikm.q);
-      s.qdes = joint(ikd.q);
+      s.qd = to_joint(5.0 * Vector3d(a, b, c));
+      s.q = to_joint(ikm.q);
+      s.qdes = to_joint(ikd.q);
       out.push_back(s);
     }
     return out;

@@ -5,28 +5,18 @@
 #include <stdexcept>
 
 #include "deltaplc/sim/kinematics.hpp"
+#include "deltaplc/st_eigen.hpp"
 #include "deltaplc/sim/plant/plant.hpp"
 
 namespace deltaplc::experiments {
 
 namespace st = deltaplc_st;
 namespace plant = deltaplc::sim::plant;
-using Joint3 = iec::Array<iec::LREAL, 1, 3>;
-
-namespace {
-
-st::ST_Vec3 to_vec(const Vector3d& v) { return st::F_Vec3(v(0), v(1), v(2)); }
-Vector3d from_vec(const st::ST_Vec3& v) { return {v.X, v.Y, v.Z}; }
-Joint3 to_joint(const Vector3d& v) {
-  Joint3 a{};
-  a[1] = v(0);
-  a[2] = v(1);
-  a[3] = v(2);
-  return a;
-}
-Vector3d from_joint(const Joint3& a) { return {a[1], a[2], a[3]}; }
-
-}  // namespace
+using st_eigen::from_joint;
+using st_eigen::from_vec;
+using st_eigen::Joint3;
+using st_eigen::to_joint;
+using st_eigen::to_vec;
 
 const char* to_string(ControllerKind k) {
   switch (k) {

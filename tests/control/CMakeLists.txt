@@ -4,5 +4,5 @@
 include(GoogleTest)
 
 add_executable(test_control test_closed_loop.cpp test_cascade_tuning.cpp)
-target_link_libraries(test_control PRIVATE deltaplc_st deltaplc_sim GTest::gtest_main)
+target_link_libraries(test_control PRIVATE deltaplc_st_eigen deltaplc_sim GTest::gtest_main)
 gtest_discover_tests(test_control TEST_PREFIX "control." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

@@ -22,22 +22,15 @@
 
 #include "deltaplc/sim/dynamics.hpp"
 #include "deltaplc/sim/kinematics.hpp"
-#include "deltaplc_st.hpp"
+#include "deltaplc/st_eigen.hpp"
 
 namespace deltaplc::control_test {
 
 using Eigen::Vector3d;
-using Joint3 = iec::Array<iec::LREAL, 1, 3>;
-
-inline Joint3 to_joint(const Vector3d& v) {
-  Joint3 a{};
-  a[1] = v(0);
-  a[2] = v(1);
-  a[3] = v(2);
-  return a;
-}
-inline Vector3d from_joint(const Joint3& a) { return {a[1], a[2], a[3]}; }
-inline deltaplc_st::ST_Vec3 to_vec(const Vector3d& v) { return deltaplc_st::F_Vec3(v(0), v(1), v(2)); }
+using st_eigen::from_joint;
+using st_eigen::Joint3;
+using st_eigen::to_joint;
+using st_eigen::to_vec;
 
 constexpr double kControlPeriod = 1e-3;  // s
 constexpr int kSubsteps = 8;             // 8 x 125 µs per control period

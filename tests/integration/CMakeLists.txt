@@ -4,12 +4,12 @@
 include(GoogleTest)
 
 add_executable(test_st_vs_sim test_st_vs_sim.cpp)
-target_link_libraries(test_st_vs_sim PRIVATE deltaplc_st deltaplc_sim GTest::gtest_main)
+target_link_libraries(test_st_vs_sim PRIVATE deltaplc_st_eigen deltaplc_sim GTest::gtest_main)
 gtest_discover_tests(test_st_vs_sim TEST_PREFIX "integration.st_vs_sim." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120)
 
 add_executable(test_simplified_vs_full test_simplified_vs_full.cpp)
-target_link_libraries(test_simplified_vs_full PRIVATE deltaplc_st Eigen3::Eigen GTest::gtest_main)
+target_link_libraries(test_simplified_vs_full PRIVATE deltaplc_st_eigen GTest::gtest_main)
 target_compile_definitions(test_simplified_vs_full PRIVATE
                            DELTAPLC_REPORT_DIR="${CMAKE_BINARY_DIR}/reports")
 gtest_discover_tests(test_simplified_vs_full TEST_PREFIX "integration.simplified_vs_full."

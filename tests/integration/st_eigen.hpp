@@ -1,31 +1,18 @@
-// Conversions between the compiled ST library's types (deltaplc_st, arrays indexed 1..3) and
-// Eigen, for the integration tests. Data conversion only.
+// The integration tests' helpers: the Eigen conversions of deltaplc/st_eigen.hpp and a parameter set.
 #pragma once
 
 #include <Eigen/Core>
 
-#include "deltaplc_st.hpp"
+#include "deltaplc/st_eigen.hpp"
 
 namespace deltaplc::integration {
 
-using Joint3 = iec::Array<iec::LREAL, 1, 3>;
-
-inline Joint3 to_joint(const Eigen::Vector3d& v) {
-  Joint3 a{};
-  a[1] = v(0);
-  a[2] = v(1);
-  a[3] = v(2);
-  return a;
-}
-inline Eigen::Vector3d from_joint(const Joint3& a) { return {a[1], a[2], a[3]}; }
-inline deltaplc_st::ST_Vec3 to_vec(const Eigen::Vector3d& v) { return deltaplc_st::F_Vec3(v(0), v(1), v(2)); }
-inline Eigen::Vector3d from_vec(const deltaplc_st::ST_Vec3& v) { return {v.X, v.Y, v.Z}; }
-inline Eigen::Matrix3d from_mat(const deltaplc_st::ST_Mat3& m) {
-  Eigen::Matrix3d r;
-  for (int i = 1; i <= 3; ++i)
-    for (int j = 1; j <= 3; ++j) r(i - 1, j - 1) = m.M[i][j];
-  return r;
-}
+using st_eigen::from_joint;
+using st_eigen::from_mat;
+using st_eigen::from_vec;
+using st_eigen::Joint3;
+using st_eigen::to_joint;
+using st_eigen::to_vec;
 
 /// The thesis robot parameters without friction (Kv = Fc = 0).
 inline deltaplc_st::ST_DeltaMass robot_mass_frictionless() {
