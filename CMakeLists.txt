@@ -22,6 +22,9 @@ if(DELTAPLC_SANITIZE)
 endif()
 
 enable_testing()
+# The host-side Python venv made by `make deps` (scripts/python-env.sh, requirements.txt): Python tests
+# that need a pinned PyPI package run with this interpreter.
+set(DELTAPLC_VENV_PYTHON ${CMAKE_BINARY_DIR}/venv/bin/python)
 find_package(GTest REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

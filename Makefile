@@ -14,6 +14,7 @@ all: build
 
 deps:
 	@scripts/install-deps.sh
+	@scripts/python-env.sh $(BUILD)/venv
 
 $(BUILD)/build.ninja: | deps
 	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_FLAGS) >/dev/null
