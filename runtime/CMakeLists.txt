@@ -31,6 +31,7 @@ add_library(deltaplc_runtime_cli STATIC
   cli/command_line.cpp
   cli/applications.cpp
   cli/delta_application.cpp
+  cli/delta_checks.cpp
   cli/fixture_application.cpp
   cli/front_end.cpp
   cli/summary.cpp)

@@ -1,6 +1,10 @@
 #include "command_line.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "deltaplc/runtime/runtime.hpp"
 
 namespace deltaplc::runtime::cli {
 
@@ -46,8 +50,10 @@ void CommandLine::parse(int argc, char** argv) const {
     }
     try {
       o->on(value);
-    } catch (const UsageError&) {
-      throw;
+    } catch (const UsageError& e) {
+      // a message that names its option already stands alone
+      if (std::string(e.what()).rfind("--", 0) == 0) throw;
+      throw UsageError("--" + name + " " + value + ": " + e.what());
     } catch (const std::exception& e) {
       throw UsageError("--" + name + " " + value + ": " + e.what());
     }
@@ -74,6 +80,39 @@ std::string CommandLine::help() const {
     s += "\n";
   }
   return s;
+}
+
+std::int64_t duration_in(const std::string& v, std::int64_t min_ns, std::int64_t max_ns) {
+  std::int64_t ns = 0;
+  try {
+    ns = parse_duration(v);
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+  if (ns < min_ns || ns > max_ns)
+    throw UsageError("'" + v + "' is outside " + format_duration(min_ns) + " .. " + format_duration(max_ns));
+  return ns;
+}
+
+double finite_number(const std::string& v) {
+  const char* s = v.c_str();
+  char* end = nullptr;
+  const double x = std::strtod(s, &end);
+  if (v.empty() || end == s || *end != '\0') throw UsageError("'" + v + "' is not a number");
+  if (!std::isfinite(x)) throw UsageError("'" + v + "' is not a finite number");
+  return x;
+}
+
+double finite_seconds(const std::string& v) {
+  const char* s = v.c_str();
+  char* end = nullptr;
+  std::strtod(s, &end);
+  if (!v.empty() && end != s && *end == '\0') return finite_number(v);
+  try {
+    return static_cast<double>(parse_duration(v)) * 1e-9;
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
 }
 
 }  // namespace deltaplc::runtime::cli

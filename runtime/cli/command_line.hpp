@@ -1,6 +1,7 @@
 // deltaplc-runtime front end: a small long-option parser that applications can extend.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -37,5 +38,14 @@ class CommandLine {
   const Option* find(const std::string& name) const;
   std::vector<Option> options_;
 };
+
+// Option values, checked before anything starts (each throws UsageError with the reason):
+// a duration ("20s", "500ms", "T#1m") within [min_ns, max_ns] — 0, negative, out-of-range and
+// malformed values are refused with both bounds named;
+std::int64_t duration_in(const std::string& v, std::int64_t min_ns, std::int64_t max_ns);
+// a finite number using the whole text ("0.3", "-1e-3"; "nan", "inf", "1e999", "3x" refused);
+double finite_number(const std::string& v);
+// seconds as a plain finite number ("0.3") or as a duration ("300ms").
+double finite_seconds(const std::string& v);
 
 }  // namespace deltaplc::runtime::cli

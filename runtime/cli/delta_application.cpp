@@ -10,6 +10,7 @@
 
 #include "deltaplc/runtime/configuration.hpp"
 #include "deltaplc/runtime/value.hpp"
+#include "delta_checks.hpp"
 #include "deltaplc_plc.hpp"
 #include "summary.hpp"
 
@@ -79,14 +80,14 @@ void reset_plc_globals() {
 }
 
 double parse_number(const std::string& v, const char* what) {
-  const char* s = v.c_str();
-  char* end = nullptr;
-  const double x = std::strtod(s, &end);
-  if (v.empty() || end == s || *end != '\0') throw UsageError(std::string(what) + ": '" + v + "' is not a number");
-  return x;
+  try {
+    return finite_number(v);
+  } catch (const UsageError& e) {
+    throw UsageError(std::string(what) + ": " + e.what());
+  }
 }
 
-// "X,Y,Z" (NaN and inf pass: the PLC validates the values, the host only the syntax).
+// "X,Y,Z", three finite numbers (their range is checked by the PLC's own F_CheckPickPlace at start).
 Vec3 parse_vec3(const std::string& v, const char* what) {
   Vec3 r{};
   std::size_t pos = 0;
@@ -102,12 +103,9 @@ Vec3 parse_vec3(const std::string& v, const char* what) {
 
 // Seconds as a plain number ("0.3") or a duration ("300ms", "T#300ms").
 double parse_seconds(const std::string& v, const char* what) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (!v.empty() && end != v.c_str() && *end == '\0') return x;
   try {
-    return static_cast<double>(parse_duration(v)) * 1e-9;
-  } catch (const std::exception& e) {
+    return finite_seconds(v);
+  } catch (const UsageError& e) {
     throw UsageError(std::string(what) + ": " + e.what());
   }
 }
@@ -224,20 +222,28 @@ void DeltaApplication::add_options(CommandLine& cl) {
   cl.add_option("height", "H", "lift of the path, m (default 0.025)",
                 [this](const std::string& v) { opt_.height = parse_number(v, "--height"); });
   cl.add_option("period", "T|optimal", "stroke time, s or a duration (default optimal: time-optimal plan)",
-                [this](const std::string& v) { opt_.motion_time = v == "optimal" ? 0.0 : parse_seconds(v, "--period"); });
+                [this](const std::string& v) {
+                  if (v == "optimal") {
+                    opt_.motion_time = 0.0;
+                    return;
+                  }
+                  opt_.motion_time = parse_seconds(v, "--period");
+                  if (opt_.motion_time == 0.0) throw UsageError("--period 0: a stroke takes time (--period optimal: the time-optimal one)");
+                });
   cl.add_option("dwell", "T", "dwell at each end, s or a duration (default 0.05)",
                 [this](const std::string& v) { opt_.dwell = parse_seconds(v, "--dwell"); });
   cl.add_option("cycles", "N", "round trips, 0 = until stopped (default 0)", [this](const std::string& v) {
     const double n = parse_number(v, "--cycles");
-    if (n != std::floor(n) || n < -1e9 || n > 1e9) throw UsageError("--cycles: '" + v + "' is not an integer");
+    if (n != std::floor(n) || n < 0 || n > 1e9)
+      throw UsageError("--cycles: '" + v + "' is not a whole number of round trips in 0 .. 1e9");
     opt_.cycles = static_cast<int>(n);
   });
-  cl.add_option("stop-time", "T", "controlled stop time, s (default: the PLC's, 0.2 s)",
+  cl.add_option("stop-time", "T", "controlled stop time, s (0 .. the PLC's StopTimeMax; default 0: the PLC's, 0.2 s)",
                 [this](const std::string& v) { opt_.stop_time = parse_seconds(v, "--stop-time"); });
   cl.add_option("initial-joints", "A,B,C", "plant start pose, joint angles in rad (default: the origin's)",
                 [this](const std::string& v) { opt_.initial_joints = parse_vec3(v, "--initial-joints"); });
   cl.add_option("estop-at", "DURATION", "open the e-stop circuit (%IX96.0 FALSE) at this task time",
-                [this](const std::string& v) { opt_.estop_at_ns = parse_duration(v); });
+                [this](const std::string& v) { opt_.estop_at_ns = duration_in(v, 0, 365LL * 24 * 3600 * 1'000'000'000LL); });
   cl.add_option("friction", "on|off", "joint friction of the plant (default on)", [this](const std::string& v) {
     if (v == "on") opt_.friction = true;
     else if (v == "off") opt_.friction = false;
@@ -266,6 +272,12 @@ SimulatedPlant* DeltaApplication::plant() {
   return io_.get();
 }
 
+void DeltaApplication::check_options() {
+  std::string why = check_stop_time(opt_);
+  if (why.empty() && opt_.auto_sequence) why = check_auto_request(opt_);
+  if (!why.empty()) throw UsageError(why);
+}
+
 void DeltaApplication::prepare(Runtime& rt) {
   if (!plc_->resolved) plc_->resolve(rt.variables());
 }
@@ -286,7 +298,12 @@ bool DeltaApplication::controlled_stop_done(OnlineAccess&) { return step_ == Hos
 
 bool DeltaApplication::finished() const { return step_ == HostStep::Refused; }
 
-int DeltaApplication::exit_status() const { return refused_error_ != 0 ? 3 : 0; }
+std::string DeltaApplication::controlled_stop_problem() const {
+  if (stop_error_ == 0) return "";
+  return std::string("the PLC refused the stop (") + error_name(stop_error_) + "), the drives were disabled while moving";
+}
+
+int DeltaApplication::exit_status() const { return refused_error_ != 0 || stop_error_ != 0 ? 3 : 0; }
 
 void DeltaApplication::read_status(OnlineAccess& online) {
   if (!plc_->resolved) plc_->resolve(online.variables());
@@ -379,6 +396,7 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
       break;
     case HostStep::Stopping: {
       const bool moving = st_.state == kHoming || st_.state == kMoving || st_.state == kStopping;
+      if (stop.error_now() && moving && stop_error_ == 0) stop_error_ = stop.error_id_now();
       if (stop.done_now() || stop.error_now() || !moving) {
         online.set<bool>("G_HostCmd.Stop", false);
         online.set<bool>("G_HostCmd.Power", false);  // the PLC disables the drives
@@ -424,6 +442,8 @@ void DeltaApplication::io_cycle_done(OnlineAccess& online, std::int64_t release_
       m_.track_sum += e;
       ++m_.track_samples;
     }
+    const Eigen::Vector3d xt = io_->plant().platform_position();
+    for (int i = 0; i < 3; ++i) truth_[i].store(xt[i]);
     const double peak = io_->peak_joint_torque();  // over the drive cycles since the last I/O cycle
     m_.peak_torque = std::max(m_.peak_torque, peak);
     if (st_.phase == kPhaseAuto) m_.peak_torque_auto = std::max(m_.peak_torque_auto, peak);
@@ -442,20 +462,24 @@ void DeltaApplication::io_cycle_done(OnlineAccess& online, std::int64_t release_
   if (on_cycle) on_cycle(*this, online, release_ns);
 }
 
+// Fields separated by two spaces, the most important first: the front end keeps the ones that
+// fit the terminal's width.
 std::string DeltaApplication::status_line(const Runtime& rt) {
   const TaskStatistics s = rt.statistics(rt.io_task());
   std::uint64_t overruns = 0;
   for (std::size_t i = 0; i < rt.task_count(); ++i) overruns += i == rt.io_task() ? s.overruns : rt.statistics(i).overruns;
-  char line[400];
+  const Vec3 x = io_ ? Vec3{truth_[0].load(), truth_[1].load(), truth_[2].load()} : st_.pos;  // where the platform is (the plant's; without one the PLC's)
+  char line[480];
   std::snprintf(line, sizeof line,
-                "[%8.2f s] %-14s %-17s host %-8s picks %4d  track %5.2f mm (max %5.2f)  peak torque %5.1f %%  "
-                "cycles %8llu exec p50 %5.1f us max %6.1f us  overruns %llu%s%s",
-                static_cast<double>(rt.now_ns()) * 1e-9, state_name(st_.state), phase_name(st_.phase), to_string(step_),
-                st_.cycles_done, m_.track_samples ? m_.track_mean() * 1e3 : 0.0, m_.track_max * 1e3,
-                m_.peak_torque / kRatedTorque * 100.0, static_cast<unsigned long long>(s.cycles),
-                static_cast<double>(s.exec.percentile(50)) * 1e-3, static_cast<double>(s.exec.max()) * 1e-3,
-                static_cast<unsigned long long>(overruns), st_.estop ? "  E-STOP" : "",
-                st_.error_id ? (std::string("  ") + error_name(st_.error_id)).c_str() : "");
+                "[%8.2f s]  %s/%s%s%s  x %+.3f %+.3f %.3f m  round trips %d  host %s  "
+                "track %.2f mm (max %.2f)  peak torque %.0f %%  exec p50 %.1f max %.1f us  overruns %llu  cycles %llu",
+                static_cast<double>(rt.now_ns()) * 1e-9, state_name(st_.state) + 5 /* "Group" */,
+                phase_name(st_.phase) + 5 /* "Phase" */, st_.estop ? "  E-STOP" : "",
+                st_.error_id ? (std::string("  ") + error_name(st_.error_id)).c_str() : "", x[0], x[1], x[2],
+                st_.cycles_done, to_string(step_), m_.track_samples ? m_.track_mean() * 1e3 : 0.0, m_.track_max * 1e3,
+                m_.peak_torque / kRatedTorque * 100.0, static_cast<double>(s.exec.percentile(50)) * 1e-3,
+                static_cast<double>(s.exec.max()) * 1e-3, static_cast<unsigned long long>(overruns),
+                static_cast<unsigned long long>(s.cycles));
   return line;
 }
 
@@ -474,7 +498,8 @@ std::string DeltaApplication::summary_json(const Runtime& rt) {
     << ", \"error_id\": " << json_string(error_name(st_.error_id))
     << ", \"cmd_error_id\": " << json_string(error_name(st_.cmd_error_id))
     << ", \"refused\": " << (refused_error_ ? json_string(error_name(refused_error_)) : "null")
-    << ",\n    \"motion_cycles\": " << st_.motion_cycles << ", \"picks_completed\": " << st_.cycles_done
+    << ",\n    \"motion_cycles\": " << st_.motion_cycles << ", \"round_trips_completed\": " << st_.cycles_done
+    << ", \"picks_completed\": " << st_.cycles_done
     << ", \"stroke_time_s\": " << num(st_.plan_t) << ", \"stroke_af\": " << num(st_.plan_af)
     << ", \"time_to_ready_s\": " << (m_.ready_at_ns >= 0 ? num(static_cast<double>(m_.ready_at_ns) * 1e-9) : "null")
     << ",\n    \"tracking_error_mm\": {\"max\": " << num(m_.track_max * 1e3) << ", \"mean\": " << num(m_.track_mean() * 1e3)
@@ -504,7 +529,7 @@ std::string DeltaApplication::summary_json(const Runtime& rt) {
 std::string DeltaApplication::summary_text(const Runtime&) {
   char buf[600];
   std::snprintf(buf, sizeof buf,
-                "  robot: %s / %s, host %s%s%s; picks completed %d; tracking error max %.2f mm, mean %.2f mm (auto); "
+                "  robot: %s / %s, host %s%s%s; round trips completed %d; tracking error max %.2f mm, mean %.2f mm (auto); "
                 "peak torque %.1f %% of rated (auto %.1f %%); error stops %llu, command errors %zu\n",
                 state_name(st_.state), phase_name(st_.phase), to_string(step_), refused_error_ ? ", refused: " : "",
                 refused_error_ ? error_name(refused_error_) : "", st_.cycles_done, m_.track_max * 1e3,

@@ -99,6 +99,7 @@ class DeltaApplication final : public HostedApplication {
   void add_options(CommandLine& cl) override;
   IoDriver& io_driver() override;
   SimulatedPlant* plant() override;
+  void check_options() override;
   void prepare(Runtime& rt) override;
   void begin_controlled_stop(OnlineAccess& online) override;
   bool controlled_stop_done(OnlineAccess& online) override;
@@ -108,6 +109,7 @@ class DeltaApplication final : public HostedApplication {
   std::string summary_json(const Runtime& rt) override;
   std::string summary_text(const Runtime& rt) override;
   bool finished() const override;
+  std::string controlled_stop_problem() const override;
   int exit_status() const override;
 
   // For tests and tools.
@@ -142,6 +144,7 @@ class DeltaApplication final : public HostedApplication {
   std::atomic<bool> stop_requested_{false};
   bool cmd_busy_seen_ = false;  // the running command was seen Busy (else an Error is a refusal)
   GroupStatus st_;
+  std::array<std::atomic<double>, 3> truth_{};  // the plant's platform position at the last I/O cycle, m
   DeltaMetrics m_;
   std::vector<Transition> transitions_;
   std::array<bool, 5> error_seen_{};  // last Error output per block
@@ -149,6 +152,7 @@ class DeltaApplication final : public HostedApplication {
   std::uint32_t heartbeat_ = 0;
   bool faulted_ = false;
   int refused_error_ = 0;
+  int stop_error_ = 0;  // ErrorID of a Stop the PLC refused while the robot moved
 };
 
 std::unique_ptr<HostedApplication> make_delta_application();

@@ -2,10 +2,13 @@
 #include "front_end.hpp"
 
 #include <signal.h>
+#include <sys/ioctl.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -41,6 +44,13 @@ struct Settings {
   std::int64_t stop_timeout = 2'000'000'000;
 };
 
+// Bounds of the duration options (a value outside them is refused before anything starts).
+constexpr std::int64_t kMaxRun = 365LL * 24 * 3600 * 1'000'000'000LL;  // --run-for
+constexpr std::int64_t kMinPeriod = 1'000'000;                         // 1 ms: --watch-period, --status-period, --stop-timeout
+constexpr std::int64_t kMaxPeriod = 3600LL * 1'000'000'000LL;          // 1 h
+constexpr std::int64_t kMaxWatchdog = 60LL * 1'000'000'000LL;          // --watchdog
+constexpr std::int64_t kMaxStopTimeout = 60LL * 1'000'000'000LL;       // --stop-timeout
+
 std::pair<std::string, std::string> assignment(const std::string& v) {
   const std::size_t eq = v.find('=');
   if (eq == std::string::npos || eq == 0) throw UsageError("expected VAR=VALUE, got '" + v + "'");
@@ -63,24 +73,23 @@ void add_generic_options(CommandLine& cl, Settings& s) {
     else if (v == "realtime") s.rt.clock = Clock::Realtime;
     else throw UsageError("--clock must be simulated or realtime, not '" + v + "'");
   });
-  cl.add_option("run-for", "DURATION", "stop after this much task time (20s, 500ms, T#1m); default: until SIGINT/SIGTERM",
-                [&s](const std::string& v) { s.run_for = parse_duration(v); });
+  cl.add_option("run-for", "DURATION",
+                "stop after this much task time (20s, 500ms, T#1m; 1ns .. 365d); default: until SIGINT/SIGTERM/SIGHUP",
+                [&s](const std::string& v) {
+                  s.run_for = duration_in(v, 0, kMaxRun);
+                  if (s.run_for == 0) throw UsageError("a run of no time runs no cycle; omit --run-for to run until a signal");
+                });
   cl.add_flag("pace", "simulated clock: pace simulated time to the wall clock", [&s] { s.rt.pace = true; });
   cl.add_flag("json", "print the summary as JSON on stdout", [&s] { s.json = true; });
   cl.add_flag("help", "this text", [&s] { s.help = true; });
   cl.add_section("online");
   cl.add_option("watch", "VAR", "print VAR's value live (repeatable)", [&s](const std::string& v) { s.watch.push_back(v); });
-  cl.add_option("watch-period", "DURATION", "--watch period (default 100ms; task time)",
-                [&s](const std::string& v) {
-                  s.watch_period = parse_duration(v);
-                  if (s.watch_period <= 0) throw UsageError("the period must be > 0");
-                });
+  cl.add_option("watch-period", "DURATION", "--watch period (default 100ms; task time; 1ms .. 1h)",
+                [&s](const std::string& v) { s.watch_period = duration_in(v, kMinPeriod, kMaxPeriod); });
   cl.add_option("status-period", "DURATION",
-                "print the application's live status line every DURATION of task time (e.g. 250ms; default off)",
-                [&s](const std::string& v) {
-                  s.status_period = parse_duration(v);
-                  if (s.status_period <= 0) throw UsageError("the period must be > 0");
-                });
+                "print the application's live status line every DURATION of task time (e.g. 250ms; 1ms .. 1h;\n"
+                "default off); on a terminal it is redrawn in place and fits the terminal's width",
+                [&s](const std::string& v) { s.status_period = duration_in(v, kMinPeriod, kMaxPeriod); });
   cl.add_option("force", "VAR=VALUE", "force VAR from the first cycle on (repeatable)",
                 [&s](const std::string& v) { s.force.push_back(assignment(v)); });
   cl.add_option("set", "VAR=VALUE", "write VAR once at the first cycle (repeatable)",
@@ -98,15 +107,14 @@ void add_generic_options(CommandLine& cl, Settings& s) {
                     s.rt.watchdog.enabled = false;
                     return;
                   }
-                  s.rt.watchdog.limit_ns = parse_duration(v);
-                  if (s.rt.watchdog.limit_ns <= 0) throw UsageError("the limit must be > 0");
+                  s.rt.watchdog.limit_ns = duration_in(v, 1, kMaxWatchdog);
                 });
   cl.add_option("overrun-limit", "N", "consecutive overruns that fault (default 3, 0: never)",
                 [&s](const std::string& v) { s.rt.watchdog.overrun_limit = parse_int(v, 0, 1000000); });
   cl.add_flag("stop-on-program-fault", "a program fault (division by zero ...) stops the program",
               [&s] { s.rt.stop_on_program_fault = true; });
-  cl.add_option("stop-timeout", "DURATION", "time allowed for the controlled stop at shutdown (default 2s)",
-                [&s](const std::string& v) { s.stop_timeout = parse_duration(v); });
+  cl.add_option("stop-timeout", "DURATION", "time allowed for the controlled stop at shutdown (default 2s; 1ms .. 60s)",
+                [&s](const std::string& v) { s.stop_timeout = duration_in(v, kMinPeriod, kMaxStopTimeout); });
 }
 
 const ApplicationEntry* find_app(const std::string& name) {
@@ -133,17 +141,72 @@ std::string watch_line(Runtime& rt, const std::vector<std::string>& names) {
   return s;
 }
 
-// The live status line: rewritten in place on a terminal, one plain line per update otherwise
-// (stderr when stdout carries the JSON summary).
+// Exit status when stdout cannot be written (a closed pipe, a full disk); see --help.
+constexpr int kExitOutput = 4;
+
+// Flushes stdout: "" or why it cannot be written (EPIPE after `| head` — SIGPIPE is ignored —,
+// ENOSPC on /dev/full).
+std::string flush_stdout() {
+  errno = 0;
+  std::cout.flush();
+  const bool bad = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!bad) return "";
+  return std::strerror(errno ? errno : EIO);
+}
+
+// The visible width of the terminal on fd (TIOCGWINSZ, asked at every update so that a resize
+// takes effect), $COLUMNS, or 80.
+std::size_t terminal_width(int fd) {
+  winsize ws{};
+  if (ioctl(fd, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0) return ws.ws_col;
+  if (const char* c = std::getenv("COLUMNS"))
+    if (const int n = std::atoi(c); n > 0) return static_cast<std::size_t>(n);
+  return 80;
+}
+
+std::size_t display_width(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xC0) != 0x80;  // UTF-8: count the first byte of each character
+  return n;
+}
+
+// The status line's fields (separated by two spaces, most important first) that fit in `width`
+// columns: whole fields only, never a wrapped line.
+std::string fit_status(const std::string& line, std::size_t width) {
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < line.size()) {
+    std::size_t end = line.find("  ", pos);
+    if (end == std::string::npos) end = line.size();
+    const std::string field = line.substr(pos, end - pos);
+    pos = line.find_first_not_of(' ', end);
+    if (pos == std::string::npos) pos = line.size();
+    if (field.empty()) continue;
+    const std::string next = out.empty() ? field : out + "  " + field;
+    if (display_width(next) > width) break;
+    out = next;
+  }
+  if (out.empty()) out = line.substr(0, width);  // not even the first field fits
+  return out;
+}
+
+// The live status line: redrawn in place on a terminal, cut to its width (whole fields, one
+// column to spare so the cursor never wraps); one plain line per update otherwise (stderr when
+// stdout carries the JSON summary).
 class StatusPrinter {
  public:
   explicit StatusPrinter(bool json) : out_(json ? stderr : stdout), tty_(isatty(fileno(out_)) == 1) {}
-  void show(const std::string& line) {
-    if (line.empty()) return;
-    if (tty_) std::fprintf(out_, "\r\033[K%s", line.c_str());
-    else std::fprintf(out_, "%s\n", line.c_str());
-    std::fflush(out_);
+  // False when the output cannot be written.
+  bool show(const std::string& line) {
+    if (line.empty()) return true;
+    if (tty_) {
+      const std::size_t w = terminal_width(fileno(out_));
+      std::fprintf(out_, "\r\033[K%s", fit_status(line, w > 1 ? w - 1 : 1).c_str());
+    } else {
+      std::fprintf(out_, "%s\n", line.c_str());
+    }
     shown_ = true;
+    return std::fflush(out_) == 0 && !std::ferror(out_);
   }
   void end() {
     if (tty_ && shown_) std::fprintf(out_, "\n");
@@ -156,9 +219,45 @@ class StatusPrinter {
   bool shown_ = false;
 };
 
+// SIGINT (Ctrl-C), SIGTERM (kill, systemd) and SIGHUP (the terminal closed) all end the run
+// with the controlled stop.
+sigset_t stop_signal_set() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+  return set;
+}
+
+const char* signal_name(int sig) {
+  switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "a signal";
+  }
+}
+
+// `status`, unless what was written to stdout was lost: then a message on stderr and exit 4.
+int exit_after_output(int status) {
+  const std::string e = flush_stdout();
+  if (e.empty()) return status;
+  std::cerr << "deltaplc-runtime: cannot write to stdout: " << e << "\n";
+  return status ? status : kExitOutput;
+}
+
 }  // namespace
 
 int run_front_end(int argc, char** argv) {
+  // A closed stdout (`--watch ... | head`) is a write error to handle, not a signal that kills the
+  // soft PLC in the middle of a motion.
+  signal(SIGPIPE, SIG_IGN);
+  // The stop signals are taken synchronously by this thread (sigtimedwait, in the run loop); blocked
+  // from the start, so that one sent while the runtime is being built is not lost, and inherited
+  // blocked by the task threads, which are never interrupted.
+  sigset_t stop_signals = stop_signal_set();
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   Settings s;
   const std::string app_name = preselect_app(argc, argv);
   const ApplicationEntry* entry = find_app(app_name);
@@ -175,18 +274,27 @@ int run_front_end(int argc, char** argv) {
   }
   if (s.app == "?") {
     for (const ApplicationEntry& e : hosted_applications()) std::cout << e.name << "  " << e.summary << "\n";
-    return 0;
+    return exit_after_output(0);
   }
   if (s.help) {
     std::cout << "usage: deltaplc-runtime [options]\n"
                  "Runs a compiled IEC 61131-3 CONFIGURATION by its task table (the soft PLC of deltaplc).\n"
+                 "Every option is checked before anything starts. SIGINT, SIGTERM and SIGHUP end the run with\n"
+                 "the controlled stop and the summary; SIGPIPE is ignored (a closed stdout ends the run the same way).\n"
                  "Exit status: 0 normal stop, 1 the run ended in the fault state, 2 bad usage or configuration,\n"
-                 "3 the application failed (e.g. the PLC refused the requested command).\n"
+                 "3 the application failed (e.g. the PLC refused the requested command or the stop),\n"
+                 "4 stdout could not be written (closed pipe, full disk; the summary then goes to stderr).\n"
               << cl.help();
-    return 0;
+    return exit_after_output(0);
   }
   if (!app) {
     std::cerr << "deltaplc-runtime: unknown application '" << app_name << "' (see --list-apps)\n";
+    return 2;
+  }
+  try {
+    app->check_options();
+  } catch (const UsageError& e) {
+    std::cerr << "deltaplc-runtime: " << e.what() << "\n";
     return 2;
   }
 
@@ -207,16 +315,9 @@ int run_front_end(int argc, char** argv) {
     for (const Variable& v : rt->variables())
       std::printf("%-32s %-12s %-8s %s\n", v.name.c_str(), v.iec_type.c_str(),
                   v.address ? v.address->to_string().c_str() : "", v.load().to_string().c_str());
-    return 0;
+    return exit_after_output(0);
   }
 
-  // SIGINT/SIGTERM are taken synchronously by this thread (sigtimedwait); the task threads inherit
-  // the blocked mask and are never interrupted.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   int stop_signal = 0;
   auto wait_signal = [&](std::int64_t timeout_ns) {
     if (timeout_ns < 0) timeout_ns = 0;
@@ -234,12 +335,19 @@ int run_front_end(int argc, char** argv) {
     }
   };
 
+  std::string output_error;  // the first failed write to stdout (or the status stream): ends the run
   StatusPrinter status(s.json);
   std::int64_t next_status = 0;
   auto show_status = [&] {
     if (s.status_period <= 0 || rt->now_ns() < next_status) return;
-    status.show(app->status_line(*rt));
+    if (!status.show(app->status_line(*rt)) && output_error.empty())
+      output_error = std::string("the status line: ") + std::strerror(errno ? errno : EIO);
     next_status = rt->now_ns() - rt->now_ns() % s.status_period + s.status_period;
+  };
+  auto print_watch = [&] {
+    std::cout << watch_line(*rt, s.watch) << "\n";
+    const std::string e = flush_stdout();
+    if (!e.empty() && output_error.empty()) output_error = "--watch: " + e;
   };
   const std::int64_t wall0 = monotonic_ns();
   try {
@@ -253,12 +361,12 @@ int run_front_end(int argc, char** argv) {
         if (s.run_for > 0) d = std::min(d, s.run_for - rt->now_ns());
         rt->run_for(d);
         if (!s.watch.empty() && rt->now_ns() >= next_watch) {
-          std::cout << watch_line(*rt, s.watch) << std::endl;
+          print_watch();
           next_watch += s.watch_period;
         }
         show_status();
         note_fault();
-        if (wait_signal(0) || app->finished()) break;
+        if (!output_error.empty() || wait_signal(0) || app->finished()) break;
       }
     } else {
       rt->start();
@@ -273,12 +381,12 @@ int run_front_end(int argc, char** argv) {
         if (s.status_period > 0) wait = std::min(wait, std::max<std::int64_t>(0, next_status - now));
         if (wait_signal(wait)) break;
         if (!s.watch.empty() && rt->now_ns() >= next_watch) {
-          std::cout << watch_line(*rt, s.watch) << std::endl;
+          print_watch();
           next_watch += s.watch_period;
         }
         show_status();
         note_fault();
-        if (app->finished()) break;
+        if (!output_error.empty() || app->finished()) break;
       }
     }
   } catch (const std::exception& e) {
@@ -293,23 +401,28 @@ int run_front_end(int argc, char** argv) {
   info.application = entry->name;
   info.paced = s.rt.pace;
   info.run_for_ns = s.run_for;
-  info.stop_reason = stop_signal == SIGINT    ? "SIGINT"
-                     : stop_signal == SIGTERM ? "SIGTERM"
-                     : app->finished()        ? "application finished"
-                                              : "run-for";
+  info.stop_reason = stop_signal                ? signal_name(stop_signal)
+                     : !output_error.empty()    ? "output error"
+                     : app->finished()          ? "application finished"
+                                                : "run-for";
   if (stop_signal) std::cerr << "deltaplc-runtime: " << info.stop_reason << " received, shutting down\n";
+  if (!output_error.empty())
+    std::cerr << "deltaplc-runtime: cannot write " << output_error << "; shutting down (the summary goes to stderr)\n";
   info.shutdown = rt->shutdown(s.stop_timeout);
   info.wall_ns = monotonic_ns() - wall0;
-  std::cerr << "deltaplc-runtime: controlled stop "
-            << (info.shutdown.skipped_for_fault ? "skipped (fault)" : info.shutdown.controlled_stop_done ? "done" : "TIMED OUT")
+  info.stop_problem = app->controlled_stop_problem();
+  std::cerr << "deltaplc-runtime: controlled stop " << controlled_stop_text(info)
+            << (info.stop_problem.empty() ? "" : ": " + info.stop_problem)
             << ", tasks stopped, outputs safe, drives disabled\n";
   for (const std::string& w : s.watch) info.watched.push_back({rt->variables().at(w).name, rt->online().read_text(w)});
   info.application_json = app->summary_json(*rt);
   info.application_text = app->summary_text(*rt);
-  if (s.json) write_summary_json(std::cout, *rt, info);
-  else write_summary_text(std::cout, *rt, info);
-  std::cout.flush();
-  return rt->faulted() ? 1 : app->exit_status();
+  std::ostream& summary_out = output_error.empty() ? std::cout : std::cerr;
+  if (s.json) write_summary_json(summary_out, *rt, info);
+  else write_summary_text(summary_out, *rt, info);
+  const int status_code = rt->faulted() ? 1 : app->exit_status();
+  if (!output_error.empty()) return status_code ? status_code : kExitOutput;
+  return exit_after_output(status_code);
 }
 
 }  // namespace deltaplc::runtime::cli

@@ -21,6 +21,9 @@ class HostedApplication : public Application {
   // Called after parsing, before the runtime is built: the driver and plant must be ready then.
   virtual IoDriver& io_driver() { return null_driver_; }
   virtual SimulatedPlant* plant() { return nullptr; }
+  // After parsing, before the runtime is built: refuse (throw UsageError) every option value that
+  // can be checked before anything moves.
+  virtual void check_options() {}
   // After the runtime is built, before the first cycle (e.g. initial online writes).
   virtual void prepare(Runtime&) {}
 
@@ -33,6 +36,9 @@ class HostedApplication : public Application {
   // The application has nothing left to do (e.g. its command sequence was refused): the front
   // end ends the run early, with the normal shutdown.
   virtual bool finished() const { return false; }
+  // After the shutdown: why the stop that controlled_stop_done() confirmed was no controlled stop
+  // (e.g. the PLC refused the stop command and the drives were cut while moving); "" = none.
+  virtual std::string controlled_stop_problem() const { return ""; }
   // Exit status of a run that did not end in the runtime's fault state: 0, or 3 when the
   // application failed (e.g. the PLC refused the requested command).
   virtual int exit_status() const { return 0; }

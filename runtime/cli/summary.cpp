@@ -40,13 +40,15 @@ std::string stats_json(const LatencyHistogram& h) {
   return buf;
 }
 
-std::string controlled_stop_text(const ShutdownReport& s) {
-  if (s.skipped_for_fault) return "skipped (fault)";
-  return s.controlled_stop_done ? "done" : "timeout";
-}
 
 
 }  // namespace
+
+std::string controlled_stop_text(const RunInfo& info) {
+  if (info.shutdown.skipped_for_fault) return "skipped (fault)";
+  if (!info.shutdown.controlled_stop_done) return "timeout";
+  return info.stop_problem.empty() ? "done" : "failed";
+}
 
 void write_summary_json(std::ostream& os, const Runtime& rt, const RunInfo& info) {
   const bool realtime = rt.options().clock == Clock::Realtime;
@@ -78,7 +80,8 @@ void write_summary_json(std::ostream& os, const Runtime& rt, const RunInfo& info
     os << "  \"fault\": null,\n";
   }
   os << "  \"safe_output_writes\": " << rt.safe_output_writes() << ",\n";
-  os << "  \"shutdown\": {\"controlled_stop\": " << json_string(controlled_stop_text(info.shutdown))
+  os << "  \"shutdown\": {\"controlled_stop\": " << json_string(controlled_stop_text(info))
+     << ", \"controlled_stop_problem\": " << (info.stop_problem.empty() ? "null" : json_string(info.stop_problem))
      << ", \"controlled_stop_ns\": " << info.shutdown.controlled_stop_ns
      << ", \"outputs_safe\": " << b(info.shutdown.outputs_safe)
      << ", \"drives_disabled\": " << b(info.shutdown.drives_disabled) << "},\n";
@@ -126,7 +129,8 @@ void write_summary_text(std::ostream& os, const Runtime& rt, const RunInfo& info
        << (st.degraded() ? "  [DEGRADED]" : "") << "\n";
   }
   if (const auto f = rt.fault()) os << "  FAULT: " << describe(*f) << "\n";
-  os << "  shutdown: controlled stop " << controlled_stop_text(info.shutdown) << " ("
+  os << "  shutdown: controlled stop " << controlled_stop_text(info)
+     << (info.stop_problem.empty() ? "" : " (" + info.stop_problem + ")") << " ("
      << format_duration(info.shutdown.controlled_stop_ns) << "), outputs safe "
      << (info.shutdown.outputs_safe ? "yes" : "no") << ", drives disabled " << (info.shutdown.drives_disabled ? "yes" : "no")
      << "\n";

@@ -28,3 +28,9 @@ add_executable(test_runtime_single test_single.cpp)
 target_link_libraries(test_runtime_single PRIVATE deltaplc_runtime runtime_single GTest::gtest_main)
 gtest_discover_tests(test_runtime_single TEST_PREFIX "runtime." DISCOVERY_TIMEOUT 60
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 60)
+
+# The CLI's output paths (issue 14): a closed pipe, a full disk, the status line on a terminal (pty).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME runtime.cli_output
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_output.py $<TARGET_FILE:deltaplc-runtime>)
+set_tests_properties(runtime.cli_output PROPERTIES TIMEOUT 60)

@@ -215,3 +215,81 @@ TEST(RuntimeCli, BadUsageExitsWith2AndAClearMessage) {
   EXPECT_TRUE(has(r.out, "--clock simulated|realtime")) << r.out;
   EXPECT_TRUE(has(r.out, "--setpoint")) << r.out;  // the application's own options
 }
+
+// Issue 14: SIGHUP (the terminal closed) ends the run like SIGTERM, with the controlled stop.
+TEST(RuntimeCli, SighupShutsDownGracefullyWithTheSummary) {
+  const Result r = run_cli({"--pace", "--json"}, 300, SIGHUP);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "\"stop_reason\": \"SIGHUP\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"controlled_stop\": \"done\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"drives_disabled\": true")) << r.out;
+  EXPECT_TRUE(has(r.err, "SIGHUP received, shutting down")) << r.err;
+}
+
+// Issue 14: every duration option refuses 0 (where it means nothing), negative, NaN, inf, huge and
+// malformed values before anything starts: exit 2, the option named, nothing on stdout.
+TEST(RuntimeCli, EveryDurationOptionIsRangeCheckedBeforeAnythingStarts) {
+  const std::vector<std::string> options = {"--run-for", "--watch-period", "--status-period", "--watchdog", "--stop-timeout"};
+  const std::vector<std::string> values = {"0s", "-1s", "nan", "inf", "1000d", "1e9s", "garbage", "10"};
+  for (const std::string& o : options)
+    for (const std::string& v : values) {
+      if (o == "--watchdog" && v == "0s") continue;  // checked below: the smallest limit is 1 ns
+      const Result r = run_cli({o, v});
+      EXPECT_EQ(r.status, 2) << o << " " << v << ": " << r.err;
+      EXPECT_TRUE(has(r.err, "deltaplc-runtime: " + o + " " + v + ": ")) << o << " " << v << ": " << r.err;
+      EXPECT_EQ(r.out, "") << o << " " << v;
+    }
+  Result r = run_cli({"--watchdog", "0s"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  r = run_cli({"--run-for", "0s"});
+  EXPECT_TRUE(has(r.err, "a run of no time runs no cycle")) << r.err;
+  r = run_cli({"--watch-period", "1000d"});
+  EXPECT_TRUE(has(r.err, "outside 1.000 ms .. 3600.000 s")) << r.err;
+  r = run_cli({"--run-for", "1ms", "--json"});  // the smallest useful values still run
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
+// Issue 14: the delta application's --auto request is checked at start, before homing, by the PLC's
+// own compiled ST (F_CheckPickPlace, FB_TimeOptimalPickPlace, the configuration's limits): exit 2
+// with the option and the PLC's ErrorID named, nothing on stdout, nothing moved.
+TEST(RuntimeCli, DeltaAutoRequestIsCheckedByThePlcsOwnStBeforeHoming) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"--stop-time", "-1"}, "--stop-time -1: ErrInvalidParameter: FB_GroupStop takes 0 .. 2 s"},
+      {{"--stop-time", "1e9"}, "--stop-time 1e+09: ErrInvalidParameter"},
+      {{"--stop-time", "nan"}, "--stop-time: 'nan' is not a finite number"},
+      {{"--pick", "0.1,0,1.3"}, "--pick 0.1,0,1.3: ErrTargetUnreachable"},
+      {{"--pick", "nan,0,0.75"}, "--pick: 'nan' is not a finite number"},
+      {{"--place", "0,0,0.95"}, "--place 0,0,0.95: ErrOutsideWorkspace"},
+      {{"--place", "0.15,0,0.751"}, "ErrPointsTooClose: the points must be at least 0.005 m apart"},
+      {{"--height", "0.5"}, "--height 0.5: ErrHeightOutOfRange: the lift must be within 0.005 .. 0.1 m"},
+      {{"--height", "inf"}, "--height: 'inf' is not a finite number"},
+      {{"--period", "0.05"}, "--period 0.05: ErrPeriodOutOfRange"},
+      {{"--period", "0.15"}, "--period 0.15: ErrPeriodTooShort: the torque, velocity and acceleration limits need at least"},
+      {{"--period", "0"}, "--period 0: a stroke takes time"},
+      {{"--period", "-1s"}, "--period: '-1s': a duration must not be negative"},
+      {{"--dwell", "-1"}, "--dwell -1: ErrDwellOutOfRange"},
+      {{"--dwell", "1e300"}, "--dwell: ErrNotFinite"},
+      {{"--cycles", "-1"}, "--cycles: '-1' is not a whole number of round trips"},
+      {{"--cycles", "1.5"}, "--cycles: '1.5' is not a whole number"},
+      {{"--cycles", "1e12"}, "--cycles: '1e12' is not a whole number"},
+      {{"--estop-at", "-1s"}, "--estop-at -1s"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"--app", "delta", "--run-for", "30s", "--auto", "--json"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto t0 = std::chrono::steady_clock::now();
+    const Result r = run_cli(args);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.status, 2) << c.args[0] << " " << c.args[1] << ": " << r.err;
+    EXPECT_TRUE(has(r.err, c.message)) << r.err;
+    EXPECT_EQ(r.out, "") << c.args[0];  // no summary: the runtime never started
+    EXPECT_LT(wall, 5.0) << c.args[0];  // refused at start, not after 12 s of homing
+  }
+  // What the PLC accepts passes (a fixed period above the time-optimal one, the workspace edge).
+  const Result ok = run_cli({"--app", "delta", "--run-for", "100ms", "--auto", "--period", "0.5", "--pick", "0.3,0,0.75"});
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """deltaplc-runtime headless: --io sim --clock simulated --run-for ... --auto prints a JSON summary
-(exit 0, picks > 0, the fields the issue lists); a --pick the PLC refuses exits 3 with its ErrorID;
-a malformed one exits 2 before anything runs."""
+(exit 0, round trips > 0, the fields the issue lists); a --pick the PLC's check refuses and a
+malformed one exit 2 before anything runs."""
 import json
 import subprocess
 import sys
@@ -38,20 +38,17 @@ check(0 < a["peak_torque_percent"] <= 150.0001, f"peak torque within the drive l
 check(a["overruns"] == 0 and d["fault"] is None, "no overrun, no runtime fault")
 check(a["faults"]["error_stops"] == 0, "no error stop")
 check(a["host_step"] == "off" and not a["powered"], "controlled stop then power off at the end")
+check(a["round_trips_completed"] == a["picks_completed"], "round trips are reported as such")
 check(d["shutdown"]["controlled_stop"] == "done" and d["shutdown"]["outputs_safe"], "graceful shutdown")
 check(d["wall_time_ns"] > 0, "wall time")
 
-# Refused by the PLC (unreachable): exit 3, the ErrorID in the summary, the robot never moved.
-rc, out, err = run("--run-for", "30s", "--auto", "--pick", "0.1,0,1.3", "--json")
-check(rc == 3, f"unreachable --pick exits 3 (got {rc})")
-a = json.loads(out)["application_summary"]
-check(a["refused"] == "ErrTargetUnreachable", f"refused with ErrTargetUnreachable ({a['refused']})")
-check(a["picks_completed"] == 0 and a["tracking_error_mm"]["samples"] == 0, "nothing moved in auto")
-
+# Refused at start by the PLC's own check (F_CheckPickPlace, compiled ST), before homing: exit 2,
+# the ErrorID named, no summary (issue 14: it used to be refused after ~12 s of homing, exit 3).
+for bad, err_id in ((["--pick", "0.1,0,1.3"], "ErrTargetUnreachable"), (["--height", "0.5"], "ErrHeightOutOfRange")):
+    rc, out, err = run("--run-for", "30s", "--auto", *bad, "--json")
+    check(rc == 2 and out == "" and err_id in err, f"{bad} refused at start with {err_id} (got {rc}: {err})")
 rc, out, err = run("--run-for", "30s", "--auto", "--pick", "nan,0,0.75", "--json")
-check(rc == 3 and json.loads(out)["application_summary"]["refused"] == "ErrNotFinite", "NaN --pick: ErrNotFinite")
-rc, out, err = run("--run-for", "30s", "--auto", "--height", "0.5", "--json")
-check(rc == 3 and json.loads(out)["application_summary"]["refused"] == "ErrHeightOutOfRange", "--height 0.5 refused")
+check(rc == 2 and out == "" and "not a finite number" in err, f"NaN --pick refused at start ({rc}: {err})")
 
 # Malformed: usage error before the runtime starts.
 for bad in (["--pick", "0.1,0"], ["--pick", "a,b,c"], ["--period", "fast"], ["--friction", "maybe"]):

@@ -22,7 +22,7 @@ def finished_cleanly(out, what):
     check("controlled stop done" in out, f"{what}: controlled stop reported")
     check("drives disabled" in out, f"{what}: drives disabled")
     check("MotionTask" in out and "robot:" in out, f"{what}: statistics and robot summary printed")
-    lines = [l for l in out.splitlines() if l.startswith("[") and "Phase" in l]
+    lines = [l for l in out.splitlines() if l.startswith("[") and "round trips" in l]
     check(len(lines) >= 4, f"{what}: status lines every 250 ms ({len(lines)})")
     check(all("E-STOP" not in l for l in lines), f"{what}: no e-stop")
 

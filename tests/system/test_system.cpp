@@ -355,5 +355,31 @@ TEST_F(PlantFault, SaturatedDriveEndsInErrorStopWithTorqueLimited) {
   EXPECT_LE(std::abs(r->io().plant().drive(2).txpdo().torque_actual_value), 1500);
 }
 
+// ------------------------------------------------------------- a stop the PLC refuses (issue 14)
+// The command line refuses an invalid --stop-time at start; a DeltaApplication built around that
+// check (as a tool could) must still never call the drives cut while moving a controlled stop.
+TEST(RefusedStop, IsReportedAsNoControlledStopWithExitStatus3) {
+  for (const double stop_time : {0.0, -1.0}) {
+    DeltaOptions o;
+    o.auto_sequence = true;
+    o.stop_time = stop_time;
+    Rig r(o);
+    ASSERT_TRUE(r.run_until([&] { return r.st().phase == phase("PhaseAuto"); }, 60 * kS))
+        << "phases " << join(phases_of(r.app.transitions()));
+    r.run(100 * kMs);  // in the middle of a stroke
+    ASSERT_EQ(r.st().state, state("GroupMoving"));
+    const auto rep = r.rt->shutdown(2 * kS);
+    EXPECT_TRUE(rep.outputs_safe);
+    if (stop_time == 0.0) {
+      EXPECT_EQ(r.app.controlled_stop_problem(), "") << "the PLC's default stop time";
+      EXPECT_EQ(r.app.exit_status(), 0);
+    } else {
+      EXPECT_NE(r.app.controlled_stop_problem().find("the PLC refused the stop (ErrInvalidParameter)"), std::string::npos)
+          << r.app.controlled_stop_problem();
+      EXPECT_EQ(r.app.exit_status(), 3);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace deltaplc::system_test
