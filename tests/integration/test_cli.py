@@ -159,6 +159,31 @@ for args in [("kin", "ik", "1,x,0.7"), ("kin", "ik", "1,0"), ("kin", "ik", "1,2,
         check(out == "", f"{args + extra}: nothing on stdout, got {out!r}")
         check(err.strip() != "", f"{args + extra}: a message on stderr")
 
+# --- issue 14: near-singular poses, every error code in --help, checked writes ----------------------
+for args in (("dyn", "--x", "0,0,1.1432", "--xd", "1,0,0"), ("dyn", "--x", "0,0,1.1432"),
+             ("dyn", "--q", "1.699,1.699,1.699")):
+    o = json_call(*args, expect_rc=1)
+    check(o.get("error") == "Singular" and "near-singular pose" in o.get("message", ""),
+          f"{args}: the workspace boundary is near-singular ({o.get('error')}: {o.get('message')})")
+    check("tau_Nm" not in o and o.get("serial_measure", 1) < 0.1, f"{args}: no torques, the measures reported")
+    rc, out, err = run(*args)
+    check(rc == 1 and out == "" and "near-singular pose" in err, f"{args} text mode: stderr, exit 1")
+o = json_call("dyn", "--x", "0,0,0.7", "--xd", "1,0,0")
+check(o.get("ok") is True and 0.1 < o.get("serial_measure", 0) <= 1, "dyn at the origin: ok, with its measures")
+rc, out, _ = run("--help")
+for code in ("Ok", "Unreachable", "NotFinite", "Singular", "WrongAssemblyMode", "BadInput", "PathUnreachable",
+             "PathSingular", "Infeasible", "TableFull"):
+    check(code in out, f"deltaplc --help lists the error code {code}")
+for cmd in ("kin", "dyn"):
+    rc, out, _ = run(cmd, "--help")
+    check("WrongAssemblyMode" in out, f"deltaplc {cmd} --help lists WrongAssemblyMode")
+for args in (("kin", "ik", "0,0,0.7"), ("kin", "ik", "0,0,0.7", "--json"), ("--help",), ("dyn", "--help"),
+             ("plan", "--from", "0.15,0,0.75", "--to", "-0.15,0,0.75", "--height", "0.025")):
+    with open("/dev/full", "w") as full:
+        p = subprocess.run([EXE, *args], stdout=full, stderr=subprocess.PIPE, text=True, timeout=30)
+    check(p.returncode == 4 and "cannot write to stdout: No space left on device" in p.stderr,
+          f"{args} > /dev/full: exit 4 and the reason on stderr (got {p.returncode}: {p.stderr!r})")
+
 if failures:
     print(f"{len(failures)} check(s) failed")
     sys.exit(1)

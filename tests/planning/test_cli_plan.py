@@ -54,6 +54,24 @@ check(r.returncode == 2 and r.stdout == "", "usage error: exit 2, nothing on std
 r = plan("--to", "0,0,0.7", "--height", "0.02")
 check(r.returncode == 2, "missing --from")
 
+# Issue 14: a plan shorter than one motion-task cycle is refused; error texts name the parameter.
+r = plan("--from", "0.15,0,0.75", "--to", "0.1500001,0,0.75", "--height", "0", "--json")
+jt = json.loads(r.stdout)
+check(r.returncode == 1 and jt["error"] == "BadInput" and "shorter than one 1 ms cycle" in jt["message"],
+      f"a 0.1 ms plan is refused ({r.returncode}: {r.stdout})")
+r = plan("--from", "0.15,0,0.75", "--to", "0.1500001,0,0.75", "--height", "0")
+check(r.returncode == 1 and r.stdout == "" and "--from and --to are 1e-07 m apart" in r.stderr, "... in text too")
+for args, words in (((*PATH1, "--a", "0"), "--a 0"), ((*PATH1, "--Af", "2"), "--Af 2"),
+                    (("--from", "0.2,0.2,0.75", "--to", "-0.2,-0.2,1.5", "--height", "0.025"), "--to -0.2,-0.2,1.5"),
+                    (("--from", "2,0,0.75", "--to", "-0.2,-0.2,0.75", "--height", "0.025"), "--from 2,0,0.75"),
+                    (("--from", "0.1,0,0.75", "--to", "0.1,0,0.75", "--height", "0"), "--from and --to are the same point"),
+                    ((*PATH1[:4], "--height", "-0.01"), "--height -0.01")):
+    r = plan(*args, "--json")
+    msg = json.loads(r.stdout).get("message", "") if r.stdout else ""
+    check(r.returncode == 1 and words in msg, f"{args}: the message names {words!r} ({msg!r})")
+r = plan("--help")
+check("TableFull" in r.stdout and "Infeasible" in r.stdout, "plan --help lists every E_PlanError")
+
 with tempfile.TemporaryDirectory() as tmp:
     c, p = os.path.join(tmp, "m.csv"), os.path.join(tmp, "m.png")
     r = plan(*PATH1, "--friction", "--csv", c, "--png", p, "--json")

@@ -7,8 +7,9 @@ add_executable(deltaplc
   args.cpp
   output.cpp
   st_bridge.cpp
+  plc_bridge.cpp
   cmd_kin.cpp
   cmd_dyn.cpp
   cmd_plan.cpp
 )
-target_link_libraries(deltaplc PRIVATE deltaplc_st deltaplc_plot)
+target_link_libraries(deltaplc PRIVATE deltaplc_st deltaplc_plc deltaplc_plot)

@@ -33,12 +33,16 @@ void dyn_help(std::FILE* out) {
       "  --simplified         the simplified model (1/3 of each passive arm on the platform, 2/3 on\n"
       "                       the elbow; F_DeltaDynSimpJoint / F_DeltaDynSimpTask)\n"
       "  --json               one JSON object: inputs, tau_Nm and its parts (inertial, bias, gravity,\n"
-      "                       friction), the motion in both spaces and the mass matrix\n"
+      "                       friction), the motion in both spaces, the mass matrix and the pose's\n"
+      "                       singularity measures (parallel_measure, serial_measure)\n"
+      "A near-singular pose (a measure of F_DeltaJacobian below the threshold at which st_lib's\n"
+      "FB_ComputedTorque refuses) is answered Singular: the torques there have no useful meaning.\n"
       "\n"
-      "exit status: 0 ok, 1 the ST library answered Unreachable / NotFinite / Singular,\n"
-      "             2 malformed command line\n"
+      "exit status: 0 ok, 1 the ST library answered an E_KinError (below), 2 malformed command line,\n"
+      "             4 stdout could not be written\n"
       "example: deltaplc dyn --q 0.3,0.3,0.3 --qd 1,0,-1 --qdd 50,0,0 --friction\n",
       out);
+  std::fprintf(out, "E_KinError: %s\n", enum_list(deltaplc_st::stc_enum_E_KinError).c_str());
 }
 
 std::string param_note(const deltaplc_st::ST_DeltaMass& m, bool friction) {
@@ -46,6 +50,24 @@ std::string param_note(const deltaplc_st::ST_DeltaMass& m, bool friction) {
   if (m.ViscousFriction == 0.0 && m.CoulombFriction == 0.0) return "friction on (this set has none)";
   return format("friction Kv = %g N·m·s/rad, Fc = %g N·m, eps = %g rad/s", m.ViscousFriction,
                 m.CoulombFriction, m.FrictionEps);
+}
+
+// Near a singular pose the inverse dynamics has no useful answer (1e6 rad/s, 1e20 N·m at the
+// workspace boundary): the pose's singularity measures (ST F_DeltaJacobian) below the thresholds at
+// which st_lib's computed-torque controller refuses turn the answer into Singular, as kin and the
+// planner report such poses.
+void check_near_singular(const deltaplc_st::ST_DeltaGeometry& geo, const deltaplc_st::ST_DeltaDynResult& r, Outcome& o) {
+  const deltaplc_st::ST_DeltaJacobian jac = deltaplc_st::F_DeltaJacobian(geo, r.Theta, r.Pos);
+  const NearSingularLimits lim = near_singular_limits();
+  o.diagnostics.add("parallel_measure", jac.ParallelMeasure).add("serial_measure", jac.SerialMeasure);
+  if (jac.Error != E_KinError::Ok) {
+    o.error = jac.Error;
+  } else if (!(jac.ParallelMeasure >= lim.parallel) || !(jac.SerialMeasure >= lim.serial)) {
+    o.error = E_KinError::Singular;
+    o.message = format("near-singular pose: singularity measures parallel %.3g, serial %.3g; st_lib's controller "
+                       "(FB_ComputedTorque) refuses below %g / %g",
+                       jac.ParallelMeasure, jac.SerialMeasure, lim.parallel, lim.serial);
+  }
 }
 
 int dyn_run(const std::vector<std::string>& argv) {
@@ -109,6 +131,7 @@ int dyn_run(const std::vector<std::string>& argv) {
                    : deltaplc_st::F_DeltaDynTask(geo, *mass, to_vec(x), to_vec(xd), to_vec(xdd));
   }
   o.error = r.Error;
+  if (r.Error == E_KinError::Ok) check_near_singular(geo, r, o);
 
   const Triple tau = from_joint(r.Total), inertial = from_joint(r.Inertial), bias = from_joint(r.Bias),
                gravity = from_joint(r.Gravity), fric = from_joint(r.Friction);

@@ -33,10 +33,11 @@ void kin_help(std::FILE* out) {
       "  --json          print one JSON object (numbers %.17g): command, ok, error, the inputs and,\n"
       "                  when ok, the results (keys carry their unit: position_m, theta_rad, ...)\n"
       "\n"
-      "exit status: 0 ok, 1 the ST library answered Unreachable / NotFinite / Singular,\n"
-      "             2 malformed command line\n"
+      "exit status: 0 ok, 1 the ST library answered an E_KinError (below), 2 malformed command line,\n"
+      "             4 stdout could not be written\n"
       "example: deltaplc kin ik 0.15,0,0.75   deltaplc kin fk 0.3,0.3,0.3 --json\n",
       out);
+  std::fprintf(out, "E_KinError: %s\n", enum_list(deltaplc_st::stc_enum_E_KinError).c_str());
 }
 
 int kin_ik(const ArgList& args) {

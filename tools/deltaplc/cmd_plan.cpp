@@ -16,6 +16,7 @@
 #include "deltaplc/plot/png_plot.hpp"
 #include "command.hpp"
 #include "output.hpp"
+#include "plc_bridge.hpp"
 #include "st_bridge.hpp"
 
 namespace deltaplc::cli {
@@ -45,21 +46,21 @@ void plan_help(std::FILE* out) {
       "                     Ds (Kv·q', the viscous term per unit sd)\n"
       "  --json             one JSON object: a, Af, T, peak_torque, binding_constraint, ...\n"
       "\n"
-      "exit status: 0 ok, 1 the planner answered an error (BadInput, PathUnreachable, PathSingular,\n"
-      "             Infeasible), 2 malformed command line, 3 internal error\n"
+      "A plan shorter than one cycle of the PLC's motion task is refused (BadInput): the motion\n"
+      "could not be executed; error messages name the parameter that is wrong.\n"
+      "exit status: 0 ok, 1 the planner answered an E_PlanError (below), 2 malformed command line,\n"
+      "             3 internal error, 4 stdout could not be written\n"
       "example: deltaplc plan --from 0.2,0.2,0.75 --to -0.2,-0.2,0.75 --height 0.025 --friction\n",
       out);
+  std::fprintf(out, "E_PlanError: %s\n", enum_list(deltaplc_st::stc_enum_E_PlanError, 1).c_str());
 }
 
-const char* plan_error_name(E_PlanError e) {
-  switch (e) {
-    case E_PlanError::PlanOk: return "Ok";
-    case E_PlanError::BadInput: return "BadInput";
-    case E_PlanError::PathUnreachable: return "PathUnreachable";
-    case E_PlanError::PathSingular: return "PathSingular";
-    case E_PlanError::Infeasible: return "Infeasible";
-    case E_PlanError::TableFull: return "TableFull";
-  }
+// "Ok" for PlanOk (as kin and dyn answer), else the compiled enumerator's name.
+std::string plan_error_name(E_PlanError e) {
+  if (e == E_PlanError::PlanOk) return "Ok";
+  const stc::EnumType& t = deltaplc_st::stc_enum_E_PlanError;
+  for (std::size_t i = 0; i < t.count; ++i)
+    if (t.values[i].value == static_cast<long long>(e)) return t.values[i].name;
   return "Unknown";
 }
 
@@ -82,6 +83,51 @@ const char* binding_name(E_PlanBinding b) {
     case E_PlanBinding::BindNone: break;
   }
   return "none";
+}
+
+// ---- which parameter is wrong ----
+
+struct PlanInputs {
+  Triple p1, p2;
+  double height, a, af;
+  bool fixed;
+};
+
+std::string triple_text(const Triple& t) { return format("%g,%g,%g", t[0], t[1], t[2]); }
+
+// A point the path starts or ends at, when the compiled ST kinematics cannot reach it.
+std::string end_point_problem(const char* option, const Triple& p) {
+  const deltaplc_st::ST_IkResult ik = deltaplc_st::F_DeltaIk(deltaplc_st::F_DeltaGeometryThesis(), p[0], p[1], p[2]);
+  if (ik.Error == deltaplc_st::E_KinError::Ok) return "";
+  return std::string(option) + " " + triple_text(p) + ": " + error_name(ik.Error) + " (" + error_text(ik.Error) + ")";
+}
+
+// The planner's error code explained with the option(s) it comes from; every test is an st_lib
+// function (the ones FB_TimeOptimalPickPlace and F_EllipsePathMake apply).
+std::string plan_error_message(E_PlanError e, const PlanInputs& in) {
+  const deltaplc_st::ST_Vec3 p1 = to_vec(in.p1), p2 = to_vec(in.p2);
+  switch (e) {
+    case E_PlanError::BadInput:
+      if (!deltaplc_st::F_PlanVecFinite(p1)) return "--from: not finite or beyond the sanity bound 1e6";
+      if (!deltaplc_st::F_PlanVecFinite(p2)) return "--to: not finite or beyond the sanity bound 1e6";
+      if (!(deltaplc_st::F_IsFiniteBounded(in.height, 1.0e6) && in.height >= 0.0))
+        return format("--height %g: the lift must be finite and >= 0 m", in.height);
+      if (in.p1 == in.p2 && in.height == 0.0) return "--from and --to are the same point and --height is 0: no path";
+      if (!deltaplc_st::F_ModSineValid(in.a, 0.5)) return format("--a %g: the jerk factor must be within 0.01 .. 0.99", in.a);
+      if (in.fixed && !deltaplc_st::F_ModSineValid(in.a, in.af))
+        return format("--Af %g: the asymmetry must be within 0.01 .. 0.99", in.af);
+      return "a parameter is not finite or out of range";
+    case E_PlanError::PathUnreachable:
+    case E_PlanError::PathSingular: {
+      for (const std::string& m : {end_point_problem("--from", in.p1), end_point_problem("--to", in.p2)})
+        if (!m.empty()) return m;
+      return format("the path from --from to --to with --height %g ", in.height) +
+             (e == E_PlanError::PathSingular ? "passes a (near-)singular pose" : "leaves the workspace");
+    }
+    case E_PlanError::Infeasible:
+      return "gravity and friction alone exceed the torque limit on the path from --from to --to (--height, --friction)";
+    default: return "";
+  }
 }
 
 // ---- the sampled optimal motion ----
@@ -232,6 +278,18 @@ int plan_run(const std::vector<std::string>& argv) {
   }
   E_PlanError error = fb.Error ? fb.ErrorID : E_PlanError::PlanOk;
   if (!fb.Error && !fb.Done) error = E_PlanError::BadInput;  // cannot happen with StepsPerCall = 0
+  const PlanInputs inputs{p1, p2, height, a, af_in, fixed};
+  std::string message = plan_error_message(error, inputs);
+  // A motion must last at least one cycle of the motion task that executes it (issue 14): a
+  // shorter plan is refused, not silently stretched (its Af and peak torques would not hold).
+  const double cycle = motion_task_cycle_s();
+  if (error == E_PlanError::PlanOk && fb.MotionTime < cycle) {
+    error = E_PlanError::BadInput;
+    const double d = std::sqrt(std::pow(p2[0] - p1[0], 2) + std::pow(p2[1] - p1[1], 2) + std::pow(p2[2] - p1[2], 2));
+    message = format("the motion would last %.3g ms, shorter than one %.3g ms cycle of the PLC's motion task: "
+                     "--from and --to are %.3g m apart with --height %g",
+                     fb.MotionTime * 1e3, cycle * 1e3, d, height);
+  }
 
   deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot();
   if (!friction) mass.ViscousFriction = 0.0, mass.CoulombFriction = 0.0;
@@ -242,7 +300,10 @@ int plan_run(const std::vector<std::string>& argv) {
     E_PlanError coef_error = E_PlanError::PlanOk;
     if (!write_coef(*args.option("--export-coef"), path, mass, samples, lim, coef_error))
       throw UsageError("plan: cannot write " + *args.option("--export-coef"));
-    if (error == E_PlanError::PlanOk) error = coef_error;
+    if (error == E_PlanError::PlanOk && coef_error != E_PlanError::PlanOk) {
+      error = coef_error;
+      message = plan_error_message(error, inputs);
+    }
   }
 
   std::vector<Sample> motion;
@@ -273,7 +334,7 @@ int plan_run(const std::vector<std::string>& argv) {
           .add("torque_limit_Nm", lim.TorqueMax)
           .add("margin", lim.Margin);
     } else {
-      o.add("message", plan_error_text(error));
+      o.add("message", message.empty() ? plan_error_text(error) : message.c_str());
     }
     std::printf("%s\n", o.str().c_str());
   } else if (error == E_PlanError::PlanOk) {
@@ -286,7 +347,8 @@ int plan_run(const std::vector<std::string>& argv) {
     std::printf("  binding: %s, joint %d at u = %.4f (%d evaluations)\n", binding_name(fb.Binding), fb.BindingAxis,
                 fb.BindingU, fb.Evaluations);
   } else {
-    std::fprintf(stderr, "deltaplc plan: %s: %s\n", plan_error_name(error), plan_error_text(error));
+    std::fprintf(stderr, "deltaplc plan: %s: %s\n", plan_error_name(error).c_str(),
+                 message.empty() ? plan_error_text(error) : message.c_str());
   }
   return error == E_PlanError::PlanOk ? kExitOk : kExitResult;
 }

@@ -17,6 +17,7 @@ enum ExitStatus : int {
   kExitResult = 1,    ///< the ST library answered an error code (Unreachable, NotFinite, Singular)
   kExitUsage = 2,     ///< malformed command line (message on stderr, nothing on stdout)
   kExitInternal = 3,  ///< the ST code raised an IEC runtime fault (a bug in st_lib or stc)
+  kExitOutput = 4,    ///< stdout could not be written (full disk, closed pipe): message on stderr
 };
 
 struct Command {

@@ -5,14 +5,21 @@ namespace deltaplc::cli {
 using deltaplc_st::E_KinError;
 
 std::string error_name(E_KinError e) {
-  switch (e) {
-    case E_KinError::Ok: return "Ok";
-    case E_KinError::Unreachable: return "Unreachable";
-    case E_KinError::NotFinite: return "NotFinite";
-    case E_KinError::Singular: return "Singular";
-    case E_KinError::WrongAssemblyMode: return "WrongAssemblyMode";
-  }
+  const stc::EnumType& t = deltaplc_st::stc_enum_E_KinError;
+  for (std::size_t i = 0; i < t.count; ++i)
+    if (t.values[i].value == static_cast<long long>(e)) return t.values[i].name;
   return "Unknown(" + std::to_string(static_cast<long long>(e)) + ")";
+}
+
+std::string enum_list(const stc::EnumType& t, std::size_t first) {
+  std::string s;
+  for (std::size_t i = first; i < t.count; ++i) s += (s.empty() ? "" : ", ") + std::string(t.values[i].name);
+  return s;
+}
+
+NearSingularLimits near_singular_limits() {
+  static const deltaplc_st::FB_ComputedTorque defaults{};  // the FB's declared input defaults
+  return {defaults.MinParallelMeasure, defaults.MinSerialMeasure};
 }
 
 std::string error_text(E_KinError e) {
@@ -20,7 +27,7 @@ std::string error_text(E_KinError e) {
     case E_KinError::Ok: return "ok";
     case E_KinError::Unreachable: return "outside the workspace (no real solution)";
     case E_KinError::NotFinite: return "an input is NaN, infinite or beyond the sanity bound 1e6";
-    case E_KinError::Singular: return "singular pose (a matrix that must be inverted is singular)";
+    case E_KinError::Singular: return "singular or near-singular pose";
     case E_KinError::WrongAssemblyMode: return "reachable only with the platform above the elbows (other assembly mode)";
   }
   return "unknown error code";
@@ -93,20 +100,22 @@ int emit(const Outcome& o, bool json) {
     JsonObject head;
     head.add("command", o.command).add("ok", ok).add("error", error_name(o.error));
     std::string body = merge(head, o.inputs);
+    const std::string diag = merge(JsonObject{}, o.diagnostics);
+    if (!diag.empty()) body += "," + diag;
     if (ok) {
       const std::string r = merge(JsonObject{}, o.results);
       if (!r.empty()) body += "," + r;
     } else {
-      body += "," + json_string("message") + ":" + json_string(error_text(o.error));
+      body += "," + json_string("message") + ":" + json_string(o.message.empty() ? error_text(o.error) : o.message);
     }
     std::printf("{%s}\n", body.c_str());
   } else if (ok) {
     std::fputs(o.text.c_str(), stdout);
   } else {
     std::fprintf(stderr, "deltaplc %s: %s: %s%s%s\n", o.command.c_str(), error_name(o.error).c_str(),
-                 o.context.c_str(), o.context.empty() ? "" : ": ", error_text(o.error).c_str());
+                 o.context.c_str(), o.context.empty() ? "" : ": ",
+                 (o.message.empty() ? error_text(o.error) : o.message).c_str());
   }
-  std::fflush(stdout);
   return ok ? kExitOk : kExitResult;
 }
 

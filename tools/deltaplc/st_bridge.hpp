@@ -16,8 +16,19 @@ namespace deltaplc::cli {
 
 using Joint3 = iec::Array<iec::LREAL, 1, 3>;
 
-/// "Ok", "Unreachable", "NotFinite", "Singular" (the ST enumerator names).
+/// The ST enumerator name ("Ok", "Unreachable", "NotFinite", "Singular", "WrongAssemblyMode", ...),
+/// from the compiled enum table.
 std::string error_name(deltaplc_st::E_KinError e);
+/// Every enumerator of a compiled ST enumeration, "A, B, C" (from index `first` on), for the help
+/// texts: they list what the compiled library can answer, not a hand-kept copy.
+std::string enum_list(const stc::EnumType& t, std::size_t first = 0);
+/// Near-singular (not only exactly singular) poses: the measures of F_DeltaJacobian below the
+/// thresholds at which st_lib's computed-torque controller refuses (FB_ComputedTorque's
+/// MinParallelMeasure / MinSerialMeasure defaults).
+struct NearSingularLimits {
+  double parallel, serial;
+};
+NearSingularLimits near_singular_limits();
 /// One sentence for people.
 std::string error_text(deltaplc_st::E_KinError e);
 
@@ -48,6 +59,8 @@ struct Outcome {
   JsonObject results;           ///< computed values (printed only when error == Ok)
   std::string text;             ///< the human-readable result (printed only when error == Ok)
   std::string context;          ///< for the error message, e.g. "position [...] m"
+  std::string message;          ///< when not empty: the error's explanation instead of the generic one
+  JsonObject diagnostics;       ///< printed in JSON whether ok or not (e.g. the singularity measures)
 };
 
 /// Prints the outcome and returns the exit status. JSON mode: exactly one object

@@ -240,6 +240,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     for (CompilationUnit* cu : fe.ast.units) std::cout << print_unit(*cu);
+    if (!std::cout.flush()) {  // > /dev/full, a closed pipe: the output is lost, say so
+      std::cerr << "stc: error: cannot write to standard output\n";
+      return 1;
+    }
     return 0;
   }
   fo.tests = a.xml;  // TEST blocks parse in an exported project; the PLCopen export skips them

@@ -421,6 +421,13 @@ class CliTest(unittest.TestCase):
         self.assertEqual(r2.stdout, r.stdout)
         self.assertEqual(self.stc("--check", again).returncode, 0)
 
+    def test_fmt_to_a_full_disk_fails_with_a_message(self):  # issue 14: the output was lost, exit 0
+        src = self.write("good.st", GOOD)
+        with open("/dev/full", "w") as full:
+            r = subprocess.run([STC, "--fmt", src], stdout=full, stderr=subprocess.PIPE, text=True, timeout=60)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("stc: error: cannot write to standard output", r.stderr)
+
     def test_fmt_of_every_repository_file_is_a_fixed_point(self):
         roots = [os.path.join(SOURCE_DIR, d) for d in ("tests/st/exec", "st_lib", "tests/st_lib", "plc")]
         files = sorted(os.path.join(dp, f) for root in roots if os.path.isdir(root)
