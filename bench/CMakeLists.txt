@@ -19,3 +19,8 @@ foreach(b ${_benches})
   list(APPEND _list "$<TARGET_FILE:${b}>")
 endforeach()
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/bench/benchmarks.txt CONTENT "$<JOIN:${_list},\n>\n")
+
+# run_all.py's verdicts and exit status (stand-in benchmarks; runs in ctest, not in `make bench`).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME bench.run_all_exit_status COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_run_all.py)
+set_tests_properties(bench.run_all_exit_status PROPERTIES TIMEOUT 60)

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Runs every benchmark of the project (the list CMake wrote to build/bench/benchmarks.txt), merges
 their Google Benchmark JSON into build/bench/results.json and prints the medians and the ratios the
-issues set goals for. Ratios compare benchmarks measured in the same run (this machine is shared)."""
+issues set goals for. Ratios compare benchmarks measured in the same run (this machine is shared).
+Exit status 1 when a goal is missed, a declared goal could not be measured (its benchmark is
+missing) or a benchmark failed; results.json is written in every case, with each goal's verdict."""
 import json
 import os
 import subprocess
@@ -47,6 +49,7 @@ def main() -> int:
     with open(os.path.join(OUT_DIR, "benchmarks.txt")) as f:
         exes = [line.strip() for line in f if line.strip()]
     merged = None
+    failed = []  # benchmark executables that failed: the others still run and are reported
     for exe in exes:
         name = os.path.basename(exe)
         out = os.path.join(OUT_DIR, name + ".json")
@@ -55,19 +58,21 @@ def main() -> int:
                f"--benchmark_repetitions={REPS}", "--benchmark_report_aggregates_only=true"]
         rc = subprocess.run(cmd).returncode
         if rc != 0:
-            print(f"{name} failed with status {rc}")
-            return 1
+            print(f"{name} FAILED with status {rc}")
+            failed.append(name)
+            continue
         with open(out) as f:
             data = json.load(f)
         if merged is None:
             merged = data
         else:
             merged["benchmarks"].extend(data["benchmarks"])
+    if merged is None:
+        merged = {"context": {}, "benchmarks": []}
     medians = {}
-    for b in merged["benchmarks"] if merged else []:
+    for b in merged["benchmarks"]:
         if b.get("aggregate_name") == "median":
             medians[b["run_name"]] = b
-    ok = True
     summary = []
     for num, den, goal in RATIOS:
         if num in medians and den in medians:
@@ -75,6 +80,9 @@ def main() -> int:
             verdict = "ok" if r <= goal else "ABOVE GOAL"
             summary.append({"ratio": f"{num}/{den}", "value": r, "goal": goal, "verdict": verdict})
             print(f"ratio {num} / {den} = {r:.3f} (goal <= {goal}) {verdict}")
+        else:
+            summary.append({"ratio": f"{num}/{den}", "value": None, "goal": goal, "verdict": "NOT MEASURED"})
+            print(f"ratio {num} / {den} (goal <= {goal}) NOT MEASURED: benchmark missing")
     for name, goal_ns in GOALS:
         # a benchmark that times only part of its loop (UseManualTime) is judged on that manual time
         manual = name + "/manual_time"
@@ -85,12 +93,22 @@ def main() -> int:
             verdict = "ok" if v <= goal_ns else "ABOVE GOAL"
             summary.append({"benchmark": name, "value_ns": v, "goal_ns": goal_ns, "verdict": verdict})
             print(f"{name} = {v:.0f} ns CPU (goal <= {goal_ns:.0f} ns) {verdict}")
-    if merged is not None:
-        merged.setdefault("context", {})["deltaplc_ratios"] = summary
-        with open(os.path.join(OUT_DIR, "results.json"), "w") as f:
-            json.dump(merged, f, indent=1)
-        print(f"wrote {os.path.join(OUT_DIR, 'results.json')} ({len(merged['benchmarks'])} entries)")
-    return 0 if ok else 1
+        else:
+            summary.append({"benchmark": name, "value_ns": None, "goal_ns": goal_ns, "verdict": "NOT MEASURED"})
+            print(f"{name} (goal <= {goal_ns:.0f} ns) NOT MEASURED: benchmark missing")
+    missed = [g for g in summary if g["verdict"] != "ok"]
+    ctx = merged.setdefault("context", {})
+    ctx["deltaplc_ratios"] = summary
+    ctx["deltaplc_failed_benchmarks"] = failed
+    with open(os.path.join(OUT_DIR, "results.json"), "w") as f:
+        json.dump(merged, f, indent=1)
+    print(f"wrote {os.path.join(OUT_DIR, 'results.json')} ({len(merged['benchmarks'])} entries)")
+    if missed or failed:
+        print(f"bench: {len(missed)} of {len(summary)} goals missed or not measured"
+              + (f", {len(failed)} benchmark(s) failed: {', '.join(failed)}" if failed else ""), file=sys.stderr)
+        return 1
+    print(f"bench: all {len(summary)} goals met")
+    return 0
 
 
 if __name__ == "__main__":
