@@ -1,6 +1,7 @@
 # deltaplc — top-level entry points. `make` builds everything; `make test` runs the whole test suite
 # (normal build, then ASan+UBSan build, then a bounded fuzz run); `make run` runs the demo;
-# `make bench` runs every benchmark into build/bench/results.json. Each installs what it needs first.
+# `make bench` runs every benchmark into build/bench/results.json (exit 1 when a goal is missed).
+# Each installs what it needs first.
 BUILD      ?= build
 BUILD_SAN  ?= build-asan
 BUILD_FUZZ ?= build-fuzz
@@ -48,7 +49,9 @@ fuzz: deps
 
 test: test-fast test-asan fuzz
 
-run: build
+# Builds only what it runs: the runtime and its dependencies (not the tests and benchmarks).
+run: deps configure
+	@cmake --build $(BUILD) -j $(JOBS) --target deltaplc-runtime
 	@scripts/demo.sh $(BUILD)
 
 bench: deps

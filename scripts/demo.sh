@@ -4,10 +4,11 @@
 #
 # The runtime's host side does what an HMI would: power up (FB_GroupPower), homing and the move to
 # the origin (FB_GroupHome), then the automatic pick-and-place between two taught points
-# (FB_MovePickPlace, time-optimal strokes). A status line (group state, fig. 4-6 phase, picks,
-# tracking error against the plant's true position, peak motor torque, cycle statistics) is
-# refreshed four times a second; Ctrl-C stops the robot on its path (FB_GroupStop), powers the
-# drives off, and prints the summary. Without a terminal the status comes as plain lines.
+# (FB_MovePickPlace, time-optimal strokes). A status line (group state, fig. 4-6 phase, platform
+# position, round trips, tracking error against the plant's true position, peak motor torque, cycle
+# statistics) is redrawn in place four times a second, cut to the terminal's width; Ctrl-C (also
+# SIGTERM, SIGHUP) stops the robot on its path (FB_GroupStop), powers the drives off, and prints the
+# summary. Without a terminal the status comes as plain lines.
 #
 # usage: scripts/demo.sh [BUILD_DIR] [extra deltaplc-runtime options]   (default: build)
 #   DEMO_SECONDS=N  stop by itself after N s (default: run until Ctrl-C)

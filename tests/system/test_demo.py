@@ -49,5 +49,19 @@ except subprocess.TimeoutExpired:
 check(p.returncode == 0, f"Ctrl-C exits 0 (got {p.returncode})")
 finished_cleanly(out, "Ctrl-C")
 
+# Issue 14: the first `make run` on a fresh clone builds only what it runs — the runtime and its
+# dependencies, not every test and benchmark (`make -n` prints the recipe without running it).
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(DEMO)))
+dry = subprocess.run(["make", "-n", "-C", ROOT, "run", f"BUILD={BUILD}"], capture_output=True, text=True, timeout=60)
+builds = [l for l in dry.stdout.splitlines() if "cmake --build" in l]
+check(dry.returncode == 0 and len(builds) == 1 and builds[0].rstrip().endswith("--target deltaplc-runtime"),
+      f"make run builds the target deltaplc-runtime only ({builds})")
+n_run = subprocess.run(["ninja", "-C", BUILD, "-t", "commands", "deltaplc-runtime"], capture_output=True, text=True)
+n_all = subprocess.run(["ninja", "-C", BUILD, "-t", "commands", "all"], capture_output=True, text=True)
+if n_run.returncode == 0 and n_all.returncode == 0:  # a Ninja build (CI's); the Makefile generator has no -t
+    a, b = len(n_run.stdout.splitlines()), len(n_all.stdout.splitlines())
+    print(f"make run builds {a} of the {b} build commands")
+    check(a < 0.5 * b, f"the runtime needs far fewer build commands than everything ({a} of {b})")
+
 print("FAILED" if failures else "ok", len(failures))
 sys.exit(1 if failures else 0)
