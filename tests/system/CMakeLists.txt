@@ -19,3 +19,8 @@ add_test(NAME system.make_run_demo
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_demo.py ${PROJECT_SOURCE_DIR}/scripts/demo.sh
                  ${CMAKE_BINARY_DIR})
 set_tests_properties(system.make_run_demo PROPERTIES TIMEOUT 90)
+
+# A checkout without ../shared: the PLCopen schema tests fail with the reason, never vanish (issue 14).
+add_test(NAME system.schema_tests_required
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_schema_tests_required.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(system.schema_tests_required PROPERTIES TIMEOUT 300)

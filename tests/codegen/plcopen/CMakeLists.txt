@@ -4,18 +4,21 @@
 #   plcopen_<p>_schema     xmllint --schema tc6_xml_v201.xsd on it
 #   plcopen_<p>_roundtrip  check_plcopen.py: declarations vs. an independent scan of the sources,
 #                          `stc --check` of the ST rebuilt from the XML, `stc --fmt` equality
-# plus plcopen_escaping (XML-hostile text). The schema tests are disabled, not failed, when xmllint
-# or the shared schema is missing.
+# plus plcopen_escaping (XML-hostile text). The schema (tc6_xml_v201.xsd) lives in ../shared beside
+# the checkout (DELTAPLC_SHARED_DIR), as on CI; without it (or xmllint) the schema tests FAIL with the
+# reason — they never vanish silently (issue 14).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(XMLLINT_EXECUTABLE xmllint)
 
-set(PLCOPEN_SCHEMA ${CMAKE_SOURCE_DIR}/../shared/schemas/tc6_xml_v201.xsd)
+set(DELTAPLC_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared CACHE PATH "the shared/ folder beside the checkout (PLCopen schema)")
+set(PLCOPEN_SCHEMA ${DELTAPLC_SHARED_DIR}/schemas/tc6_xml_v201.xsd)
 set(PLCOPEN_CHECKER ${CMAKE_CURRENT_SOURCE_DIR}/check_plcopen.py)
 if(XMLLINT_EXECUTABLE AND EXISTS ${PLCOPEN_SCHEMA})
   set(plcopen_schema_ok TRUE)
 else()
   set(plcopen_schema_ok FALSE)
-  message(STATUS "PLCopen XML schema tests disabled (xmllint: '${XMLLINT_EXECUTABLE}', schema: ${PLCOPEN_SCHEMA})")
+  set(plcopen_schema_missing "cannot validate against the PLCopen schema: xmllint '${XMLLINT_EXECUTABLE}', schema ${PLCOPEN_SCHEMA} (put shared/ beside the checkout or set DELTAPLC_SHARED_DIR; see README.md)")
+  message(WARNING "PLCopen XML schema tests will FAIL: ${plcopen_schema_missing}")
 endif()
 
 function(plcopen_project name)
@@ -23,11 +26,13 @@ function(plcopen_project name)
   add_test(NAME plcopen_${name}_export COMMAND $<TARGET_FILE:stc> --plcopen-xml ${ARGN} -o ${xml})
   set_tests_properties(plcopen_${name}_export PROPERTIES FIXTURES_SETUP plcopen_${name})
 
-  add_test(NAME plcopen_${name}_schema COMMAND ${XMLLINT_EXECUTABLE} --noout --schema ${PLCOPEN_SCHEMA} ${xml})
-  set_tests_properties(plcopen_${name}_schema PROPERTIES FIXTURES_REQUIRED plcopen_${name})
-  if(NOT plcopen_schema_ok)
-    set_tests_properties(plcopen_${name}_schema PROPERTIES DISABLED TRUE)
+  if(plcopen_schema_ok)
+    add_test(NAME plcopen_${name}_schema COMMAND ${XMLLINT_EXECUTABLE} --noout --schema ${PLCOPEN_SCHEMA} ${xml})
+  else()
+    add_test(NAME plcopen_${name}_schema COMMAND ${Python3_EXECUTABLE} -c "import sys; sys.exit(sys.argv[1])"
+             "${plcopen_schema_missing}")
   endif()
+  set_tests_properties(plcopen_${name}_schema PROPERTIES FIXTURES_REQUIRED plcopen_${name})
 
   add_test(NAME plcopen_${name}_roundtrip
            COMMAND ${Python3_EXECUTABLE} ${PLCOPEN_CHECKER} roundtrip --stc $<TARGET_FILE:stc> --xml ${xml}
