@@ -412,8 +412,9 @@ int run_front_end(int argc, char** argv) {
   info.wall_ns = monotonic_ns() - wall0;
   info.stop_problem = app->controlled_stop_problem();
   std::cerr << "deltaplc-runtime: controlled stop " << controlled_stop_text(info)
-            << (info.stop_problem.empty() ? "" : ": " + info.stop_problem)
-            << ", tasks stopped, outputs safe, drives disabled\n";
+            << (info.stop_problem.empty() ? "" : ": " + info.stop_problem) << ", tasks stopped, outputs "
+            << (info.shutdown.outputs_safe ? "safe" : "NOT SAFE") << ", drives "
+            << (info.shutdown.drives_disabled ? "disabled" : "NOT DISABLED") << "\n";
   for (const std::string& w : s.watch) info.watched.push_back({rt->variables().at(w).name, rt->online().read_text(w)});
   info.application_json = app->summary_json(*rt);
   info.application_text = app->summary_text(*rt);
