@@ -471,7 +471,7 @@ std::string DeltaApplication::status_line(const Runtime& rt) {
   const Vec3 x = io_ ? Vec3{truth_[0].load(), truth_[1].load(), truth_[2].load()} : st_.pos;  // where the platform is (the plant's; without one the PLC's)
   char line[480];
   std::snprintf(line, sizeof line,
-                "[%8.2f s]  %s/%s%s%s  x %+.3f %+.3f %.3f m  round trips %d  host %s  "
+                "[%.2f s]  %s/%s%s%s  x %+.3f %+.3f %.3f m  round trips %d  host %s  "
                 "track %.2f mm (max %.2f)  peak torque %.0f %%  exec p50 %.1f max %.1f us  overruns %llu  cycles %llu",
                 static_cast<double>(rt.now_ns()) * 1e-9, state_name(st_.state) + 5 /* "Group" */,
                 phase_name(st_.phase) + 5 /* "Phase" */, st_.estop ? "  E-STOP" : "",
