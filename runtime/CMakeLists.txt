@@ -34,7 +34,8 @@ add_library(deltaplc_runtime_cli STATIC
   cli/delta_checks.cpp
   cli/fixture_application.cpp
   cli/front_end.cpp
-  cli/summary.cpp)
+  cli/summary.cpp
+  cli/terminal.cpp)
 target_include_directories(deltaplc_runtime_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime deltaplc_runtime_plant_io PRIVATE runtime_fixture deltaplc_plc)
 

@@ -2,13 +2,11 @@
 #include "front_end.hpp"
 
 #include <signal.h>
-#include <sys/ioctl.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -19,6 +17,7 @@
 #include "deltaplc/runtime/runtime.hpp"
 #include "hosted_application.hpp"
 #include "summary.hpp"
+#include "terminal.hpp"
 
 namespace deltaplc::runtime::cli {
 
@@ -141,104 +140,6 @@ std::string watch_line(Runtime& rt, const std::vector<std::string>& names) {
   return s;
 }
 
-// Exit status when stdout cannot be written (a closed pipe, a full disk); see --help.
-constexpr int kExitOutput = 4;
-
-// Flushes stdout: "" or why it cannot be written (EPIPE after `| head` — SIGPIPE is ignored —,
-// ENOSPC on /dev/full).
-std::string flush_stdout() {
-  errno = 0;
-  std::cout.flush();
-  const bool bad = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
-  if (!bad) return "";
-  return std::strerror(errno ? errno : EIO);
-}
-
-// The visible width of the terminal on fd (TIOCGWINSZ, asked at every update so that a resize
-// takes effect), $COLUMNS, or 80.
-std::size_t terminal_width(int fd) {
-  winsize ws{};
-  if (ioctl(fd, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0) return ws.ws_col;
-  if (const char* c = std::getenv("COLUMNS"))
-    if (const int n = std::atoi(c); n > 0) return static_cast<std::size_t>(n);
-  return 80;
-}
-
-std::size_t display_width(const std::string& s) {
-  std::size_t n = 0;
-  for (unsigned char c : s) n += (c & 0xC0) != 0x80;  // UTF-8: count the first byte of each character
-  return n;
-}
-
-// The status line's fields (separated by two spaces, most important first) that fit in `width`
-// columns: whole fields only, never a wrapped line.
-std::string fit_status(const std::string& line, std::size_t width) {
-  std::string out;
-  std::size_t pos = 0;
-  while (pos < line.size()) {
-    std::size_t end = line.find("  ", pos);
-    if (end == std::string::npos) end = line.size();
-    const std::string field = line.substr(pos, end - pos);
-    pos = line.find_first_not_of(' ', end);
-    if (pos == std::string::npos) pos = line.size();
-    if (field.empty()) continue;
-    const std::string next = out.empty() ? field : out + "  " + field;
-    if (display_width(next) > width) break;
-    out = next;
-  }
-  if (out.empty()) out = line.substr(0, width);  // not even the first field fits
-  return out;
-}
-
-// The live status line: redrawn in place on a terminal, cut to its width (whole fields, one
-// column to spare so the cursor never wraps); one plain line per update otherwise (stderr when
-// stdout carries the JSON summary).
-class StatusPrinter {
- public:
-  explicit StatusPrinter(bool json) : out_(json ? stderr : stdout), tty_(isatty(fileno(out_)) == 1) {}
-  // False when the output cannot be written.
-  bool show(const std::string& line) {
-    if (line.empty()) return true;
-    if (tty_) {
-      const std::size_t w = terminal_width(fileno(out_));
-      std::fprintf(out_, "\r\033[K%s", fit_status(line, w > 1 ? w - 1 : 1).c_str());
-    } else {
-      std::fprintf(out_, "%s\n", line.c_str());
-    }
-    shown_ = true;
-    return std::fflush(out_) == 0 && !std::ferror(out_);
-  }
-  void end() {
-    if (tty_ && shown_) std::fprintf(out_, "\n");
-    std::fflush(out_);
-  }
-
- private:
-  FILE* out_;
-  bool tty_;
-  bool shown_ = false;
-};
-
-// SIGINT (Ctrl-C), SIGTERM (kill, systemd) and SIGHUP (the terminal closed) all end the run
-// with the controlled stop.
-sigset_t stop_signal_set() {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGHUP);
-  return set;
-}
-
-const char* signal_name(int sig) {
-  switch (sig) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    default: return "a signal";
-  }
-}
-
 // `status`, unless what was written to stdout was lost: then a message on stderr and exit 4.
 int exit_after_output(int status) {
   const std::string e = flush_stdout();
@@ -246,7 +147,6 @@ int exit_after_output(int status) {
   std::cerr << "deltaplc-runtime: cannot write to stdout: " << e << "\n";
   return status ? status : kExitOutput;
 }
-
 }  // namespace
 
 int run_front_end(int argc, char** argv) {
