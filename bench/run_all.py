@@ -70,6 +70,9 @@ def main() -> int:
     if merged is None:
         merged = {"context": {}, "benchmarks": []}
     medians = {}
+    for b in merged["benchmarks"]:  # one repetition has no aggregates: its single run is the median
+        if b.get("run_type", "iteration") == "iteration":
+            medians.setdefault(b.get("run_name", b["name"]), b)
     for b in merged["benchmarks"]:
         if b.get("aggregate_name") == "median":
             medians[b["run_name"]] = b

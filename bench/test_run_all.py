@@ -73,5 +73,17 @@ with tempfile.TemporaryDirectory() as build:
     check(rc == 1 and res["context"]["deltaplc_failed_benchmarks"] == ["bench_b"], "a failed benchmark: exit 1")
     check(res["context"]["deltaplc_ratios"][0]["verdict"] == "ok", "... and the other goals still judged")
 
+    # One repetition (DELTAPLC_BENCH_REPETITIONS=1): no aggregates, the single run is judged.
+    with open(a, "w") as f:
+        runs = [{"name": n, "run_name": n, "run_type": "iteration", "cpu_time": t, "real_time": t, "time_unit": "ns"}
+                for n, t in (("BM_Fast", 100.0), ("BM_Ref", 200.0))]
+        doc = json.dumps({"context": {}, "benchmarks": runs})
+        f.write(f"#!{sys.executable}\nimport sys\n")
+        f.write("out = [a.split('=', 1)[1] for a in sys.argv if a.startswith('--benchmark_out=')][0]\n")
+        f.write(f"open(out, 'w').write({doc!r})\n")
+    fake_bench(b, {"BM_Cycle": 1500.0})
+    rc, res = run(build, [("BM_Fast", "BM_Ref", 1.0)], [])
+    check(rc == 0 and res["context"]["deltaplc_ratios"][0]["value"] == 0.5, "one repetition: the single runs are judged")
+
 print("FAILED" if failures else "ok", len(failures))
 sys.exit(1 if failures else 0)
