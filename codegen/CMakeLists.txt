@@ -14,7 +14,7 @@ target_link_libraries(stc_stage2_parser PUBLIC stc_stage1_lexer)
 add_library(stc_stage3_sema STATIC src/stage3_sema/types.cpp src/stage3_sema/sema.cpp)
 target_link_libraries(stc_stage3_sema PUBLIC stc_stage2_parser)
 
-add_library(stc_stage4_cpp STATIC src/stage4_cpp/emitter.cpp)
+add_library(stc_stage4_cpp STATIC src/stage4_cpp/emitter.cpp src/stage4_cpp/app_entry.cpp)
 target_link_libraries(stc_stage4_cpp PUBLIC stc_stage3_sema)
 
 add_library(stc_plcopen STATIC src/plcopen/xml_export.cpp)
@@ -24,8 +24,8 @@ target_compile_definitions(stc_plcopen PRIVATE STC_VERSION="${PROJECT_VERSION}")
 add_library(stc_frontend STATIC src/driver/pipeline.cpp)
 target_link_libraries(stc_frontend PUBLIC stc_stage3_sema)
 
-add_executable(stc src/driver/main.cpp)
-target_link_libraries(stc PRIVATE stc_frontend stc_stage4_cpp stc_plcopen)
+add_executable(stc src/driver/main.cpp src/driver/app_build.cpp src/driver/app_package.cpp)
+target_link_libraries(stc PRIVATE stc_frontend stc_stage4_cpp stc_plcopen stc_support ${CMAKE_DL_LIBS})
 target_compile_definitions(stc PRIVATE
   STC_VERSION="${PROJECT_VERSION}"
   STC_SUPPORT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/support/include")

@@ -15,6 +15,12 @@ add_library(deltaplc_runtime STATIC
 target_include_directories(deltaplc_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(deltaplc_runtime PUBLIC stc_support Threads::Threads)
 
+# Loadable applications (stc --app files) and RETAIN storage: runtime/loader, runtime/retain.
+add_library(deltaplc_runtime_loader STATIC loader/loader.cpp retain/retain.cpp)
+target_include_directories(deltaplc_runtime_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loader/include
+                                                          ${CMAKE_CURRENT_SOURCE_DIR}/retain/include)
+target_link_libraries(deltaplc_runtime_loader PUBLIC deltaplc_runtime ${CMAKE_DL_LIBS})
+
 # The configuration the front end hosts until the plc/ application is registered, also used by
 # tests/runtime and bench/runtime. Its ST source lives with the tests.
 stc_add_library(runtime_fixture
@@ -32,10 +38,12 @@ add_library(deltaplc_runtime_cli STATIC
   cli/applications.cpp
   cli/delta_application.cpp
   cli/fixture_application.cpp
+  cli/app_file_application.cpp
+  cli/session.cpp
   cli/front_end.cpp
   cli/summary.cpp)
 target_include_directories(deltaplc_runtime_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime deltaplc_runtime_plant_io PRIVATE runtime_fixture deltaplc_plc)
+target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime deltaplc_runtime_plant_io deltaplc_runtime_loader PRIVATE runtime_fixture deltaplc_plc)
 
 add_executable(deltaplc-runtime cli/main.cpp)
 target_link_libraries(deltaplc-runtime PRIVATE deltaplc_runtime_cli)

@@ -15,6 +15,7 @@
 #include "command_line.hpp"
 #include "deltaplc/runtime/runtime.hpp"
 #include "hosted_application.hpp"
+#include "session.hpp"
 #include "summary.hpp"
 
 namespace deltaplc::runtime::cli {
@@ -161,11 +162,14 @@ class StatusPrinter {
 int run_front_end(int argc, char** argv) {
   Settings s;
   const std::string app_name = preselect_app(argc, argv);
-  const ApplicationEntry* entry = find_app(app_name);
+  const bool from_file = !preselect_app_file(argc, argv).empty();  // --app-file (session.hpp)
+  const ApplicationEntry* entry = from_file ? nullptr : find_app(app_name);
   std::unique_ptr<HostedApplication> app = entry ? entry->make() : nullptr;
 
   CommandLine cl;
   add_generic_options(cl, s);
+  SessionOptions session_options;
+  add_session_options(cl, session_options);
   if (app) app->add_options(cl);
   try {
     cl.parse(argc, argv);
@@ -185,6 +189,15 @@ int run_front_end(int argc, char** argv) {
               << cl.help();
     return 0;
   }
+  std::unique_ptr<Session> session = std::make_unique<Session>(session_options, s.rt, s.stop_timeout);
+  if (from_file) {
+    try {
+      app = session->load_initial();
+    } catch (const std::exception& e) {
+      std::cerr << "deltaplc-runtime: " << session_options.app_file << ": refused: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if (!app) {
     std::cerr << "deltaplc-runtime: unknown application '" << app_name << "' (see --list-apps)\n";
     return 2;
@@ -198,6 +211,7 @@ int run_front_end(int argc, char** argv) {
     for (const auto& f : s.force) rt->online().force(f.first, f.second);
     for (const auto& w : s.set) rt->online().write(w.first, w.second);
     app->prepare(*rt);
+    if (!s.list_vars) session->attach(*rt, *app);  // RETAIN warm/cold start, control socket
   } catch (const std::exception& e) {
     std::cerr << "deltaplc-runtime: " << e.what() << "\n";
     return 2;
@@ -248,6 +262,11 @@ int run_front_end(int argc, char** argv) {
       if (s.status_period > 0) slice = std::min(slice, s.status_period);
       std::int64_t next_watch = s.watch_period;
       for (;;) {
+        session->poll(app, rt);
+        if (session->stopped()) {  // a stopped program: no cycles until 'start' or a signal
+          if (wait_signal(10'000'000)) break;
+          continue;
+        }
         if (s.run_for > 0 && rt->now_ns() >= s.run_for) break;
         std::int64_t d = slice;
         if (s.run_for > 0) d = std::min(d, s.run_for - rt->now_ns());
@@ -271,7 +290,10 @@ int run_front_end(int argc, char** argv) {
         if (s.run_for > 0) wait = std::min(wait, s.run_for - now);
         if (!s.watch.empty()) wait = std::min(wait, next_watch - now);
         if (s.status_period > 0) wait = std::min(wait, std::max<std::int64_t>(0, next_status - now));
+        if (!session_options.control_socket.empty()) wait = std::min<std::int64_t>(wait, 10'000'000);
         if (wait_signal(wait)) break;
+        session->poll(app, rt);
+        if (session->stopped()) continue;
         if (!s.watch.empty() && rt->now_ns() >= next_watch) {
           std::cout << watch_line(*rt, s.watch) << std::endl;
           next_watch += s.watch_period;
@@ -290,7 +312,7 @@ int run_front_end(int argc, char** argv) {
   status.end();
 
   RunInfo info;
-  info.application = entry->name;
+  info.application = entry ? entry->name : session_options.app_file;
   info.paced = s.rt.pace;
   info.run_for_ns = s.run_for;
   info.stop_reason = stop_signal == SIGINT    ? "SIGINT"
@@ -299,6 +321,7 @@ int run_front_end(int argc, char** argv) {
                                               : "run-for";
   if (stop_signal) std::cerr << "deltaplc-runtime: " << info.stop_reason << " received, shutting down\n";
   info.shutdown = rt->shutdown(s.stop_timeout);
+  session->finish(*rt);  // the final RETAIN save
   info.wall_ns = monotonic_ns() - wall0;
   std::cerr << "deltaplc-runtime: controlled stop "
             << (info.shutdown.skipped_for_fault ? "skipped (fault)" : info.shutdown.controlled_stop_done ? "done" : "TIMED OUT")

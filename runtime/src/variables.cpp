@@ -68,6 +68,10 @@ void VariableTableBuilder::enter(const char* name) {
 }
 
 void VariableTableBuilder::enter_index(const char* name, std::initializer_list<long long> idx) {
+  enter_index(name, idx.begin(), idx.size());
+}
+
+void VariableTableBuilder::enter_index(const char* name, const long long* idx, std::size_t n) {
   marks_.push_back(prefix_.size());
   if (name != nullptr && *name != '\0') {
     if (!prefix_.empty()) prefix_ += '.';
@@ -75,7 +79,8 @@ void VariableTableBuilder::enter_index(const char* name, std::initializer_list<l
   }
   prefix_ += '[';
   bool first = true;
-  for (long long i : idx) {
+  for (const long long* p = idx; p != idx + n; ++p) {
+    const long long i = *p;
     if (!first) prefix_ += ',';
     prefix_ += std::to_string(i);
     first = false;
@@ -96,7 +101,7 @@ void VariableTableBuilder::var(const stc::VarRef& r) {
     name += r.name;
   }
   vars_.push_back(Variable{std::move(name), r.code, r.addr, r.capacity, r.iec_type ? r.iec_type : "",
-                           r.located ? r.located : "", std::nullopt, r.enumeration});
+                           r.located ? r.located : "", std::nullopt, r.enumeration, retain_depth_ > 0});
 }
 
 // ----------------------------------------------------------------------------- table

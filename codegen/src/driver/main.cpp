@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "driver/app_build.hpp"
 #include "driver/pipeline.hpp"
 #include "plcopen/xml_export.hpp"
 #include "stage2_parser/printer.hpp"
@@ -38,6 +39,7 @@ const char* kUsage =
     "       stc --check FILES...\n"
     "       stc --fmt [--no-comments] FILE...\n"
     "       stc test FILES... [--keep DIR] [--filter TEXT] [-v]\n"
+    "       stc --app OUT.dplc FILES... [--config NAME] [--keep DIR]\n"
     "\n"
     "Compiles IEC 61131-3 Structured Text to readable C++17. The files of one invocation form one project:\n"
     "names resolve across files in any order. Diagnostics are gcc-style (file:line:col: error: ...);\n"
@@ -55,6 +57,10 @@ const char* kUsage =
     "  --no-comments    with --fmt: drop comments and pragmas (the bare canonical form, for comparing code)\n"
     "  test             compile the files with their TEST blocks and run them (needs a C++17 compiler:\n"
     "                   $CXX or c++); prints each failure and 'N passed, N failed'\n"
+    "  --app OUT.dplc   one loadable application for deltaplc-runtime --app-file: the project's CONFIGURATION\n"
+    "                   compiled to a shared object ($CXX or c++) with its manifest (ABI, stc version, SHA-256\n"
+    "                   of the sources, task and variable tables, I/O sizes); format: runtime/README.md\n"
+    "  --config NAME    with --app: the CONFIGURATION to export when the files hold several\n"
     "  --version, --help\n";
 
 bool write_atomically(const fs::path& path, const std::string& text) {
@@ -100,7 +106,7 @@ int run_command(const std::vector<std::string>& argv) {
 
 struct Args {
   std::vector<std::string> files;
-  std::string out, name = "plc", ns, keep, filter;
+  std::string out, name = "plc", ns, keep, filter, app, config;
   bool no_comments = false;
   bool check = false, fmt = false, xml = false, test = false, verbose = false, no_line = false, no_unused = false;
 };
@@ -197,6 +203,10 @@ int main(int argc, char** argv) {
       if (!value(a.name)) return fail_usage("--name needs a value");
     } else if (s == "--namespace") {
       if (!value(a.ns)) return fail_usage("--namespace needs a value");
+    } else if (s == "--app") {
+      if (!value(a.app)) return fail_usage("--app needs an output file");
+    } else if (s == "--config") {
+      if (!value(a.config)) return fail_usage("--config needs a CONFIGURATION name");
     } else if (s == "--keep") {
       if (!value(a.keep)) return fail_usage("--keep needs a directory");
     } else if (s == "--filter") {
@@ -248,6 +258,16 @@ int main(int argc, char** argv) {
   fe.diags.print(std::cerr);
   if (!ok) return 1;
   if (a.check) return 0;
+  if (!a.app.empty()) {
+    AppBuildOptions ao;
+    ao.out = a.app;
+    ao.configuration = a.config;
+    ao.stc_version = STC_VERSION;
+    ao.support_dir = support_dir();
+    ao.keep = a.keep;
+    ao.line_directives = !a.no_line;
+    return build_app(fe, a.files, ao);
+  }
   if (a.out.empty()) return fail_usage("-o is required");
   if (a.xml) {
     std::string xml = export_plcopen_xml(fe.ast, fe.project, fe.sm);

@@ -444,7 +444,12 @@ class Parser {
       if (accept_kw("CONSTANT")) b->constant = true;
       else if (accept_kw("RETAIN")) b->retain = true;
       else if (accept_kw("NON_RETAIN")) b->non_retain = true;
-      else break;
+      else if (cur().kind == Tok::Identifier && upper(cur().text) == "PERSISTENT") {
+        // CODESYS/TwinCAT's VAR PERSISTENT is no IEC 61131-3 qualifier: say so instead of a parse error.
+        diags_.error(cur().loc, "PERSISTENT is a vendor extension (CODESYS), not IEC 61131-3: use RETAIN "
+                                "(kept across a warm restart by deltaplc-runtime)");
+        advance();
+      } else break;
     }
     while (!at_end() && !is_kw("END_VAR")) {
       if (is_pou_start() && !is_kw("VAR_GLOBAL")) break;

@@ -1184,7 +1184,10 @@ class Emitter {
         for (const Symbol* s : proj_.pou_vars.at(t->pou)) {
           if (s->storage != Storage::Member) continue;
           if (s->constant && literal_type(s->type)) continue;
+          const bool retain = s->decl && s->decl->retain;
+          if (retain) line("stc::retain_scope(stc_v, true);");
           describe_value(cpp_string_literal(s->name), "stc_x." + s->cpp, s->type, s->decl ? s->decl->located : "");
+          if (retain) line("stc::retain_scope(stc_v, false);");
         }
       }
       --indent_;
@@ -1195,7 +1198,9 @@ class Emitter {
     line("(void)stc_v;");
     for (const Symbol* g : proj_.globals) {
       if (g->constant) continue;  // constants are not variables: nothing to read online or force
+      if (g->decl->retain) line("stc::retain_scope(stc_v, true);");
       describe_value(cpp_string_literal(g->name), g->cpp, g->type, g->decl->located);
+      if (g->decl->retain) line("stc::retain_scope(stc_v, false);");
     }
     --indent_;
     line("}");
@@ -1249,9 +1254,11 @@ class Emitter {
       ++indent_;
       for (const ProgramInstanceModel& p : c.programs) {
         if (!p.type) continue;
+        if (p.decl->retain) line("stc::retain_scope(stc_v, true);");  // PROGRAM RETAIN p : P
         line("stc_v.enter(" + cpp_string_literal(p.decl->name) + ");");
         line("stc_describe(stc_v, " + p.cpp + ");");
         line("stc_v.leave();");
+        if (p.decl->retain) line("stc::retain_scope(stc_v, false);");
       }
       line("stc_describe_globals(stc_v);");
       --indent_;

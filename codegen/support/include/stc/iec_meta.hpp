@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <type_traits>
+#include <utility>
 
 #include "stc/iec.hpp"
 
@@ -80,4 +81,20 @@ T& sink() noexcept {
   return value;
 }
 
+}  // namespace stc
+
+namespace stc {
+// RETAIN sections: generated describe() code brackets the variables of a RETAIN declaration (and a
+// RETAIN program instance) with retain_scope(v, true) ... retain_scope(v, false). Visitors with a
+// `retain(bool)` member (the runtime's variable table) mark everything in between as retained;
+// others ignore it.
+template <class V, class = void>
+struct has_retain_member : std::false_type {};
+template <class V>
+struct has_retain_member<V, std::void_t<decltype(std::declval<V&>().retain(true))>> : std::true_type {};
+template <class V>
+void retain_scope(V& v, bool begin) {
+  if constexpr (has_retain_member<V>::value) v.retain(begin);
+  else (void)v, (void)begin;
+}
 }  // namespace stc

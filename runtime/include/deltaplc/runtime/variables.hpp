@@ -38,6 +38,7 @@ struct Variable {
   std::string located;      // "IX0.1" for AT %IX0.1, "" otherwise
   std::optional<IoAddress> address;  // parsed `located`
   const stc::EnumType* enumeration = nullptr;  // enumerated types: their names (static, generated)
+  bool retain = false;      // declared in a RETAIN section (or a RETAIN instance): kept over a warm start
 
   std::size_t size() const noexcept;  // bytes of storage
   // Reads the live value (not synchronised with the cycle); an enumeration's value carries its names.
@@ -58,13 +59,16 @@ class VariableTableBuilder {
   void var(const stc::VarRef& r);
   void enter(const char* name);
   void enter_index(const char* name, std::initializer_list<long long> idx);
+  void enter_index(const char* name, const long long* idx, std::size_t n);  // loadable applications (C ABI)
   void leave();
+  void retain(bool begin) { retain_depth_ += begin ? 1 : -1; }  // RETAIN sections (stc::retain_scope)
   std::vector<Variable> take() { return std::move(vars_); }
 
  private:
   std::string prefix_;
   std::vector<std::size_t> marks_;
   std::vector<Variable> vars_;
+  int retain_depth_ = 0;
 };
 
 class VariableTable {
