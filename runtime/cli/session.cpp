@@ -2,6 +2,8 @@
 #include "session.hpp"
 
 #include <poll.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -135,6 +137,14 @@ void Session::finish(Runtime& rt) {
   }
 }
 
+// The front end takes SIGINT/SIGTERM synchronously in its loop; threads started before it blocks
+// them must not take them (the default action would end the process without a controlled stop).
+static void block_signals() {
+  sigset_t all;
+  sigfillset(&all);
+  pthread_sigmask(SIG_BLOCK, &all, nullptr);
+}
+
 // ----------------------------------------------------------------------------- commands
 ControlReply Session::submit(Request& r) {
   std::unique_lock<std::mutex> l(m_);
@@ -151,7 +161,7 @@ ControlReply Session::submit(Request& r) {
 }
 
 ControlReply Session::download(std::string bytes, std::string origin) {
-  Request r{Kind::Download, nullptr, "", {}, false};
+  Request r{Kind::Download, "", nullptr, "", {}, false};
   try {
     r.app = std::make_unique<FileApplication>(check_app_image(std::move(bytes), std::move(origin)));
   } catch (const AppRefused& e) {
@@ -160,19 +170,24 @@ ControlReply Session::download(std::string bytes, std::string origin) {
   return submit(r);
 }
 ControlReply Session::rollback() {
-  Request r{Kind::Rollback, nullptr, "", {}, false};
+  Request r{Kind::Rollback, "", nullptr, "", {}, false};
   return submit(r);
 }
 ControlReply Session::stop() {
-  Request r{Kind::Stop, nullptr, "", {}, false};
+  Request r{Kind::Stop, "", nullptr, "", {}, false};
   return submit(r);
 }
 ControlReply Session::start() {
-  Request r{Kind::Start, nullptr, "", {}, false};
+  Request r{Kind::Start, "", nullptr, "", {}, false};
   return submit(r);
 }
 ControlReply Session::status() {
-  Request r{Kind::Status, nullptr, "", {}, false};
+  Request r{Kind::Status, "", nullptr, "", {}, false};
+  return submit(r);
+}
+
+ControlReply Session::read(std::string variable) {
+  Request r{Kind::Read, std::move(variable), nullptr, "", {}, false};
   return submit(r);
 }
 
@@ -189,7 +204,8 @@ void Session::poll(std::unique_ptr<HostedApplication>& app, std::unique_ptr<Runt
   } catch (const std::exception& e) {
     reply = {false, e.what()};
   }
-  log(std::string("control: ") + (reply.ok ? "ok " : "refused ") + reply.text);
+  if (r->kind != Kind::Read && r->kind != Kind::Status)
+    log(std::string("control: ") + (reply.ok ? "ok " : "refused ") + reply.text);
   std::lock_guard<std::mutex> l(m_);
   r->reply = reply;
   r->done = true;
@@ -222,6 +238,7 @@ ControlReply Session::serve(Request& r, std::unique_ptr<HostedApplication>& app,
       if (saver_) s += " retain_saves=" + std::to_string(saver_->saves());
       return {true, s};
     }
+    case Kind::Read: return {true, rt->online().read_text(r.variable)};
     case Kind::Stop: {
       if (stopped_) return {true, "already stopped"};
       stop_saver(*rt);
@@ -286,6 +303,7 @@ ControlReply Session::swap(std::unique_ptr<FileApplication> next, std::unique_pt
 
 // ----------------------------------------------------------------------------- socket
 void Session::control_loop() {
+  block_signals();
   for (;;) {
     {
       std::lock_guard<std::mutex> l(m_);
@@ -305,6 +323,7 @@ void Session::control_loop() {
     else if (cmd == "stop") rep = stop();
     else if (cmd == "start") rep = start();
     else if (cmd == "rollback") rep = rollback();
+    else if (cmd == "read") rep = read(arg);
     else if (cmd == "download") {
       std::string bytes;
       FILE* f = std::fopen(arg.c_str(), "rb");
@@ -318,7 +337,7 @@ void Session::control_loop() {
         rep = download(std::move(bytes), arg);
       }
     } else {
-      rep = {false, "unknown command '" + cmd + "' (status, stop, start, download FILE, rollback)"};
+      rep = {false, "unknown command '" + cmd + "' (status, read VAR, stop, start, download FILE, rollback)"};
     }
     const std::string out = (rep.ok ? "ok " : "refused ") + rep.text + "\n";
     (void)!::write(c, out.data(), out.size());

@@ -65,11 +65,13 @@ class Session {
   ControlReply stop();
   ControlReply start();
   ControlReply status();
+  ControlReply read(std::string variable);  // the value as text (online access), for HMIs and tests
 
  private:
-  enum class Kind { Download, Rollback, Stop, Start, Status };
+  enum class Kind { Download, Rollback, Stop, Start, Status, Read };
   struct Request {
     Kind kind;
+    std::string variable;                  // Read
     std::unique_ptr<FileApplication> app;  // Download: loaded and checked by the caller's thread
     std::string refused;                   // Download: why the file was refused before loading
     ControlReply reply;

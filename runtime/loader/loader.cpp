@@ -4,10 +4,10 @@
 #include <dlfcn.h>
 #include <elf.h>
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -135,21 +135,33 @@ std::shared_ptr<LoadedModule> load_module(const AppImage& image) {
   std::string_view manifest, so;
   std::string error;
   if (!stc::parse_app_file(image.bytes, h, manifest, so, error)) throw AppRefused(error);
-  // An anonymous file: dlopen needs a path, and a fresh inode per load gives fresh globals.
-  const int fd = memfd_create("deltaplc-app", MFD_CLOEXEC);
-  if (fd < 0) throw AppRefused(std::string("memfd_create: ") + std::strerror(errno));
+  // dlopen needs a path, and a name it has not seen: glibc hands back an already loaded object of
+  // the same name (a fixed /proc/self/fd/N would return the previous application). A unique file in
+  // memory (/dev/shm, else $TMPDIR or /tmp), removed right after the load: every load is a fresh
+  // copy with freshly initialised globals.
+  std::string path;
+  int fd = -1;
+  const char* tmpdir = std::getenv("TMPDIR");
+  for (const char* dir : {"/dev/shm", tmpdir, "/tmp"}) {
+    if (!dir || !*dir) continue;
+    path = std::string(dir) + "/deltaplc-app-XXXXXX";
+    fd = ::mkostemp(path.data(), O_CLOEXEC);
+    if (fd >= 0) break;
+  }
+  if (fd < 0) throw AppRefused(std::string("cannot stage the shared object: ") + std::strerror(errno));
   std::size_t off = 0;
   while (off < so.size()) {
     const ssize_t n = ::write(fd, so.data() + off, so.size() - off);
     if (n <= 0) {
       ::close(fd);
-      throw AppRefused("cannot stage the shared object in memory");
+      ::unlink(path.c_str());
+      throw AppRefused("cannot stage the shared object: " + std::string(std::strerror(errno)));
     }
     off += static_cast<std::size_t>(n);
   }
-  const std::string path = "/proc/self/fd/" + std::to_string(fd);
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   ::close(fd);
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  ::unlink(path.c_str());
   if (!handle) throw AppRefused(std::string("the shared object does not load: ") + dlerror());
   auto module = std::shared_ptr<LoadedModule>(new LoadedModule());
   module->handle_ = handle;

@@ -2,6 +2,8 @@
 #include "deltaplc/runtime/retain.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -287,7 +289,14 @@ RetainSaver::~RetainSaver() {
   if (thread_.joinable()) thread_.join();
 }
 
-void RetainSaver::start() { thread_ = std::thread([this] { loop(); }); }
+void RetainSaver::start() {
+  thread_ = std::thread([this] {
+    sigset_t all;  // signals belong to the front end's loop (it takes SIGINT/SIGTERM synchronously)
+    sigfillset(&all);
+    pthread_sigmask(SIG_BLOCK, &all, nullptr);
+    loop();
+  });
+}
 
 void RetainSaver::cycle_finished(const CycleInfo& info) {
   if (info.task != io_task_ || state_.load(std::memory_order_acquire) != 1) return;

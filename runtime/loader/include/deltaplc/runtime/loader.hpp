@@ -1,8 +1,8 @@
 // deltaplc-runtime: loadable applications (runtime/README.md, "Loadable applications"). An
 // application file built by `stc --app` is checked — framing, SHA-256, format, ABI, architecture —
-// before a byte of it runs; then its shared object is loaded from an anonymous memory file
-// (memfd: every load is a fresh copy with freshly initialised globals, the file on disk may be
-// replaced meanwhile) and cross-checked against its manifest.
+// before a byte of it runs; then its shared object is loaded from a private copy in memory (every
+// load is a fresh copy with freshly initialised globals; the file on disk may be replaced
+// meanwhile) and cross-checked against its manifest.
 #pragma once
 
 #include <cstddef>

@@ -1,0 +1,43 @@
+# Loadable applications, download and RETAIN (runtime/loader, runtime/retain, runtime/cli/session):
+# ST projects that are not the Delta robot, built with `stc --app` into .dplc files and run by the
+# unchanged deltaplc-runtime binary. The Python scripts use only the standard library.
+set(_loader_dir ${CMAKE_CURRENT_BINARY_DIR}/apps)
+set(_loader_apps "")
+foreach(app conveyor:conveyor/conveyor.st conveyor_v2:conveyor/conveyor_v2.st counter:counter.st)
+  string(REPLACE ":" ";" parts ${app})
+  list(GET parts 0 name)
+  list(GET parts 1 src)
+  add_custom_command(
+    OUTPUT ${_loader_dir}/${name}.dplc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_loader_dir}
+    COMMAND $<TARGET_FILE:stc> --app ${_loader_dir}/${name}.dplc ${CMAKE_CURRENT_SOURCE_DIR}/${src}
+    DEPENDS stc ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${PROJECT_SOURCE_DIR}/codegen/support/include/stc/app_abi.hpp
+    COMMENT "stc --app ${name}.dplc"
+    VERBATIM)
+  list(APPEND _loader_apps ${_loader_dir}/${name}.dplc)
+endforeach()
+add_custom_target(loader_apps ALL DEPENDS ${_loader_apps})
+
+set(_loader_env "DELTAPLC_RUNTIME=$<TARGET_FILE:deltaplc-runtime>" "DELTAPLC_STC=$<TARGET_FILE:stc>"
+                "DELTAPLC_LOADER_APPS=${_loader_dir}" "DELTAPLC_LOADER_SRC=${CMAKE_CURRENT_SOURCE_DIR}")
+foreach(group App Download Retain)
+  string(TOLOWER ${group} lower)
+  add_test(NAME loader.${lower}
+           COMMAND ${DELTAPLC_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_loader.py -v Test${group})
+  set_tests_properties(loader.${lower} PROPERTIES ENVIRONMENT "${_loader_env}" TIMEOUT 120
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+# The power-cut campaign, short: 50 SIGKILLs (~12 s). The full 1000: `cmake --build build --target
+# loader_powercut_1000` (~4 min) -> build/tests/loader/powercut_1000.json.
+add_test(NAME loader.powercut_50
+         COMMAND ${DELTAPLC_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/powercut.py $<TARGET_FILE:deltaplc-runtime>
+                 ${_loader_dir}/counter.dplc ${CMAKE_CURRENT_BINARY_DIR}/powercut_50 --kills 50
+                 --json ${CMAKE_CURRENT_BINARY_DIR}/powercut_50.json)
+set_tests_properties(loader.powercut_50 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+add_custom_target(loader_powercut_1000
+  COMMAND ${DELTAPLC_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/powercut.py $<TARGET_FILE:deltaplc-runtime>
+          ${_loader_dir}/counter.dplc ${CMAKE_CURRENT_BINARY_DIR}/powercut_1000 --kills 1000 --seed 1000
+          --json ${CMAKE_CURRENT_BINARY_DIR}/powercut_1000.json
+  DEPENDS loader_apps deltaplc-runtime
+  USES_TERMINAL)

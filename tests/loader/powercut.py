@@ -1,0 +1,123 @@
+"""RETAIN power-cut campaign: SIGKILL deltaplc-runtime at random instants and check every restart.
+
+    powercut.py RUNTIME COUNTER.dplc WORKDIR --kills N [--period-ms 100] [--save-delay-ms 20] [--json OUT]
+
+Each round reads the two copies (retain_format.py, independent of the runtime's code), starts the
+runtime on the real-time clock with the counter program (counter.st), waits for its warm/cold-start
+line, lets it run for a uniformly random 0..350 ms and kills it with SIGKILL. --save-delay-ms pauses
+every retain write in its middle (a slow medium) so that many kills land during a save; a copy found
+invalid after the kill proves one did. Checked after every kill: a valid copy exists; the runtime
+restored the newest valid copy (its sequence); the copy is consistent (G_CountA = G_CountB); the
+counts never go backwards and every start that saved was counted; the copy is no older than two
+save periods at the instant of the kill (or nothing ran since the last copy's program start).
+Exit status 0 when no round failed."""
+import argparse
+import json
+import os
+import random
+import re
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import retain_format  # noqa: E402
+
+START = re.compile(rb"retain: (warm start from \S+ sequence=(\d+)|cold start)")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("runtime")
+    ap.add_argument("app")
+    ap.add_argument("workdir")
+    ap.add_argument("--kills", type=int, default=50)
+    ap.add_argument("--period-ms", type=int, default=100)
+    ap.add_argument("--save-delay-ms", type=int, default=20)
+    ap.add_argument("--seed", type=int, default=11)
+    ap.add_argument("--json")
+    a = ap.parse_args()
+    os.makedirs(a.workdir, exist_ok=True)
+    base = os.path.join(a.workdir, "retain")
+    for s in (".a", ".b"):
+        if os.path.exists(base + s):
+            os.remove(base + s)
+    rng = random.Random(a.seed)
+    period_ns = a.period_ms * 1_000_000
+    stats = {"kills": 0, "kills_during_save": 0, "failures": 0, "cold_starts_without_copy": 0,
+             "max_age_ms": 0.0, "ages_ms": [], "failure_notes": []}
+    prev = None          # newest copy after the previous kill
+    prev_saved = False   # the previous run wrote a copy after its start
+    for k in range(a.kills):
+        before, _ = retain_format.newest(base)
+        proc = subprocess.Popen([a.runtime, "--app-file", a.app, "--clock", "realtime", "--no-mlock",
+                                 "--retain-file", base, "--retain-period", "%dms" % a.period_ms,
+                                 "--retain-save-delay", "%dms" % a.save_delay_ms],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        line = b""
+        while True:
+            line = proc.stderr.readline()
+            if not line or START.search(line):
+                break
+        t_start = time.time_ns()
+        m = START.search(line or b"")
+        fail = []
+        if not m:
+            fail.append("no start line: %r" % line)
+        elif before is None and m.group(2) is not None:
+            fail.append("warm start without a valid copy")
+        elif before is not None and (m.group(2) is None or int(m.group(2)) != before["sequence"]):
+            fail.append("restored %r, newest valid copy is sequence %d" % (m.group(1), before["sequence"]))
+        if before is None and m and m.group(2) is None:
+            stats["cold_starts_without_copy"] += 1
+        time.sleep(rng.uniform(0.0, 0.35))
+        t_kill = time.time_ns()
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        proc.stderr.close()
+        stats["kills"] += 1
+        after, invalid = retain_format.newest(base)
+        if invalid:
+            stats["kills_during_save"] += 1
+        if after is None:
+            # Only the very first run may end before its first copy is written.
+            if before is not None or t_kill - t_start > 2 * period_ns:
+                fail.append("no valid copy after the kill")
+        else:
+            v = after["values"]
+            if v["G_CountA"] != v["G_CountB"]:
+                fail.append("inconsistent copy: G_CountA %d, G_CountB %d" % (v["G_CountA"], v["G_CountB"]))
+            saved_this_run = before is None or after["sequence"] > before["sequence"]
+            if before is not None:
+                if v["G_CountA"] < before["values"]["G_CountA"]:
+                    fail.append("counter went backwards")
+                if saved_this_run and v["G_Boots"] != before["values"]["G_Boots"] + 1:
+                    fail.append("start not counted: G_Boots %d after %d" % (v["G_Boots"], before["values"]["G_Boots"]))
+            # Age of what a restart would restore, at the instant of the kill.
+            age = t_kill - (after["wall_ns"] if saved_this_run else t_start)
+            stats["ages_ms"].append(age / 1e6)
+            stats["max_age_ms"] = max(stats["max_age_ms"], age / 1e6)
+            if age > 2 * period_ns:
+                fail.append("copy %.1f ms old at the kill (limit %d ms)" % (age / 1e6, 2 * a.period_ms))
+        if fail:
+            stats["failures"] += 1
+            stats["failure_notes"].append("round %d: %s" % (k, "; ".join(fail)))
+        prev = after
+    ages = sorted(stats["ages_ms"])
+    summary = {"kills": stats["kills"], "kills_during_save": stats["kills_during_save"],
+               "failed_rounds": stats["failures"], "max_age_ms": round(stats["max_age_ms"], 2),
+               "median_age_ms": round(ages[len(ages) // 2], 2) if ages else None,
+               "save_period_ms": a.period_ms, "save_delay_ms": a.save_delay_ms,
+               "final_counts": prev["values"] if prev else None,
+               "failure_notes": stats["failure_notes"][:20]}
+    summary["final_counts"] = {k: v for k, v in (summary["final_counts"] or {}).items()}
+    print(json.dumps(summary, indent=1))
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(summary, f, indent=1)
+    return 0 if stats["failures"] == 0 and stats["kills"] == a.kills else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,356 @@
+"""Tests of loadable applications, download and RETAIN (tests/loader/CMakeLists.txt sets the
+environment: DELTAPLC_RUNTIME, DELTAPLC_STC, DELTAPLC_LOADER_APPS with conveyor.dplc,
+conveyor_v2.dplc, counter.dplc, DELTAPLC_LOADER_SRC). Every program here is an ST project that is
+not the Delta robot, run by the one deltaplc-runtime binary."""
+import hashlib
+import json
+import os
+import shutil
+import socket
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import retain_format  # noqa: E402
+
+RUNTIME = os.environ["DELTAPLC_RUNTIME"]
+STC = os.environ["DELTAPLC_STC"]
+APPS = os.environ["DELTAPLC_LOADER_APPS"]
+SRC = os.environ["DELTAPLC_LOADER_SRC"]
+CONVEYOR = os.path.join(APPS, "conveyor.dplc")
+CONVEYOR_V2 = os.path.join(APPS, "conveyor_v2.dplc")
+
+
+def run(*args, timeout=60):
+    return subprocess.run([RUNTIME, *args], capture_output=True, text=True, timeout=timeout)
+
+
+def summary(stdout):
+    """The JSON summary (after any live --watch lines)."""
+    return json.loads(stdout[stdout.index("\n{") + 1:] if not stdout.startswith("{") else stdout)
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def manifest(data):
+    m = struct.unpack_from("<I", data, 20)[0]
+    return data[64:64 + m].decode()
+
+
+def reseal(data):
+    """Recomputes the header's SHA-256 (a well-formed file with the fields we changed)."""
+    d = hashlib.sha256(data[:32] + data[64:]).digest()
+    return data[:32] + d + data[64:]
+
+
+def bad_files(tmp):
+    good = read_bytes(CONVEYOR)
+    m = struct.unpack_from("<I", good, 20)[0]
+    so = 64 + m
+    files = {}
+    files["truncated"] = good[: len(good) // 2]
+    flipped = bytearray(good)
+    flipped[so + 4000] ^= 0x40
+    files["corrupt"] = bytes(flipped)
+    abi = bytearray(good)
+    struct.pack_into("<I", abi, 12, 99)
+    files["abi"] = reseal(bytes(abi))
+    arch = bytearray(good)
+    struct.pack_into("<H", arch, 16, 183)          # header: AArch64
+    struct.pack_into("<H", arch, so + 18, 183)     # and the ELF header of the payload
+    files["arch"] = reseal(bytes(arch))
+    files["not_an_app"] = b"\x7fELF" + b"\0" * 200
+    paths = {}
+    for k, v in files.items():
+        paths[k] = os.path.join(tmp, k + ".dplc")
+        with open(paths[k], "wb") as f:
+            f.write(v)
+    return paths
+
+
+EXPECTED_REFUSAL = {
+    "truncated": "truncated",
+    "corrupt": "corrupt: the SHA-256",
+    "abi": "wrong ABI: the application was built for ABI 99",
+    "arch": "wrong architecture: the application was built for aarch64",
+    "not_an_app": "not a deltaplc application file",
+}
+
+
+class TestApp(unittest.TestCase):
+    def test_conveyor_runs_from_its_file(self):
+        r = run("--app-file", CONVEYOR, "--run-for", "1s", "--force", "G_StartButton=TRUE", "--json",
+                "--watch", "G_Motor", "--watch", "G_Speed", "--watch", "G_BeltTime", "--watch", "Belt.State")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        s = summary(r.stdout)
+        self.assertEqual(s["watched"], {"G_Motor": "TRUE", "G_Speed": "250", "G_BeltTime": "T#1s",
+                                        "Belt.State": "BeltRunning"})
+        self.assertEqual(s["application_summary"]["configuration"], "C_Conveyor")
+        tasks = {t["name"]: t["cycles"] for t in s["tasks"]}
+        self.assertEqual(tasks, {"T_Belt": 1000, "T_Lamp": 100})
+
+    def test_box_at_the_end_stops_the_belt_and_blinks(self):
+        r = run("--app-file", CONVEYOR, "--run-for", "1s", "--force", "G_StartButton=TRUE",
+                "--force", "G_BoxAtEnd=TRUE", "--json", "--watch", "G_Motor", "--watch", "G_TotalBoxes",
+                "--watch", "Belt.State", "--watch", "G_BeltTime", "--watch", "Lamp.Ticks")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        w = summary(r.stdout)["watched"]
+        self.assertEqual(w["G_Motor"], "FALSE")
+        self.assertEqual(w["Belt.State"], "BeltFull")
+        self.assertEqual(w["G_TotalBoxes"], "1")
+        # Cycle 0 starts the belt, the on-delay runs from cycle 1 and trips 50 ms later: 51 belt cycles.
+        self.assertEqual(w["G_BeltTime"], "T#51ms")
+        self.assertEqual(w["Lamp.Ticks"], str(100 % 40))
+
+    def test_realtime_clock(self):
+        r = run("--app-file", CONVEYOR, "--clock", "realtime", "--no-mlock", "--run-for", "300ms",
+                "--force", "G_StartButton=TRUE", "--json", "--watch", "G_Motor")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        s = summary(r.stdout)
+        self.assertEqual(s["watched"]["G_Motor"], "TRUE")
+        cycles = {t["name"]: t["cycles"] for t in s["tasks"]}
+        self.assertGreater(cycles["T_Belt"], 0)
+        self.assertGreater(cycles["T_Lamp"], 0)
+
+    def test_manifest_describes_the_program(self):
+        m = manifest(read_bytes(CONVEYOR))
+        lines = m.splitlines()
+        self.assertEqual(lines[0], "deltaplc-app 1")
+        self.assertIn("configuration C_Conveyor", lines)
+        self.assertIn("task T_Belt interval_ns=1000000 priority=1 single=0", lines)
+        self.assertIn("task T_Lamp interval_ns=10000000 priority=5 single=0", lines)
+        self.assertIn("io input_bytes=1 output_bytes=4 memory_bytes=0", lines)
+        self.assertIn("var G_TotalBoxes UDINT - retain", lines)
+        self.assertIn("var Belt.ShiftBoxes UINT - retain", lines)
+        self.assertIn("var G_Speed INT %QW1", lines)
+        self.assertIn("variables 19 retained=3", lines)
+        with open(os.path.join(SRC, "conveyor", "conveyor.st"), "rb") as f:
+            text = f.read()
+        want = hashlib.sha256(str(len(text)).encode() + b"\n" + text).hexdigest()
+        self.assertIn("source_sha256 " + want, lines)
+
+    def test_bad_files_are_refused(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for kind, path in bad_files(tmp).items():
+                r = run("--app-file", path, "--run-for", "10ms")
+                self.assertEqual(r.returncode, 2, kind)
+                self.assertIn(EXPECTED_REFUSAL[kind], r.stderr, kind)
+            r = run("--app-file", os.path.join(tmp, "missing.dplc"), "--run-for", "10ms")
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("cannot read", r.stderr)
+
+    def test_stc_app_errors(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            noconf = os.path.join(tmp, "noconf.st")
+            with open(noconf, "w") as f:
+                f.write("PROGRAM P\n  VAR\n    X : INT;\n  END_VAR\n  X := X + 1;\nEND_PROGRAM\n")
+            r = subprocess.run([STC, "--app", os.path.join(tmp, "a.dplc"), noconf], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("needs a CONFIGURATION", r.stderr)
+            self.assertFalse(os.path.exists(os.path.join(tmp, "a.dplc")))
+            pers = os.path.join(tmp, "pers.st")
+            with open(pers, "w") as f:
+                f.write("PROGRAM P\n  VAR PERSISTENT\n    X : INT;\n  END_VAR\n  X := X + 1;\nEND_PROGRAM\n")
+            r = subprocess.run([STC, "--check", pers], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn(pers + ":2:7: error: PERSISTENT is a vendor extension", r.stderr)
+
+
+class Control:
+    """A runtime with --control SOCKET on the paced simulated clock."""
+
+    def __init__(self, app, tmp, *extra):
+        self.sock = os.path.join(tmp, "ctl")
+        self.proc = subprocess.Popen([RUNTIME, "--app-file", app, "--pace", "--control", self.sock, *extra],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        for _ in range(500):
+            if os.path.exists(self.sock):
+                break
+            time.sleep(0.01)
+
+    def cmd(self, line):
+        s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        s.connect(self.sock)
+        s.sendall((line + "\n").encode())
+        out = b""
+        while not out.endswith(b"\n"):
+            chunk = s.recv(4096)
+            if not chunk:
+                break
+            out += chunk
+        s.close()
+        return out.decode().strip()
+
+    def read(self, var):
+        r = self.cmd("read " + var)
+        assert r.startswith("ok "), r
+        return r[3:]
+
+    def close(self):
+        self.proc.terminate()
+        out, err = self.proc.communicate(timeout=30)
+        return self.proc.returncode, out, err
+
+
+class TestDownload(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+        self.bad = bad_files(self.tmp)
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_download_swap_rollback_and_refusals(self):
+        c = Control(CONVEYOR, self.tmp, "--force", "G_StartButton=TRUE", "--retain-file", os.path.join(self.tmp, "ret"))
+        try:
+            time.sleep(0.3)
+            self.assertEqual(c.read("G_Version"), "1")
+            self.assertEqual(c.read("G_Motor"), "TRUE")
+            # Running: refused, the program goes on.
+            r = c.cmd("download " + CONVEYOR_V2)
+            self.assertTrue(r.startswith("refused the program is running"), r)
+            # Bad files: refused whatever the state, the program goes on untouched.
+            def task_time():
+                return int(c.cmd("status").split("task_time_ns=")[1].split()[0])
+            for kind, path in self.bad.items():
+                t0 = task_time()
+                r = c.cmd("download " + path)
+                self.assertTrue(r.startswith("refused bad application file: " + EXPECTED_REFUSAL[kind]), (kind, r))
+                self.assertEqual(c.read("G_Version"), "1")
+                time.sleep(0.05)
+                self.assertGreater(task_time(), t0)  # the same program goes on running
+            st = c.cmd("status")
+            self.assertIn("state=running app=C_Conveyor", st)
+            self.assertIn("previous=none", st)
+            r = c.cmd("rollback")
+            self.assertEqual(r, "refused no previous application to roll back to")
+            self.assertTrue(c.cmd("stop").startswith("ok stopped: controlled stop done, outputs safe"))
+            self.assertIn("state=stopped", c.cmd("status"))
+            belt_time = c.read("G_BeltTime")
+            self.assertNotEqual(belt_time, "T#0ms")
+            for kind, path in self.bad.items():
+                r = c.cmd("download " + path)
+                self.assertTrue(r.startswith("refused bad application file: " + EXPECTED_REFUSAL[kind]), (kind, r))
+            # Stopped: the download is accepted, swapped with a warm start.
+            r = c.cmd("download " + CONVEYOR_V2)
+            self.assertTrue(r.startswith("ok download: running C_Conveyor"), r)
+            self.assertIn("restored=3 initialised=0 dropped=0, previous kept for rollback", r)
+            self.assertEqual(c.read("G_Version"), "2")
+            self.assertEqual(c.read("G_BeltTime"), belt_time)  # RETAIN kept; the belt is off (no start)
+            self.assertEqual(c.read("G_Motor"), "FALSE")
+            c.cmd("status")
+            self.assertTrue(c.cmd("rollback").startswith("refused the program is running"))
+            self.assertTrue(c.cmd("stop").startswith("ok stopped"))
+            r = c.cmd("rollback")
+            self.assertTrue(r.startswith("ok rollback: running C_Conveyor"), r)
+            self.assertEqual(c.read("G_Version"), "1")
+            self.assertEqual(c.read("G_BeltTime"), belt_time)
+            self.assertIn("previous=C_Conveyor", c.cmd("status"))
+            self.assertTrue(c.cmd("read G_Nothing").startswith("refused unknown variable"))
+        finally:
+            rc, out, err = c.close()
+        self.assertEqual(rc, 0, err)
+
+    def test_download_permit_at_standstill(self):
+        c = Control(CONVEYOR, self.tmp, "--download-permit", "G_Standstill", "--force", "G_StartButton=TRUE")
+        try:
+            time.sleep(0.2)
+            r = c.cmd("download " + CONVEYOR_V2)
+            self.assertEqual(r, "refused the program is running and G_Standstill is FALSE (the machine is not at a standstill)")
+            self.assertEqual(c.read("G_Version"), "1")
+        finally:
+            c.close()
+        c = Control(CONVEYOR, self.tmp, "--download-permit", "G_Standstill")
+        try:
+            time.sleep(0.2)
+            self.assertEqual(c.read("G_Standstill"), "TRUE")
+            r = c.cmd("download " + CONVEYOR_V2)
+            self.assertTrue(r.startswith("ok download: running C_Conveyor"), r)
+            self.assertEqual(c.read("G_Version"), "2")
+            self.assertIn("state=running", c.cmd("status"))
+        finally:
+            rc, _, err = c.close()
+        self.assertEqual(rc, 0, err)
+
+    def test_control_needs_an_application_file(self):
+        r = run("--app", "fixture", "--control", os.path.join(self.tmp, "s"), "--run-for", "10ms")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--control needs --app-file", r.stderr)
+
+
+class TestRetain(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+        self.ret = os.path.join(self.tmp, "ret")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def belt(self, app, *extra, seconds="500ms"):
+        r = run("--app-file", app, "--run-for", seconds, "--retain-file", self.ret, "--json",
+                "--watch", "G_BeltTime", "--watch", "Belt.ShiftBoxes", *extra)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return summary(r.stdout)["watched"], r.stderr
+
+    def test_warm_cold_and_hash_mismatch(self):
+        w, err = self.belt(CONVEYOR, "--force", "G_StartButton=TRUE", "--force", "G_BoxAtEnd=FALSE", seconds="1s")
+        self.assertIn("retain: cold start: no valid copy", err)
+        self.assertEqual(w["G_BeltTime"], "T#1s")
+        copy, invalid = retain_format.newest(self.ret)
+        self.assertEqual(invalid, 0)
+        self.assertEqual(copy["values"]["G_BeltTime"], struct.pack("<q", 1_000_000_000))
+        # Warm start: restored, and the belt (started again) adds to it.
+        w, err = self.belt(CONVEYOR, "--force", "G_StartButton=TRUE")
+        self.assertIn("retain: warm start from " + self.ret, err)
+        self.assertIn("restored=3 missing=0", err)
+        self.assertEqual(w["G_BeltTime"], "T#1s500ms")
+        # --cold: initialised.
+        w, err = self.belt(CONVEYOR, "--cold")
+        self.assertIn("retain: cold start (--cold): 3 retained variables initialised", err)
+        self.assertEqual(w["G_BeltTime"], "T#0ms")
+        # Another program's copy: cold start with a warning.
+        self.belt(CONVEYOR, "--force", "G_StartButton=TRUE")
+        w, err = self.belt(CONVEYOR_V2)
+        self.assertIn("was saved by another program", err)
+        self.assertEqual(w["G_BeltTime"], "T#0ms")
+
+    def test_a_corrupt_copy_falls_back_to_the_other(self):
+        self.belt(CONVEYOR, "--force", "G_StartButton=TRUE", seconds="200ms")
+        self.belt(CONVEYOR, "--force", "G_StartButton=TRUE", seconds="300ms")  # 500 ms in total
+        newest, _ = retain_format.newest(self.ret)
+        paths = [self.ret + s for s in (".a", ".b")]
+        copies = {p: retain_format.decode(read_bytes(p))[0] for p in paths}
+        newest_path = max(paths, key=lambda p: copies[p]["sequence"])
+        other = copies[[p for p in paths if p != newest_path][0]]
+        data = bytearray(read_bytes(newest_path))
+        data[len(data) // 2] ^= 0x01
+        with open(newest_path, "wb") as f:
+            f.write(data)
+        w, err = self.belt(CONVEYOR)
+        self.assertIn(newest_path + ": CRC mismatch (ignored)", err)
+        self.assertIn("sequence=%d" % other["sequence"], err)
+        self.assertEqual(w["G_BeltTime"], "T#%dms" % (struct.unpack("<q", other["values"]["G_BeltTime"])[0] // 1_000_000)
+                         if struct.unpack("<q", other["values"]["G_BeltTime"])[0] % 1_000_000_000 else
+                         "T#%ds" % (struct.unpack("<q", other["values"]["G_BeltTime"])[0] // 1_000_000_000))
+
+    def test_both_copies_corrupt_is_a_cold_start(self):
+        self.belt(CONVEYOR, "--force", "G_StartButton=TRUE", seconds="200ms")
+        for s in (".a", ".b"):
+            if os.path.exists(self.ret + s):
+                with open(self.ret + s, "r+b") as f:
+                    f.truncate(50)
+        w, err = self.belt(CONVEYOR)
+        self.assertIn("too short (50 bytes) (ignored)", err)
+        self.assertIn("retain: cold start: no valid copy", err)
+        self.assertEqual(w["G_BeltTime"], "T#0ms")
+
+
+if __name__ == "__main__":
+    unittest.main()
