@@ -67,6 +67,9 @@ CONFIGURATION C_DeltaPlc
         G_PlanRequest : ST_PlanRequest;  (* PRG_Motion -> PRG_Planning *)
         G_PlanResult  : ST_PlanResult;   (* PRG_Planning -> PRG_Motion *)
     END_VAR
+    VAR_GLOBAL RETAIN
+        G_Retain      : ST_RetainData;   (* taught points, host parameters, picks, operating time *)
+    END_VAR
 
     RESOURCE R_Controller ON PLC
         TASK MotionTask(INTERVAL := T#1ms, PRIORITY := 0);      (* control and trajectory, thesis ch. 4 *)

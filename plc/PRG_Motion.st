@@ -38,6 +38,7 @@ VAR_EXTERNAL
     G_HostAlive   : BOOL;
     G_PlanRequest : ST_PlanRequest;
     G_PlanResult  : ST_PlanResult;
+    G_Retain      : ST_RetainData;
 END_VAR
 VAR
     Group  : ST_AxesGroup;      (* the axes group *)
@@ -52,6 +53,8 @@ VAR
     Init   : BOOL;              (* configuration applied, - *)
     Cycles : UDINT;             (* cycles run, - *)
     LastCmdError : E_MotionError;  (* last error of a host command, - *)
+    MoveBusyPrev : BOOL;        (* Move.Busy of the previous cycle, - *)
+    LastCyclesDone : DINT;      (* Group.CyclesDone of the previous cycle, - *)
 END_VAR
 
 IF NOT Init THEN
@@ -60,6 +63,15 @@ IF NOT Init THEN
         G_ConfigSet := TRUE;
     END_IF;
     Group.Config := G_Config;
+    (* Warm restart: the taught points and parameters are back (the host may overwrite them). *)
+    IF G_Retain.Taught THEN
+        G_HostCmd.P1 := G_Retain.P1;
+        G_HostCmd.P2 := G_Retain.P2;
+        G_HostCmd.Height := G_Retain.Height;
+        G_HostCmd.MotionTime := G_Retain.MotionTime;
+        G_HostCmd.Dwell := G_Retain.Dwell;
+        G_HostCmd.Cycles := G_Retain.Cycles;
+    END_IF;
     Init := TRUE;
 END_IF;
 Cycles := Cycles + 1;
@@ -135,4 +147,23 @@ G_HostStatus.PlanAf := Group.PlanAf;
 G_HostStatus.PlanT := Group.PlanT;
 G_HostStatus.MotionCycles := Cycles;
 G_HostStatus.HostAlive := G_HostAlive;
+
+(* 5. retained data: the parameters of an accepted automatic command, picks, operating time *)
+IF Move.Busy AND NOT MoveBusyPrev THEN
+    G_Retain.P1 := G_HostCmd.P1;
+    G_Retain.P2 := G_HostCmd.P2;
+    G_Retain.Height := G_HostCmd.Height;
+    G_Retain.MotionTime := G_HostCmd.MotionTime;
+    G_Retain.Dwell := G_HostCmd.Dwell;
+    G_Retain.Cycles := G_HostCmd.Cycles;
+    G_Retain.Taught := TRUE;
+END_IF;
+MoveBusyPrev := Move.Busy;
+IF Group.CyclesDone > LastCyclesDone THEN
+    G_Retain.TotalPicks := G_Retain.TotalPicks + DINT_TO_UDINT(Group.CyclesDone - LastCyclesDone);
+END_IF;
+LastCyclesDone := Group.CyclesDone;
+IF Group.PowerOn THEN
+    G_Retain.OperatingTime := G_Retain.OperatingTime + T#1ms;  (* the MotionTask interval *)
+END_IF;
 END_PROGRAM

@@ -365,4 +365,21 @@ TYPE
         MotionCycles : UDINT;          (* motion task cycles, - *)
         HostAlive    : BOOL;           (* host heartbeat seen within the timeout, - *)
     END_STRUCT;
+    (* What the controller keeps over a warm restart (VAR_GLOBAL RETAIN G_Retain in DeltaPlc.st):
+       the taught points and host-set parameters of the last accepted automatic command, the pick
+       count and the operating time.  Not the homing reference: incremental encoders need homing
+       after every power-up. *)
+    ST_RetainData :
+    STRUCT
+        Taught        : BOOL;      (* P1 .. Cycles hold an accepted command, - *)
+        P1            : ST_Vec3;   (* taught pick point, m *)
+        P2            : ST_Vec3;   (* taught place point, m *)
+        Height        : LREAL;     (* lift, m *)
+        MotionTime    : LREAL;     (* stroke time (0 = time-optimal), s *)
+        Dwell         : LREAL;     (* dwell at each end, s *)
+        Cycles        : DINT;      (* round trips (0 = until stopped), - *)
+        TotalPicks    : UDINT;     (* round trips completed since commissioning, - *)
+        OperatingTime : TIME;      (* time with the drives enabled, s *)
+    END_STRUCT;
+
 END_TYPE

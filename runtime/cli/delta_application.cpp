@@ -74,6 +74,7 @@ void reset_plc_globals() {
   DELTAPLC_RESET(G_ConfigSet)
   DELTAPLC_RESET(G_PlanRequest)
   DELTAPLC_RESET(G_PlanResult)
+  DELTAPLC_RESET(G_Retain)
 #undef DELTAPLC_RESET_DRIVE
 #undef DELTAPLC_RESET
 }
