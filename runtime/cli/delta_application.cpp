@@ -152,6 +152,7 @@ const char* DeltaApplication::error_name(int v) noexcept { return name_of(kError
 struct DeltaApplication::Plc {
   Plc() { reset_plc_globals(); }
   StcConfiguration<plc::C_DeltaPlc> config;
+  std::unique_ptr<Configuration> loaded;  // --app-file: the same program from its application file
 
   // G_HostStatus and the PLCopen blocks' answers, resolved once (the online read path).
   struct Block {
@@ -207,7 +208,15 @@ struct DeltaApplication::Plc {
 DeltaApplication::DeltaApplication(DeltaOptions options) : opt_(std::move(options)), plc_(std::make_unique<Plc>()) {}
 DeltaApplication::~DeltaApplication() = default;
 
-Configuration& DeltaApplication::configuration() { return plc_->config; }
+Configuration& DeltaApplication::configuration() {
+  if (plc_->loaded) return *plc_->loaded;
+  return plc_->config;
+}
+
+bool DeltaApplication::adopt_configuration(std::unique_ptr<Configuration>& c) {
+  plc_->loaded = std::move(c);
+  return true;
+}
 
 void DeltaApplication::add_options(CommandLine& cl) {
   cl.add_section("delta application (plc/ on the simulated robot)");

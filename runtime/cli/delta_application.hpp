@@ -96,6 +96,7 @@ class DeltaApplication final : public HostedApplication {
 
   // runtime::Application / HostedApplication
   Configuration& configuration() override;
+  bool adopt_configuration(std::unique_ptr<Configuration>& c) override;  // --app delta --app-file
   void add_options(CommandLine& cl) override;
   IoDriver& io_driver() override;
   SimulatedPlant* plant() override;

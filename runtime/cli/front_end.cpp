@@ -163,7 +163,8 @@ int run_front_end(int argc, char** argv) {
   Settings s;
   const std::string app_name = preselect_app(argc, argv);
   const bool from_file = !preselect_app_file(argc, argv).empty();  // --app-file (session.hpp)
-  const ApplicationEntry* entry = from_file ? nullptr : find_app(app_name);
+  const bool hosted_file = from_file && app_option_given(argc, argv);  // --app NAME --app-file FILE
+  const ApplicationEntry* entry = from_file && !hosted_file ? nullptr : find_app(app_name);
   std::unique_ptr<HostedApplication> app = entry ? entry->make() : nullptr;
 
   CommandLine cl;
@@ -192,7 +193,8 @@ int run_front_end(int argc, char** argv) {
   std::unique_ptr<Session> session = std::make_unique<Session>(session_options, s.rt, s.stop_timeout);
   if (from_file) {
     try {
-      app = session->load_initial();
+      if (!hosted_file) app = session->load_initial();
+      else if (app) session->adopt_into(*app);
     } catch (const std::exception& e) {
       std::cerr << "deltaplc-runtime: " << session_options.app_file << ": refused: " << e.what() << "\n";
       return 2;

@@ -23,6 +23,9 @@ class HostedApplication : public Application {
   virtual SimulatedPlant* plant() { return nullptr; }
   // After the runtime is built, before the first cycle (e.g. initial online writes).
   virtual void prepare(Runtime&) {}
+  // `--app NAME --app-file FILE`: host the program loaded from FILE instead of the one linked in
+  // (called before the runtime is built). False if this application cannot.
+  virtual bool adopt_configuration(std::unique_ptr<Configuration>&) { return false; }
 
   // A one-line live status (--status-period); "" prints nothing. Called between cycles.
   virtual std::string status_line(const Runtime&) { return ""; }

@@ -48,6 +48,14 @@ std::string preselect_app_file(int argc, char** argv) {
   return "";
 }
 
+bool app_option_given(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--app" || a.rfind("--app=", 0) == 0) return true;
+  }
+  return false;
+}
+
 Session::Session(SessionOptions o, RuntimeOptions rt_options, std::int64_t stop_timeout_ns)
     : opts_(std::move(o)), rt_options_(std::move(rt_options)), stop_timeout_ns_(stop_timeout_ns) {}
 
@@ -69,8 +77,16 @@ std::unique_ptr<HostedApplication> Session::load_initial() {
   return std::make_unique<FileApplication>(read_app_file(opts_.app_file));
 }
 
+void Session::adopt_into(HostedApplication& app) {
+  AppImage image = read_app_file(opts_.app_file);
+  std::unique_ptr<Configuration> c = std::make_unique<LoadedConfiguration>(load_module(image));
+  if (!app.adopt_configuration(c)) throw std::runtime_error("this application cannot host a program from a file");
+  adopted_hash_ = image.manifest.source_sha256;
+}
+
 std::string Session::program_hash(const Runtime& rt, const HostedApplication& app) const {
   if (auto* f = dynamic_cast<const FileApplication*>(&app)) return f->manifest().source_sha256;
+  if (!adopted_hash_.empty()) return adopted_hash_;
   return layout_hash(rt.variables());
 }
 
@@ -99,6 +115,8 @@ void Session::attach(Runtime& rt, HostedApplication& app) {
   }
   if (!opts_.control_socket.empty() && listen_fd_ < 0) {
     if (!file_backed()) throw std::runtime_error("--control needs --app-file (downloads replace an application file)");
+    if (!dynamic_cast<FileApplication*>(&app))
+      throw std::runtime_error("--control: downloads replace a plain --app-file application (not yet one hosted by --app)");
     sockaddr_un addr{};
     addr.sun_family = AF_UNIX;
     if (opts_.control_socket.size() >= sizeof addr.sun_path)

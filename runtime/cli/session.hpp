@@ -33,6 +33,7 @@ struct SessionOptions {
 
 void add_session_options(CommandLine& cl, SessionOptions& o);
 std::string preselect_app_file(int argc, char** argv);  // --app-file's value before the full parse
+bool app_option_given(int argc, char** argv);            // an explicit --app
 
 // The reply of a control command: ok or refused, with a one-line text.
 struct ControlReply {
@@ -47,6 +48,9 @@ class Session {
 
   // Loads --app-file (throws AppRefused).
   std::unique_ptr<HostedApplication> load_initial();
+  // `--app NAME --app-file FILE`: FILE's program hosted by the application NAME (its host side and
+  // I/O driver). Throws AppRefused, or std::runtime_error when NAME cannot host a loaded program.
+  void adopt_into(HostedApplication& app);
   // After the runtime is built, before its first cycle: warm/cold start, saver, control socket.
   // Throws std::runtime_error (e.g. the socket cannot be bound).
   void attach(Runtime& rt, HostedApplication& app);
@@ -93,6 +97,7 @@ class Session {
   std::unique_ptr<RetainStore> store_;
   std::unique_ptr<RetainSaver> saver_;
   std::optional<AppImage> previous_;
+  std::string adopted_hash_;  // adopt_into: the loaded program's source hash
   bool stopped_ = false;
   bool started_realtime_ = false;
 

@@ -16,11 +16,21 @@ foreach(app conveyor:conveyor/conveyor.st conveyor_v2:conveyor/conveyor_v2.st co
     VERBATIM)
   list(APPEND _loader_apps ${_loader_dir}/${name}.dplc)
 endforeach()
+# The Delta controller of plc/ as an application file: hosted by `--app delta --app-file`.
+add_custom_command(
+  OUTPUT ${_loader_dir}/delta.dplc
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_loader_dir}
+  COMMAND $<TARGET_FILE:stc> --app ${_loader_dir}/delta.dplc ${DELTAPLC_PLC_SOURCES} ${DELTAPLC_ST_LIB_SOURCES}
+  DEPENDS stc ${DELTAPLC_PLC_SOURCES} ${DELTAPLC_ST_LIB_SOURCES}
+          ${PROJECT_SOURCE_DIR}/codegen/support/include/stc/app_abi.hpp
+  COMMENT "stc --app delta.dplc (plc/ + st_lib/)"
+  VERBATIM)
+list(APPEND _loader_apps ${_loader_dir}/delta.dplc)
 add_custom_target(loader_apps ALL DEPENDS ${_loader_apps})
 
 set(_loader_env "DELTAPLC_RUNTIME=$<TARGET_FILE:deltaplc-runtime>" "DELTAPLC_STC=$<TARGET_FILE:stc>"
                 "DELTAPLC_LOADER_APPS=${_loader_dir}" "DELTAPLC_LOADER_SRC=${CMAKE_CURRENT_SOURCE_DIR}")
-foreach(group App Download Retain)
+foreach(group App Download Retain Delta)
   string(TOLOWER ${group} lower)
   add_test(NAME loader.${lower}
            COMMAND ${DELTAPLC_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_loader.py -v Test${group})

@@ -352,5 +352,44 @@ class TestRetain(unittest.TestCase):
         self.assertEqual(w["G_BeltTime"], "T#0ms")
 
 
+class TestDelta(unittest.TestCase):
+    """plc/ built with stc --app and hosted by the Delta host side (sequence, plant driver) of
+    `--app delta`: the same run as with the program linked in, figure for figure."""
+
+    ARGS = ["--run-for", "16s", "--auto", "--pick", "0.15,0,0.75", "--place", "-0.15,0,0.75", "--json"]
+
+    def test_loaded_equals_linked(self):
+        delta = os.path.join(APPS, "delta.dplc")
+        linked = run("--app", "delta", *self.ARGS, timeout=120)
+        loaded = run("--app", "delta", "--app-file", delta, *self.ARGS, timeout=120)
+        self.assertEqual(linked.returncode, 0, linked.stderr)
+        self.assertEqual(loaded.returncode, 0, loaded.stderr)
+        a = summary(linked.stdout)["application_summary"]
+        b = summary(loaded.stdout)["application_summary"]
+        self.assertGreaterEqual(b["picks_completed"], 1)
+        for key in ("picks_completed", "time_to_ready_s", "stroke_time_s", "tracking_error_mm", "peak_torque_percent",
+                    "group_state", "phase", "position_m"):
+            self.assertEqual(a[key], b[key], key)
+
+    def test_delta_retains_picks_and_taught_points(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            delta = os.path.join(APPS, "delta.dplc")
+            ret = os.path.join(tmp, "ret")
+            r = run("--app", "delta", "--app-file", delta, *self.ARGS, "--retain-file", ret,
+                    "--watch", "G_Retain.TotalPicks", "--watch-period", "1h", timeout=120)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            picks = summary(r.stdout)["application_summary"]["picks_completed"]
+            self.assertEqual(summary(r.stdout)["watched"]["G_Retain.TotalPicks"], str(picks))
+            r = run("--app", "delta", "--app-file", delta, "--run-for", "100ms", "--json", "--retain-file", ret,
+                    "--watch", "G_Retain.TotalPicks", "--watch", "G_HostCmd.P2.X", "--watch", "G_HostStatus.Homed",
+                    "--watch-period", "1h", timeout=120)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("retain: warm start", r.stderr)
+            w = summary(r.stdout)["watched"]
+            self.assertEqual(w["G_Retain.TotalPicks"], str(picks))
+            self.assertAlmostEqual(float(w["G_HostCmd.P2.X"]), -0.15)
+            self.assertEqual(w["G_HostStatus.Homed"], "FALSE")  # the homing reference is not retained
+
+
 if __name__ == "__main__":
     unittest.main()
