@@ -322,7 +322,7 @@ int run_front_end(int argc, char** argv) {
                      : app->finished()        ? "application finished"
                                               : "run-for";
   if (stop_signal) std::cerr << "deltaplc-runtime: " << info.stop_reason << " received, shutting down\n";
-  info.shutdown = rt->shutdown(s.stop_timeout);
+  info.shutdown = session->stopped() ? session->stop_report() : rt->shutdown(s.stop_timeout);
   session->finish(*rt);  // the final RETAIN save
   info.wall_ns = monotonic_ns() - wall0;
   std::cerr << "deltaplc-runtime: controlled stop "

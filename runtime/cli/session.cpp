@@ -169,17 +169,18 @@ ControlReply Session::submit(Request& r) {
   if (pending_) return {false, "busy: another command is being served"};
   pending_ = &r;
   pending_flag_ = true;
-  if (!cv_.wait_for(l, std::chrono::seconds(10), [&] { return r.done; })) {
-    // The loop did not come round (e.g. a stopped simulated clock is not the case: it polls); give up.
+  if (!cv_.wait_for(l, std::chrono::seconds(10), [&] { return r.done || r.taken; })) {
+    // The loop did not come round (it is shutting down): withdraw the command.
     pending_ = nullptr;
     pending_flag_ = false;
     return {false, "timed out: the runtime's loop did not serve the command"};
   }
+  cv_.wait(l, [&] { return r.done; });  // taken: the loop finishes it whatever it takes
   return r.reply;
 }
 
 ControlReply Session::download(std::string bytes, std::string origin) {
-  Request r{Kind::Download, "", nullptr, "", {}, false};
+  Request r{Kind::Download, "", nullptr, "", {}, false, false};
   try {
     r.app = std::make_unique<FileApplication>(check_app_image(std::move(bytes), std::move(origin)));
   } catch (const AppRefused& e) {
@@ -188,24 +189,24 @@ ControlReply Session::download(std::string bytes, std::string origin) {
   return submit(r);
 }
 ControlReply Session::rollback() {
-  Request r{Kind::Rollback, "", nullptr, "", {}, false};
+  Request r{Kind::Rollback, "", nullptr, "", {}, false, false};
   return submit(r);
 }
 ControlReply Session::stop() {
-  Request r{Kind::Stop, "", nullptr, "", {}, false};
+  Request r{Kind::Stop, "", nullptr, "", {}, false, false};
   return submit(r);
 }
 ControlReply Session::start() {
-  Request r{Kind::Start, "", nullptr, "", {}, false};
+  Request r{Kind::Start, "", nullptr, "", {}, false, false};
   return submit(r);
 }
 ControlReply Session::status() {
-  Request r{Kind::Status, "", nullptr, "", {}, false};
+  Request r{Kind::Status, "", nullptr, "", {}, false, false};
   return submit(r);
 }
 
 ControlReply Session::read(std::string variable) {
-  Request r{Kind::Read, std::move(variable), nullptr, "", {}, false};
+  Request r{Kind::Read, std::move(variable), nullptr, "", {}, false, false};
   return submit(r);
 }
 
@@ -215,7 +216,9 @@ void Session::poll(std::unique_ptr<HostedApplication>& app, std::unique_ptr<Runt
     std::lock_guard<std::mutex> l(m_);
     if (!pending_flag_) return;
     r = pending_;
+    r->taken = true;
   }
+  cv_.notify_all();
   ControlReply reply;
   try {
     reply = serve(*r, app, rt);
@@ -261,6 +264,7 @@ ControlReply Session::serve(Request& r, std::unique_ptr<HostedApplication>& app,
       if (stopped_) return {true, "already stopped"};
       stop_saver(*rt);
       const ShutdownReport rep = rt->shutdown(stop_timeout_ns_);
+      stop_report_ = rep;
       stopped_ = true;
       return {true, std::string("stopped: controlled stop ") + (rep.controlled_stop_done ? "done" : "timed out") +
                         ", outputs safe"};

@@ -58,6 +58,8 @@ class Session {
   // replace app and rt (a download or rollback); `realtime_running` says whether rt was started.
   void poll(std::unique_ptr<HostedApplication>& app, std::unique_ptr<Runtime>& rt);
   bool stopped() const noexcept { return stopped_; }
+  // The shutdown report of the 'stop' command (the front end does not shut a stopped runtime down twice).
+  const ShutdownReport& stop_report() const noexcept { return stop_report_; }
   // After the runtime's shutdown: the final retain save; stops the control socket.
   void finish(Runtime& rt);
   bool file_backed() const noexcept { return !opts_.app_file.empty(); }
@@ -80,6 +82,7 @@ class Session {
     std::string refused;                   // Download: why the file was refused before loading
     ControlReply reply;
     bool done = false;
+    bool taken = false;  // the loop is serving it (the caller must wait for done)
   };
   ControlReply submit(Request& r);
   ControlReply serve(Request& r, std::unique_ptr<HostedApplication>& app, std::unique_ptr<Runtime>& rt);
@@ -99,6 +102,7 @@ class Session {
   std::optional<AppImage> previous_;
   std::string adopted_hash_;  // adopt_into: the loaded program's source hash
   bool stopped_ = false;
+  ShutdownReport stop_report_;
   bool started_realtime_ = false;
 
   std::mutex m_;

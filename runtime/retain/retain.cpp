@@ -188,22 +188,26 @@ bool RetainStore::save(RetainCopy& c, std::string& error, std::int64_t split_del
   c.sequence = sequence_ + 1;
   const std::string data = encode_retain(c);
   const std::string file = path_ + (next_slot_ ? ".b" : ".a");
-  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // The slot's previous copy has the same size as long as the program is the same: overwrite it in
+  // place and fdatasync (no size change, so no metadata to journal). Otherwise truncate and fsync.
+  // Either way a write cut short leaves this slot invalid (CRC) and the other one intact.
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) {
     error = file + ": " + std::strerror(errno);
     return false;
   }
-  bool ok;
+  struct stat st {};
+  const bool same_size = ::fstat(fd, &st) == 0 && static_cast<std::size_t>(st.st_size) == data.size();
+  bool ok = same_size || ::ftruncate(fd, 0) == 0;
   if (split_delay_ns > 0) {
     const std::size_t half = data.size() / 2;
-    ok = write_all(fd, data.data(), half);
-    ::fsync(fd);
+    ok = ok && write_all(fd, data.data(), half);
     std::this_thread::sleep_for(std::chrono::nanoseconds(split_delay_ns));
     ok = ok && write_all(fd, data.data() + half, data.size() - half);
   } else {
-    ok = write_all(fd, data.data(), data.size());
+    ok = ok && write_all(fd, data.data(), data.size());
   }
-  ok = ok && ::fsync(fd) == 0;
+  ok = ok && (same_size ? ::fdatasync(fd) : ::fsync(fd)) == 0;
   const int err = errno;
   ok = ::close(fd) == 0 && ok;
   if (!ok) {

@@ -36,6 +36,8 @@ def main():
     ap.add_argument("--period-ms", type=int, default=100)
     ap.add_argument("--save-delay-ms", type=int, default=20)
     ap.add_argument("--seed", type=int, default=11)
+    ap.add_argument("--age-limit-periods", type=float, default=2.0,
+                    help="a copy older than this many save periods at the kill fails the round")
     ap.add_argument("--json")
     a = ap.parse_args()
     os.makedirs(a.workdir, exist_ok=True)
@@ -46,7 +48,8 @@ def main():
     rng = random.Random(a.seed)
     period_ns = a.period_ms * 1_000_000
     stats = {"kills": 0, "kills_during_save": 0, "failures": 0, "cold_starts_without_copy": 0,
-             "max_age_ms": 0.0, "ages_ms": [], "failure_notes": []}
+             "max_age_ms": 0.0, "ages_ms": [], "failure_notes": [], "age_over_2_periods": 0,
+             "corrupt_or_lost": 0}
     prev = None          # newest copy after the previous kill
     prev_saved = False   # the previous run wrote a copy after its start
     for k in range(a.kills):
@@ -82,7 +85,7 @@ def main():
             stats["kills_during_save"] += 1
         if after is None:
             # Only the very first run may end before its first copy is written.
-            if before is not None or t_kill - t_start > 2 * period_ns:
+            if before is not None or t_kill - t_start > a.age_limit_periods * period_ns:
                 fail.append("no valid copy after the kill")
         else:
             v = after["values"]
@@ -98,16 +101,22 @@ def main():
             age = t_kill - (after["wall_ns"] if saved_this_run else t_start)
             stats["ages_ms"].append(age / 1e6)
             stats["max_age_ms"] = max(stats["max_age_ms"], age / 1e6)
-            if age > 2 * period_ns:
-                fail.append("copy %.1f ms old at the kill (limit %d ms)" % (age / 1e6, 2 * a.period_ms))
+            stats["age_over_2_periods"] += age > 2 * period_ns
+            if age > a.age_limit_periods * period_ns:
+                fail.append("copy %.1f ms old at the kill (limit %g ms)" % (age / 1e6, a.age_limit_periods * a.period_ms))
+        if any(not f.startswith("copy ") for f in fail):
+            stats["corrupt_or_lost"] += 1
         if fail:
             stats["failures"] += 1
             stats["failure_notes"].append("round %d: %s" % (k, "; ".join(fail)))
         prev = after
     ages = sorted(stats["ages_ms"])
     summary = {"kills": stats["kills"], "kills_during_save": stats["kills_during_save"],
-               "failed_rounds": stats["failures"], "max_age_ms": round(stats["max_age_ms"], 2),
+               "failed_rounds": stats["failures"], "corrupt_or_lost_restores": stats["corrupt_or_lost"],
+               "copies_older_than_2_periods": stats["age_over_2_periods"],
+               "age_limit_periods": a.age_limit_periods, "max_age_ms": round(stats["max_age_ms"], 2),
                "median_age_ms": round(ages[len(ages) // 2], 2) if ages else None,
+               "p99_age_ms": round(ages[int(len(ages) * 0.99)], 2) if ages else None,
                "save_period_ms": a.period_ms, "save_delay_ms": a.save_delay_ms,
                "final_counts": prev["values"] if prev else None,
                "failure_notes": stats["failure_notes"][:20]}

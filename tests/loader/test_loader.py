@@ -233,6 +233,9 @@ class TestDownload(unittest.TestCase):
             self.assertEqual(r, "refused no previous application to roll back to")
             self.assertTrue(c.cmd("stop").startswith("ok stopped: controlled stop done, outputs safe"))
             self.assertIn("state=stopped", c.cmd("status"))
+            t_stopped = task_time()
+            time.sleep(0.1)
+            self.assertEqual(task_time(), t_stopped)  # no cycle runs while stopped
             belt_time = c.read("G_BeltTime")
             self.assertNotEqual(belt_time, "T#0ms")
             for kind, path in self.bad.items():
@@ -278,6 +281,14 @@ class TestDownload(unittest.TestCase):
         finally:
             rc, _, err = c.close()
         self.assertEqual(rc, 0, err)
+
+    def test_sigterm_while_stopped(self):
+        c = Control(CONVEYOR, self.tmp, "--retain-file", os.path.join(self.tmp, "ret"))
+        time.sleep(0.1)
+        self.assertTrue(c.cmd("stop").startswith("ok stopped"))
+        rc, out, err = c.close()
+        self.assertEqual(rc, 0, err)
+        self.assertIn("controlled stop done", err)
 
     def test_control_needs_an_application_file(self):
         r = run("--app", "fixture", "--control", os.path.join(self.tmp, "s"), "--run-for", "10ms")

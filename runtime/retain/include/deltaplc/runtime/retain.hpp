@@ -1,7 +1,8 @@
 // deltaplc-runtime: RETAIN variables (IEC 61131-3: kept over a warm restart, initialised by a cold
 // one). A snapshot of every retained variable is taken at the end of an I/O-task cycle (the program
 // is between two cycles there) and written by a non-real-time thread, periodically and at shutdown,
-// alternately to two files PATH.a and PATH.b, each write O_TRUNC + write + fsync. Each copy carries
+// alternately to two files PATH.a and PATH.b (each write: in place + fdatasync when the size is
+// unchanged, else truncate + write + fsync). Each copy carries
 // a sequence number, the program's hash and a CRC-32, so a power cut at any instant leaves the other
 // copy valid; load() picks the valid copy with the highest sequence. Format: runtime/README.md.
 #pragma once
