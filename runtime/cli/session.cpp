@@ -19,7 +19,7 @@ namespace deltaplc::runtime::cli {
 
 void add_session_options(CommandLine& cl, SessionOptions& o) {
   cl.add_section("application files, RETAIN, download");
-  cl.add_option("app-file", "FILE", "run the application FILE built by `stc --app` (instead of --app)",
+  cl.add_option("app-file", "FILE", "run the application FILE built by `stc --app`; with --app NAME: NAME's host side runs FILE's program (e.g. --app delta)",
                 [&o](const std::string& v) { o.app_file = v; });
   cl.add_option("retain-file", "PATH", "keep RETAIN variables in PATH.a / PATH.b (warm start; default: none)",
                 [&o](const std::string& v) { o.retain_file = v; });
@@ -91,6 +91,14 @@ std::string Session::program_hash(const Runtime& rt, const HostedApplication& ap
 }
 
 void Session::attach(Runtime& rt, HostedApplication& app) {
+  // Every option checked before the first cycle.
+  if (opts_.retain_file.empty() && (opts_.cold || opts_.retain_split_delay_ns > 0))
+    throw std::runtime_error("--cold and --retain-save-delay need --retain-file");
+  if (!opts_.download_permit.empty()) {
+    if (opts_.control_socket.empty()) throw std::runtime_error("--download-permit needs --control");
+    if (rt.variables().at(opts_.download_permit).code != iec::TypeCode::BOOL)
+      throw std::runtime_error("--download-permit " + opts_.download_permit + ": not a BOOL variable");
+  }
   if (!opts_.retain_file.empty()) {
     store_ = std::make_unique<RetainStore>(opts_.retain_file);
     RetainStore::Loaded l = store_->load();

@@ -290,6 +290,15 @@ class TestDownload(unittest.TestCase):
         self.assertEqual(rc, 0, err)
         self.assertIn("controlled stop done", err)
 
+    def test_option_combinations_are_checked(self):
+        for args, msg in ((["--cold"], "--cold and --retain-save-delay need --retain-file"),
+                          (["--control", os.path.join(self.tmp, "s"), "--download-permit", "G_Nope"], "unknown variable 'G_Nope'"),
+                          (["--control", os.path.join(self.tmp, "s"), "--download-permit", "G_Speed"], "not a BOOL variable"),
+                          (["--download-permit", "G_Standstill"], "--download-permit needs --control")):
+            r = run("--app-file", CONVEYOR, "--run-for", "10ms", *args)
+            self.assertEqual(r.returncode, 2, args)
+            self.assertIn(msg, r.stderr, args)
+
     def test_control_needs_an_application_file(self):
         r = run("--app", "fixture", "--control", os.path.join(self.tmp, "s"), "--run-for", "10ms")
         self.assertEqual(r.returncode, 2)
