@@ -214,8 +214,16 @@ Configuration& DeltaApplication::configuration() {
 }
 
 bool DeltaApplication::adopt_configuration(std::unique_ptr<Configuration>& c) {
-  plc_->loaded = std::move(c);
+  std::swap(plc_->loaded, c);
+  plc_->resolved = false;  // the host side's variable pointers belong to the next runtime's table
   return true;
+}
+
+std::optional<std::string> DeltaApplication::download_refusal(OnlineAccess& online) {
+  const int state = static_cast<int>(online.variables().at("G_HostStatus.State").load().as_int());
+  if (state == kDisabled || state == kStandby) return std::string();
+  return std::string("the robot is not at rest (group state ") + state_name(state) +
+         "): stop it and wait for GroupStandby or GroupDisabled";
 }
 
 void DeltaApplication::add_options(CommandLine& cl) {

@@ -97,6 +97,8 @@ class DeltaApplication final : public HostedApplication {
   // runtime::Application / HostedApplication
   Configuration& configuration() override;
   bool adopt_configuration(std::unique_ptr<Configuration>& c) override;  // --app delta --app-file
+  // Downloads only with the group disabled or at rest in standby (GroupDisabled, GroupStandby).
+  std::optional<std::string> download_refusal(OnlineAccess& online) override;
   void add_options(CommandLine& cl) override;
   IoDriver& io_driver() override;
   SimulatedPlant* plant() override;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,12 @@ class HostedApplication : public Application {
   virtual void prepare(Runtime&) {}
   // `--app NAME --app-file FILE`: host the program loaded from FILE instead of the one linked in
   // (called before the runtime is built). False if this application cannot.
-  virtual bool adopt_configuration(std::unique_ptr<Configuration>&) { return false; }
+  // On true, `c` holds the configuration used before (nullptr: the linked one), so a caller can
+  // swap back.
+  virtual bool adopt_configuration(std::unique_ptr<Configuration>& c) { (void)c; return false; }
+  // Whether a download may replace the running program now: nullopt = no opinion (the runtime's
+  // rule: stopped, or --download-permit), "" = yes (e.g. the machine is at rest), else the reason.
+  virtual std::optional<std::string> download_refusal(OnlineAccess&) { return std::nullopt; }
 
   // A one-line live status (--status-period); "" prints nothing. Called between cycles.
   virtual std::string status_line(const Runtime&) { return ""; }

@@ -82,6 +82,12 @@ void Session::adopt_into(HostedApplication& app) {
   std::unique_ptr<Configuration> c = std::make_unique<LoadedConfiguration>(load_module(image));
   if (!app.adopt_configuration(c)) throw std::runtime_error("this application cannot host a program from a file");
   adopted_hash_ = image.manifest.source_sha256;
+  adopted_image_ = std::move(image);
+}
+
+const AppImage* Session::current_image(const HostedApplication& app) const {
+  if (auto* f = dynamic_cast<const FileApplication*>(&app)) return &f->image();
+  return adopted_image_ ? &*adopted_image_ : nullptr;
 }
 
 std::string Session::program_hash(const Runtime& rt, const HostedApplication& app) const {
@@ -123,8 +129,7 @@ void Session::attach(Runtime& rt, HostedApplication& app) {
   }
   if (!opts_.control_socket.empty() && listen_fd_ < 0) {
     if (!file_backed()) throw std::runtime_error("--control needs --app-file (downloads replace an application file)");
-    if (!dynamic_cast<FileApplication*>(&app))
-      throw std::runtime_error("--control: downloads replace a plain --app-file application (not yet one hosted by --app)");
+
     sockaddr_un addr{};
     addr.sun_family = AF_UNIX;
     if (opts_.control_socket.size() >= sizeof addr.sun_path)
@@ -188,33 +193,33 @@ ControlReply Session::submit(Request& r) {
 }
 
 ControlReply Session::download(std::string bytes, std::string origin) {
-  Request r{Kind::Download, "", nullptr, "", {}, false, false};
+  Request r{Kind::Download, "", std::nullopt, "", {}, false, false};
   try {
-    r.app = std::make_unique<FileApplication>(check_app_image(std::move(bytes), std::move(origin)));
+    r.image = check_app_image(std::move(bytes), std::move(origin));
   } catch (const AppRefused& e) {
     r.refused = e.what();
   }
   return submit(r);
 }
 ControlReply Session::rollback() {
-  Request r{Kind::Rollback, "", nullptr, "", {}, false, false};
+  Request r{Kind::Rollback, "", std::nullopt, "", {}, false, false};
   return submit(r);
 }
 ControlReply Session::stop() {
-  Request r{Kind::Stop, "", nullptr, "", {}, false, false};
+  Request r{Kind::Stop, "", std::nullopt, "", {}, false, false};
   return submit(r);
 }
 ControlReply Session::start() {
-  Request r{Kind::Start, "", nullptr, "", {}, false, false};
+  Request r{Kind::Start, "", std::nullopt, "", {}, false, false};
   return submit(r);
 }
 ControlReply Session::status() {
-  Request r{Kind::Status, "", nullptr, "", {}, false, false};
+  Request r{Kind::Status, "", std::nullopt, "", {}, false, false};
   return submit(r);
 }
 
 ControlReply Session::read(std::string variable) {
-  Request r{Kind::Read, std::move(variable), nullptr, "", {}, false, false};
+  Request r{Kind::Read, std::move(variable), std::nullopt, "", {}, false, false};
   return submit(r);
 }
 
@@ -244,11 +249,12 @@ void Session::poll(std::unique_ptr<HostedApplication>& app, std::unique_ptr<Runt
 }
 
 ControlReply Session::serve(Request& r, std::unique_ptr<HostedApplication>& app, std::unique_ptr<Runtime>& rt) {
-  auto* file_app = dynamic_cast<FileApplication*>(app.get());
+  const AppImage* current = current_image(*app);
   auto name_of = [](const AppImage& i) { return i.manifest.configuration + " (" + i.manifest.source_sha256.substr(0, 12) + ")"; };
   // A new program only while the machine cannot move: the program stopped, or it says so itself.
   auto refusal = [&]() -> std::string {
     if (stopped_) return "";
+    if (auto own = app->download_refusal(rt->online())) return *own;  // e.g. the robot at rest
     if (opts_.download_permit.empty())
       return "the program is running: stop it first (command 'stop'; --download-permit VAR allows it at a standstill)";
     try {
@@ -261,7 +267,7 @@ ControlReply Session::serve(Request& r, std::unique_ptr<HostedApplication>& app,
   switch (r.kind) {
     case Kind::Status: {
       std::string s = std::string("state=") + (stopped_ ? "stopped" : "running");
-      if (file_app) s += " app=" + name_of(file_app->image());
+      if (current) s += " app=" + name_of(*current);
       s += " previous=" + (previous_ ? name_of(*previous_) : std::string("none"));
       s += " task_time_ns=" + std::to_string(rt->now_ns());
       if (saver_) s += " retain_saves=" + std::to_string(saver_->saves());
@@ -279,10 +285,10 @@ ControlReply Session::serve(Request& r, std::unique_ptr<HostedApplication>& app,
     }
     case Kind::Start: {
       if (!stopped_) return {true, "already running"};
-      if (!file_app) return {false, "a restart needs an application file"};
-      auto next = std::make_unique<FileApplication>(file_app->image());
+      if (!current) return {false, "a restart needs an application file"};
+      const AppImage same = *current;
       const auto keep = previous_;
-      ControlReply rep = swap(std::move(next), app, rt, "warm restart");
+      ControlReply rep = swap(same, app, rt, "warm restart");
       previous_ = keep;  // a restart is no new application
       return rep;
     }
@@ -290,38 +296,74 @@ ControlReply Session::serve(Request& r, std::unique_ptr<HostedApplication>& app,
       if (!r.refused.empty()) return {false, "bad application file: " + r.refused};
       const std::string why = refusal();
       if (!why.empty()) return {false, why};
-      return swap(std::move(r.app), app, rt, "download");
+      return swap(*r.image, app, rt, "download");
     }
     case Kind::Rollback: {
       if (!previous_) return {false, "no previous application to roll back to"};
       const std::string why = refusal();
       if (!why.empty()) return {false, why};
-      return swap(std::make_unique<FileApplication>(*previous_), app, rt, "rollback");
+      const AppImage back = *previous_;
+      return swap(back, app, rt, "rollback");
     }
   }
   return {false, "unknown command"};
 }
 
-ControlReply Session::swap(std::unique_ptr<FileApplication> next, std::unique_ptr<HostedApplication>& app,
+ControlReply Session::swap(const AppImage& image, std::unique_ptr<HostedApplication>& app,
                            std::unique_ptr<Runtime>& rt, const char* what) {
-  // Build the new runtime first: if the runtime cannot host the program, the old one goes on.
-  std::unique_ptr<Runtime> next_rt = std::make_unique<Runtime>(*next, next->io_driver(), rt_options_);
-  next_rt->set_plant(next->plant());
   const bool was_running = !stopped_;
-  // The old program ends at a cycle boundary: its controlled stop, its tasks stopped, outputs safe.
-  if (was_running) {
-    stop_saver(*rt);
-    rt->shutdown(stop_timeout_ns_);
-  }
-  const RetainCopy retained = capture_retain(rt->variables(), "", rt->now_ns());
+  const AppImage* cur = current_image(*app);
   std::optional<AppImage> old_image;
-  if (auto* f = dynamic_cast<FileApplication*>(app.get())) old_image = f->image();
-  // Warm start of the new program: its retained variables take the old values by name and type.
-  const RestoreResult res = restore_retain(retained, next_rt->variables());
-  const std::string desc = next->manifest().configuration + " (" + next->manifest().source_sha256.substr(0, 12) + ")";
-  rt.reset();
-  app = std::move(next);
-  rt = std::move(next_rt);
+  if (cur) old_image = *cur;
+  const std::string desc = image.manifest.configuration + " (" + image.manifest.source_sha256.substr(0, 12) + ")";
+  RestoreResult res;
+  if (dynamic_cast<FileApplication*>(app.get())) {
+    // A plain file application: load it and build its runtime first, so that a program the runtime
+    // cannot host is refused with the old one still running.
+    auto next = std::make_unique<FileApplication>(image);
+    auto next_rt = std::make_unique<Runtime>(*next, next->io_driver(), rt_options_);
+    next_rt->set_plant(next->plant());
+    // The old program ends at a cycle boundary: its controlled stop, tasks stopped, outputs safe.
+    if (was_running) {
+      stop_saver(*rt);
+      rt->shutdown(stop_timeout_ns_);
+    }
+    // Warm start of the new program: its retained variables take the old values by name and type.
+    res = restore_retain(capture_retain(rt->variables(), "", rt->now_ns()), next_rt->variables());
+    rt.reset();
+    app = std::move(next);
+    rt = std::move(next_rt);
+  } else {
+    // A program hosted by an application (--app delta): the host side and its I/O driver stay, the
+    // configuration under them is replaced.
+    std::unique_ptr<Configuration> next = std::make_unique<LoadedConfiguration>(load_module(image));
+    if (was_running) {
+      stop_saver(*rt);
+      rt->shutdown(stop_timeout_ns_);
+    }
+    const RetainCopy retained = capture_retain(rt->variables(), "", rt->now_ns());
+    rt.reset();
+    app->adopt_configuration(next);  // `next` now holds the previous configuration
+    try {
+      rt = std::make_unique<Runtime>(*app, app->io_driver(), rt_options_);
+      app->prepare(*rt);  // the host side finds what it needs (the Delta host: G_HostStatus, the blocks)
+    } catch (const std::exception& e) {
+      rt.reset();
+      app->adopt_configuration(next);  // back to the previous program, warm
+      rt = std::make_unique<Runtime>(*app, app->io_driver(), rt_options_);
+      rt->set_plant(app->plant());
+      app->prepare(*rt);
+      restore_retain(retained, rt->variables());
+      start_saver(*rt, *app);
+      if (started_realtime_ && was_running) rt->start();
+      stopped_ = !was_running;
+      return {false, std::string("the runtime cannot host ") + desc + ": " + e.what() + " (the previous program runs again)"};
+    }
+    rt->set_plant(app->plant());
+    res = restore_retain(retained, rt->variables());
+    adopted_hash_ = image.manifest.source_sha256;
+    adopted_image_ = image;
+  }
   if (old_image) previous_ = std::move(old_image);
   start_saver(*rt, *app);
   stopped_ = false;

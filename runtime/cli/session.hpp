@@ -78,7 +78,7 @@ class Session {
   struct Request {
     Kind kind;
     std::string variable;                  // Read
-    std::unique_ptr<FileApplication> app;  // Download: loaded and checked by the caller's thread
+    std::optional<AppImage> image;         // Download: checked by the caller's thread
     std::string refused;                   // Download: why the file was refused before loading
     ControlReply reply;
     bool done = false;
@@ -86,8 +86,9 @@ class Session {
   };
   ControlReply submit(Request& r);
   ControlReply serve(Request& r, std::unique_ptr<HostedApplication>& app, std::unique_ptr<Runtime>& rt);
-  ControlReply swap(std::unique_ptr<FileApplication> next, std::unique_ptr<HostedApplication>& app,
-                    std::unique_ptr<Runtime>& rt, const char* what);
+  ControlReply swap(const AppImage& next, std::unique_ptr<HostedApplication>& app, std::unique_ptr<Runtime>& rt,
+                    const char* what);
+  const AppImage* current_image(const HostedApplication& app) const;
   void start_saver(Runtime& rt, const HostedApplication& app);
   void stop_saver(Runtime& rt);
   std::string program_hash(const Runtime& rt, const HostedApplication& app) const;
@@ -101,6 +102,7 @@ class Session {
   std::unique_ptr<RetainSaver> saver_;
   std::optional<AppImage> previous_;
   std::string adopted_hash_;  // adopt_into: the loaded program's source hash
+  std::optional<AppImage> adopted_image_;  // and its file
   bool stopped_ = false;
   ShutdownReport stop_report_;
   bool started_realtime_ = false;

@@ -411,5 +411,32 @@ class TestDelta(unittest.TestCase):
             self.assertEqual(w["G_HostStatus.Homed"], "FALSE")  # the homing reference is not retained
 
 
+    def test_download_into_the_delta_host(self):
+        delta = os.path.join(APPS, "delta.dplc")
+        with tempfile.TemporaryDirectory() as tmp:
+            c = Control(delta, tmp, "--app", "delta", "--auto", "--pick", "0.15,0,0.75", "--place", "-0.15,0,0.75",
+                        "--retain-file", os.path.join(tmp, "ret"))
+            try:
+                time.sleep(1.5)  # powered, homing
+                r = c.cmd("download " + delta)
+                self.assertTrue(r.startswith("refused the robot is not at rest (group state Group"), r)
+                self.assertTrue(c.cmd("stop").startswith("ok stopped"))
+                self.assertEqual(c.read("G_HostStatus.State"), "GroupDisabled")
+                # Not a program the Delta host can drive: refused, the previous program comes back.
+                r = c.cmd("download " + CONVEYOR)
+                self.assertIn("refused the runtime cannot host C_Conveyor", r)
+                self.assertIn("unknown variable 'G_HostStatus.State'", r)
+                self.assertEqual(c.read("G_HostStatus.State"), "GroupDisabled")
+                c.cmd("stop")
+                r = c.cmd("download " + delta)
+                self.assertTrue(r.startswith("ok download: running C_DeltaPlc"), r)
+                self.assertIn("restored=13 initialised=0 dropped=0", r)
+                self.assertIn("state=running app=C_DeltaPlc", c.cmd("status"))
+                self.assertEqual(c.read("G_HostStatus.Homed"), "FALSE")
+            finally:
+                rc, _, err = c.close()
+            self.assertEqual(rc, 0, err)
+
+
 if __name__ == "__main__":
     unittest.main()
