@@ -168,7 +168,8 @@ class Control:
 
     def __init__(self, app, tmp, *extra):
         self.sock = os.path.join(tmp, "ctl")
-        self.proc = subprocess.Popen([RUNTIME, "--app-file", app, "--pace", "--control", self.sock, *extra],
+        pace = [] if "realtime" in extra else ["--pace"]
+        self.proc = subprocess.Popen([RUNTIME, "--app-file", app, *pace, "--control", self.sock, "--json", *extra],
                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         for _ in range(500):
             if os.path.exists(self.sock):
@@ -281,6 +282,23 @@ class TestDownload(unittest.TestCase):
         finally:
             rc, _, err = c.close()
         self.assertEqual(rc, 0, err)
+
+    def test_swap_on_the_realtime_clock(self):
+        c = Control(CONVEYOR, self.tmp, "--clock", "realtime", "--no-mlock", "--download-permit", "G_Standstill")
+        try:
+            time.sleep(0.2)
+            r = c.cmd("download " + CONVEYOR_V2)
+            self.assertTrue(r.startswith("ok download: running C_Conveyor"), r)
+            t0 = int(c.cmd("status").split("task_time_ns=")[1].split()[0])
+            time.sleep(0.2)
+            self.assertGreater(int(c.cmd("status").split("task_time_ns=")[1].split()[0]), t0)  # its threads run
+            self.assertEqual(c.read("G_Version"), "2")
+            self.assertTrue(c.cmd("rollback").startswith("ok rollback: running C_Conveyor"))
+            self.assertEqual(c.read("G_Version"), "1")
+        finally:
+            rc, out, err = c.close()
+        self.assertEqual(rc, 0, err)
+        self.assertGreater({t["name"]: t["cycles"] for t in summary(out)["tasks"]}["T_Belt"], 0)
 
     def test_sigterm_while_stopped(self):
         c = Control(CONVEYOR, self.tmp, "--retain-file", os.path.join(self.tmp, "ret"))
