@@ -75,6 +75,7 @@ void reset_plc_globals() {
   DELTAPLC_RESET(G_ConfigSet)
   DELTAPLC_RESET(G_PlanRequest)
   DELTAPLC_RESET(G_PlanResult)
+  DELTAPLC_RESET(G_Retain)
 #undef DELTAPLC_RESET_DRIVE
 #undef DELTAPLC_RESET
 }
@@ -149,6 +150,7 @@ const char* DeltaApplication::error_name(int v) noexcept { return name_of(kError
 struct DeltaApplication::Plc {
   Plc() { reset_plc_globals(); }
   StcConfiguration<plc::C_DeltaPlc> config;
+  std::unique_ptr<Configuration> loaded;  // --app-file: the same program from its application file
 
   // G_HostStatus and the PLCopen blocks' answers, resolved once (the online read path).
   struct Block {
@@ -204,7 +206,23 @@ struct DeltaApplication::Plc {
 DeltaApplication::DeltaApplication(DeltaOptions options) : opt_(std::move(options)), plc_(std::make_unique<Plc>()) {}
 DeltaApplication::~DeltaApplication() = default;
 
-Configuration& DeltaApplication::configuration() { return plc_->config; }
+Configuration& DeltaApplication::configuration() {
+  if (plc_->loaded) return *plc_->loaded;
+  return plc_->config;
+}
+
+bool DeltaApplication::adopt_configuration(std::unique_ptr<Configuration>& c) {
+  std::swap(plc_->loaded, c);
+  plc_->resolved = false;  // the host side's variable pointers belong to the next runtime's table
+  return true;
+}
+
+std::optional<std::string> DeltaApplication::download_refusal(OnlineAccess& online) {
+  const int state = static_cast<int>(online.variables().at("G_HostStatus.State").load().as_int());
+  if (state == kDisabled || state == kStandby) return std::string();
+  return std::string("the robot is not at rest (group state ") + state_name(state) +
+         "): stop it and wait for GroupStandby or GroupDisabled";
+}
 
 void DeltaApplication::add_options(CommandLine& cl) {
   cl.add_section("delta application (plc/ on the simulated robot)");

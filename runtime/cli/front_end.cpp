@@ -16,6 +16,7 @@
 #include "command_line.hpp"
 #include "deltaplc/runtime/runtime.hpp"
 #include "hosted_application.hpp"
+#include "session.hpp"
 #include "summary.hpp"
 #include "terminal.hpp"
 
@@ -160,11 +161,15 @@ int run_front_end(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   Settings s;
   const std::string app_name = preselect_app(argc, argv);
-  const ApplicationEntry* entry = find_app(app_name);
+  const bool from_file = !preselect_app_file(argc, argv).empty();  // --app-file (session.hpp)
+  const bool hosted_file = from_file && app_option_given(argc, argv);  // --app NAME --app-file FILE
+  const ApplicationEntry* entry = from_file && !hosted_file ? nullptr : find_app(app_name);
   std::unique_ptr<HostedApplication> app = entry ? entry->make() : nullptr;
 
   CommandLine cl;
   add_generic_options(cl, s);
+  SessionOptions session_options;
+  add_session_options(cl, session_options);
   if (app) app->add_options(cl);
   try {
     cl.parse(argc, argv);
@@ -187,6 +192,16 @@ int run_front_end(int argc, char** argv) {
               << cl.help();
     return exit_after_output(0);
   }
+  std::unique_ptr<Session> session = std::make_unique<Session>(session_options, s.rt, s.stop_timeout);
+  if (from_file) {
+    try {
+      if (!hosted_file) app = session->load_initial();
+      else if (app) session->adopt_into(*app);
+    } catch (const std::exception& e) {
+      std::cerr << "deltaplc-runtime: " << session_options.app_file << ": refused: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if (!app) {
     std::cerr << "deltaplc-runtime: unknown application '" << app_name << "' (see --list-apps)\n";
     return 2;
@@ -206,6 +221,7 @@ int run_front_end(int argc, char** argv) {
     for (const auto& f : s.force) rt->online().force(f.first, f.second);
     for (const auto& w : s.set) rt->online().write(w.first, w.second);
     app->prepare(*rt);
+    if (!s.list_vars) session->attach(*rt, *app);  // RETAIN warm/cold start, control socket
   } catch (const std::exception& e) {
     std::cerr << "deltaplc-runtime: " << e.what() << "\n";
     return 2;
@@ -256,6 +272,11 @@ int run_front_end(int argc, char** argv) {
       if (s.status_period > 0) slice = std::min(slice, s.status_period);
       std::int64_t next_watch = s.watch_period;
       for (;;) {
+        session->poll(app, rt);
+        if (session->stopped()) {  // a stopped program: no cycles until 'start' or a signal
+          if (wait_signal(10'000'000)) break;
+          continue;
+        }
         if (s.run_for > 0 && rt->now_ns() >= s.run_for) break;
         std::int64_t d = slice;
         if (s.run_for > 0) d = std::min(d, s.run_for - rt->now_ns());
@@ -279,7 +300,10 @@ int run_front_end(int argc, char** argv) {
         if (s.run_for > 0) wait = std::min(wait, s.run_for - now);
         if (!s.watch.empty()) wait = std::min(wait, next_watch - now);
         if (s.status_period > 0) wait = std::min(wait, std::max<std::int64_t>(0, next_status - now));
+        if (!session_options.control_socket.empty()) wait = std::min<std::int64_t>(wait, 10'000'000);
         if (wait_signal(wait)) break;
+        session->poll(app, rt);
+        if (session->stopped()) continue;
         if (!s.watch.empty() && rt->now_ns() >= next_watch) {
           print_watch();
           next_watch += s.watch_period;
@@ -298,7 +322,7 @@ int run_front_end(int argc, char** argv) {
   status.end();
 
   RunInfo info;
-  info.application = entry->name;
+  info.application = entry ? entry->name : session_options.app_file;
   info.paced = s.rt.pace;
   info.run_for_ns = s.run_for;
   info.stop_reason = stop_signal                ? signal_name(stop_signal)
@@ -308,7 +332,8 @@ int run_front_end(int argc, char** argv) {
   if (stop_signal) std::cerr << "deltaplc-runtime: " << info.stop_reason << " received, shutting down\n";
   if (!output_error.empty())
     std::cerr << "deltaplc-runtime: cannot write " << output_error << "; shutting down (the summary goes to stderr)\n";
-  info.shutdown = rt->shutdown(s.stop_timeout);
+  info.shutdown = session->stopped() ? session->stop_report() : rt->shutdown(s.stop_timeout);
+  session->finish(*rt);  // the final RETAIN save
   info.wall_ns = monotonic_ns() - wall0;
   info.stop_problem = app->controlled_stop_problem();
   std::cerr << "deltaplc-runtime: controlled stop " << controlled_stop_text(info)
