@@ -16,8 +16,8 @@ VAR
     M : ST_AxisMeasure;
 END_VAR
 M.State := F_Cia402State(In.Statusword);
-M.Fault := (M.State = E_Cia402State#Cia402Fault) OR (M.State = E_Cia402State#Cia402FaultReactionActive);
-M.Enabled := (M.State = E_Cia402State#Cia402OperationEnabled) AND (In.ModesDisplay = SINT#10);
+M.Fault := (M.State = Cia402Fault) OR (M.State = Cia402FaultReactionActive);
+M.Enabled := (M.State = Cia402OperationEnabled) AND (In.ModesDisplay = SINT#10);
 M.Counts := In.PositionActual;
 M.Q := F_JointAngle(In.PositionActual, RefCount, RefAngle, Scaling);
 M.Qd := DINT_TO_LREAL(In.VelocityActual) * F_JointPerCount(Scaling);
@@ -121,11 +121,11 @@ ELSE
         Out.Controlword := WORD#16#0000;
     ELSE
         CASE State OF
-            E_Cia402State#Cia402SwitchOnDisabled:
+            Cia402SwitchOnDisabled:
                 Out.Controlword := WORD#16#0006;
-            E_Cia402State#Cia402ReadyToSwitchOn:
+            Cia402ReadyToSwitchOn:
                 Out.Controlword := WORD#16#0007;
-            E_Cia402State#Cia402SwitchedOn, E_Cia402State#Cia402OperationEnabled:
+            Cia402SwitchedOn, Cia402OperationEnabled:
                 Out.Controlword := WORD#16#000F;
         ELSE
             Out.Controlword := WORD#16#0000;
@@ -155,9 +155,9 @@ ELSE
 END_IF;
 IF NOT Enable THEN
     Error := FALSE;
-    ErrorID := E_MotionError#MotionOk;
+    ErrorID := MotionOk;
 ELSIF EnableTime > EnableTimeout THEN
     Error := TRUE;
-    ErrorID := E_MotionError#ErrDriveEnableTimeout;
+    ErrorID := ErrDriveEnableTimeout;
 END_IF;
 END_FUNCTION_BLOCK

@@ -54,14 +54,6 @@ VAR_OUTPUT
     PlanRequest : ST_PlanRequest;  (* request to the planning task *)
     TorqueOff   : BOOL;            (* the safety stage forced 0 in this cycle, - *)
 END_VAR
-VAR CONSTANT
-    MoIdle   : INT := 0;  (* holding *)
-    MoSearch : INT := 1;  (* homing: switch and index search *)
-    MoOrigin : INT := 2;  (* move to the origin *)
-    MoJog    : INT := 3;  (* jog *)
-    MoPlan   : INT := 4;  (* waiting for the plan *)
-    MoCycle  : INT := 5;  (* pick-and-place cycle *)
-END_VAR
 VAR
     Drive1, Drive2, Drive3 : FB_Cia402Drive;  (* the three drives *)
     Home1, Home2, Home3    : FB_JointHoming;  (* reference search per joint *)
@@ -83,7 +75,7 @@ VAR
     XddSet   : ST_Vec3;               (* m/s^2 *)
     TauCmd   : T_Joint3;              (* controller output, N*m *)
     TauPrev  : T_Joint3;              (* torque sent last cycle (bumpless starts), N*m *)
-    Motion   : INT;                   (* MoIdle ... MoCycle *)
+    Motion   : E_GroupMotion;         (* motion stage, MoIdle initially *)
     DriveEnable : BOOL;               (* enable request to the drives, - *)
     ResetActive : BOOL;               (* FB_GroupReset running, - *)
     ResetTime   : LREAL;              (* s *)
@@ -144,12 +136,12 @@ CycT := Group.Config.CycleTime;
 IF NOT CfgOk THEN
     CfgOk := F_GroupConfigValid(Group.Config);
 END_IF;
-Fail := E_MotionError#MotionOk;
+Fail := MotionOk;
 FailAxis := 0;
-CmdErr := E_MotionError#MotionOk;
+CmdErr := MotionOk;
 
 (* ---------------------------------------------------------------- 1. measure *)
-IF NOT RefInit OR ((Group.State = E_GroupState#GroupDisabled) AND NOT Group.Homed) THEN
+IF NOT RefInit OR ((Group.State = GroupDisabled) AND NOT Group.Homed) THEN
     (* until homed the joint angles are relative to the counts at the enable
        (inputs before the first valid exchange may be anything) *)
     RefCount[1] := In1.PositionActual;
@@ -189,31 +181,31 @@ FOR I := 1 TO 3 DO
         AnyFault := TRUE;
         FailAxis := I;
     END_IF;
-    AnyQs := AnyQs OR (M[I].State = E_Cia402State#Cia402QuickStopActive);
+    AnyQs := AnyQs OR (M[I].State = Cia402QuickStopActive);
 END_FOR;
 
 (* ------------------------------------------------------ 2. supervision (pre) *)
-IF Group.State <> E_GroupState#GroupErrorStop THEN
+IF Group.State <> GroupErrorStop THEN
     IF NOT CfgOk THEN
-        Fail := E_MotionError#ErrInvalidConfig;
+        Fail := ErrInvalidConfig;
     ELSIF EStop THEN
-        Fail := E_MotionError#ErrEStop;
+        Fail := ErrEStop;
     ELSIF AnyFault THEN
-        Fail := E_MotionError#ErrDriveFault;
+        Fail := ErrDriveFault;
     ELSIF Drive1.Error OR Drive2.Error OR Drive3.Error THEN
-        Fail := E_MotionError#ErrDriveEnableTimeout;
-    ELSIF (Group.State <> E_GroupState#GroupDisabled) AND NOT AllEnabled THEN
-        Fail := E_MotionError#ErrDriveDisabled;
-    ELSIF Group.State <> E_GroupState#GroupDisabled THEN
+        Fail := ErrDriveEnableTimeout;
+    ELSIF (Group.State <> GroupDisabled) AND NOT AllEnabled THEN
+        Fail := ErrDriveDisabled;
+    ELSIF Group.State <> GroupDisabled THEN
         FOR I := 1 TO 3 DO
             (* a switch becoming active is an error, except the negative one
                during the reference search and the one a joint jog runs into
                (the jog holds there) *)
-            JogInto := (Motion = MoJog) AND (JogMode = E_JogMode#JogJoint) AND (JogAxis = I);
+            JogInto := (Motion = MoJog) AND (JogMode = JogJoint) AND (JogAxis = I);
             IF (M[I].PosLimit AND NOT PrevPos[I] AND NOT (JogInto AND (JogV > 0.0)))
                OR (M[I].NegLimit AND NOT PrevNeg[I] AND (Motion <> MoSearch) AND NOT (JogInto AND (JogV < 0.0))) THEN
-                IF Fail = E_MotionError#MotionOk THEN
-                    Fail := E_MotionError#ErrLimitSwitch;
+                IF Fail = MotionOk THEN
+                    Fail := ErrLimitSwitch;
                     FailAxis := I;
                 END_IF;
             END_IF;
@@ -226,54 +218,54 @@ FOR I := 1 TO 3 DO
 END_FOR;
 
 (* --------------------------------- 3. power, disabled, error stop and reset *)
-IF (Fail = E_MotionError#MotionOk) AND (Group.State <> E_GroupState#GroupErrorStop) THEN
+IF (Fail = MotionOk) AND (Group.State <> GroupErrorStop) THEN
     IF NOT Group.PowerRequest THEN
-        IF Group.State <> E_GroupState#GroupDisabled THEN
+        IF Group.State <> GroupDisabled THEN
             (* power off: every command is aborted, torque off *)
             Group.ActiveSeq := 0;
             StopReq := FALSE;
             Motion := MoIdle;
         END_IF;
-        Group.State := E_GroupState#GroupDisabled;
+        Group.State := GroupDisabled;
         Group.Ready := FALSE;
-        Group.Ctrl := E_CtrlMode#CtrlOff;
+        Group.Ctrl := CtrlOff;
         DriveEnable := FALSE;
-    ELSIF Group.State = E_GroupState#GroupDisabled THEN
+    ELSIF Group.State = GroupDisabled THEN
         DriveEnable := TRUE;
         IF AllEnabled THEN
             (* fig. 4-6: the pose is unknown, hold every joint where it is *)
             QSet := Q;
-            Group.Ctrl := E_CtrlMode#CtrlJointPid;
+            Group.Ctrl := CtrlJointPid;
             Group.Ready := FALSE;
             Motion := MoIdle;
-            Group.State := E_GroupState#GroupStandby;
+            Group.State := GroupStandby;
         END_IF;
     END_IF;
 END_IF;
 
-IF Group.State = E_GroupState#GroupErrorStop THEN
-    Group.Ctrl := E_CtrlMode#CtrlOff;
+IF Group.State = GroupErrorStop THEN
+    Group.Ctrl := CtrlOff;
     IF ResetActive THEN
         ResetTime := ResetTime + CycT;
         IF EStop THEN
             ResetActive := FALSE;
             Group.FailSeq := Group.ActiveSeq;
-            Group.FailID := E_MotionError#ErrEStopActive;
+            Group.FailID := ErrEStopActive;
             Group.ActiveSeq := 0;
-            Group.ErrorID := E_MotionError#ErrEStop;
+            Group.ErrorID := ErrEStop;
             DriveEnable := FALSE;
         ELSIF ResetTime > Group.Config.ResetTimeout THEN
             ResetActive := FALSE;
             Group.FailSeq := Group.ActiveSeq;
-            Group.FailID := E_MotionError#ErrResetFailed;
+            Group.FailID := ErrResetFailed;
             Group.ActiveSeq := 0;
             DriveEnable := FALSE;
         ELSIF NOT AnyFault AND NOT AnyQs THEN
             IF NOT Group.PowerRequest THEN
                 DriveEnable := FALSE;
                 ResetActive := FALSE;
-                Group.State := E_GroupState#GroupDisabled;
-                Group.ErrorID := E_MotionError#MotionOk;
+                Group.State := GroupDisabled;
+                Group.ErrorID := MotionOk;
                 Group.ErrorAxis := 0;
                 Group.DriveError := WORD#0;
                 Group.DoneSeq := Group.ActiveSeq;
@@ -283,12 +275,12 @@ IF Group.State = E_GroupState#GroupErrorStop THEN
                 IF AllEnabled THEN
                     ResetActive := FALSE;
                     QSet := Q;
-                    Group.Ctrl := E_CtrlMode#CtrlJointPid;
+                    Group.Ctrl := CtrlJointPid;
                     Group.Ready := FALSE;
                     Motion := MoIdle;
                     StopReq := FALSE;
-                    Group.State := E_GroupState#GroupStandby;
-                    Group.ErrorID := E_MotionError#MotionOk;
+                    Group.State := GroupStandby;
+                    Group.ErrorID := MotionOk;
                     Group.ErrorAxis := 0;
                     Group.DriveError := WORD#0;
                     Group.DoneSeq := Group.ActiveSeq;
@@ -308,23 +300,23 @@ IF Group.CmdSeq <> Group.TakenSeq THEN
     Seq := Group.CmdSeq;
     NewCmd := Group.Cmd;
     Group.TakenSeq := Seq;
-    IF Fail <> E_MotionError#MotionOk THEN
-        Res := E_MotionError#ErrGroupErrorStop;
+    IF Fail <> MotionOk THEN
+        Res := ErrGroupErrorStop;
     ELSE
         Res := F_CmdStateError(NewCmd.Kind, NewCmd.JogMode, Group.State, Group.Homed, Group.Ready, EStop);
     END_IF;
-    IF (Res = E_MotionError#MotionOk) AND (NewCmd.Kind = E_GroupCmd#CmdStop) THEN
+    IF (Res = MotionOk) AND (NewCmd.Kind = CmdStop) THEN
         IF NOT (F_IsFiniteBounded(NewCmd.StopTime, 1.0E6) AND (NewCmd.StopTime >= 0.0)
                 AND (NewCmd.StopTime <= Group.Config.StopTimeMax)) THEN
-            Res := E_MotionError#ErrInvalidParameter;
+            Res := ErrInvalidParameter;
         END_IF;
     END_IF;
-    IF Res <> E_MotionError#MotionOk THEN
+    IF Res <> MotionOk THEN
         Group.RejectSeq := Seq;
         Group.RejectID := Res;
     ELSE
         CASE NewCmd.Kind OF
-            E_GroupCmd#CmdStop:
+            CmdStop:
                 (* aborts the running command (it sees ActiveSeq change) *)
                 Group.ActiveSeq := Seq;
                 StopSeq := Seq;
@@ -338,28 +330,28 @@ IF Group.CmdSeq <> Group.TakenSeq THEN
                 IF Motion = MoPlan THEN
                     Motion := MoIdle;
                 END_IF;
-                Group.State := E_GroupState#GroupStopping;
-            E_GroupCmd#CmdReset:
+                Group.State := GroupStopping;
+            CmdReset:
                 Group.ActiveSeq := Seq;
                 ResetActive := TRUE;
                 ResetTime := 0.0;
-            E_GroupCmd#CmdHome:
+            CmdHome:
                 Group.ActiveSeq := Seq;
-                Group.State := E_GroupState#GroupHoming;
+                Group.State := GroupHoming;
                 StopReq := FALSE;
                 IF Group.Homed AND NOT NewCmd.ForceSearch THEN
                     (* return to the origin *)
                     Motion := MoOrigin;
                 ELSE
-                    IF Group.Ctrl = E_CtrlMode#CtrlComputedTorque THEN
+                    IF Group.Ctrl = CtrlComputedTorque THEN
                         Ik := F_DeltaIkVec(Group.Config.Geo, XSet);
-                        IF Ik.Error = E_KinError#Ok THEN
+                        IF Ik.Error = KinOk THEN
                             QSet := Ik.Theta;
                         ELSE
                             QSet := Q;
                         END_IF;
                     END_IF;
-                    Group.Ctrl := E_CtrlMode#CtrlJointPid;
+                    Group.Ctrl := CtrlJointPid;
                     Group.Ready := FALSE;
                     Motion := MoSearch;
                 END_IF;
@@ -369,7 +361,7 @@ IF Group.CmdSeq <> Group.TakenSeq THEN
                         OrgPath := F_EllipsePathMake(XSet, Group.Config.Origin, 0.0);
                         Dist := F_Vec3Norm(F_Vec3Sub(Group.Config.Origin, XSet));
                         OrgT := MAX(Group.Config.ApproachTimeMin, Dist / Group.Config.ApproachVelocity);
-                        IF OrgPath.Error <> E_PlanError#PlanOk THEN
+                        IF OrgPath.Error <> PlanOk THEN
                             OrgT := 0.0;   (* already there *)
                         END_IF;
                     ELSE
@@ -384,9 +376,9 @@ IF Group.CmdSeq <> Group.TakenSeq THEN
                     END_IF;
                     OrgScale(Start := FALSE);
                 END_IF;
-            E_GroupCmd#CmdJog:
+            CmdJog:
                 Group.ActiveSeq := Seq;
-                Group.State := E_GroupState#GroupMoving;
+                Group.State := GroupMoving;
                 StopReq := FALSE;
                 Motion := MoJog;
                 JogMode := NewCmd.JogMode;
@@ -397,9 +389,9 @@ IF Group.CmdSeq <> Group.TakenSeq THEN
                     Ik := F_DeltaIkVec(Group.Config.Geo, XSet);
                     JogQ := Ik.Theta;
                 END_IF;
-            E_GroupCmd#CmdMovePickPlace:
+            CmdMovePickPlace:
                 Group.ActiveSeq := Seq;
-                Group.State := E_GroupState#GroupMoving;
+                Group.State := GroupMoving;
                 StopReq := FALSE;
                 Motion := MoPlan;
                 MoveCmd := NewCmd;
@@ -416,16 +408,16 @@ IF Group.CmdSeq <> Group.TakenSeq THEN
                 Group.CyclesDone := 0;
         ELSE
             Group.RejectSeq := Seq;
-            Group.RejectID := E_MotionError#ErrWrongState;
+            Group.RejectID := ErrWrongState;
         END_CASE;
     END_IF;
 END_IF;
 
 (* ------------------------------------------------------- 5. motion *)
 AtLim := FALSE;
-IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupStandby)
-    OR (Group.State = E_GroupState#GroupHoming) OR (Group.State = E_GroupState#GroupMoving)
-    OR (Group.State = E_GroupState#GroupStopping)) THEN
+IF (Fail = MotionOk) AND ((Group.State = GroupStandby)
+    OR (Group.State = GroupHoming) OR (Group.State = GroupMoving)
+    OR (Group.State = GroupStopping)) THEN
     FOR I := 1 TO 3 DO
         QdSet[I] := 0.0;
     END_FOR;
@@ -453,9 +445,9 @@ Home3(Start := Motion = MoSearch, Stop := StopReq OR (Motion <> MoSearch), Q := 
       Acc := Group.Config.HomingAcc, SearchRange := Group.Config.SearchRange,
       IndexRange := Group.Config.IndexRange, CycleTime := CycT);
 
-IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
-    OR (Group.State = E_GroupState#GroupMoving) OR (Group.State = E_GroupState#GroupStopping)
-    OR (Group.State = E_GroupState#GroupStandby)) THEN
+IF (Fail = MotionOk) AND ((Group.State = GroupHoming)
+    OR (Group.State = GroupMoving) OR (Group.State = GroupStopping)
+    OR (Group.State = GroupStandby)) THEN
     CASE Motion OF
         MoSearch:
             QSet[1] := QSet[1] + Home1.Vel * CycT;  QdSet[1] := Home1.Vel;
@@ -465,7 +457,7 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
             AnyHomeErr := Home1.Error OR Home2.Error OR Home3.Error;
             HomeBusy := Home1.Busy OR Home2.Busy OR Home3.Busy;
             IF AnyHomeErr THEN
-                Fail := E_MotionError#ErrHomingFailed;
+                Fail := ErrHomingFailed;
             ELSIF AllHomed THEN
                 (* apply the offset: the index count is at HomeIndexAngle; the
                    setpoint moves with the reference (no jump) *)
@@ -506,12 +498,12 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
             ELSE
                 OrgScale(Start := TRUE, Stop := StopReq, StopTime := StopT, Duration := OrgT, CycleTime := CycT);
                 IF OrgTask THEN
-                    Pt := F_EllipseAtTime(OrgPath, E_MotionLaw#LawModifiedSine, Group.Config.JerkFactor, 0.5, OrgT, OrgScale.Tau);
+                    Pt := F_EllipseAtTime(OrgPath, LawModifiedSine, Group.Config.JerkFactor, 0.5, OrgT, OrgScale.Tau);
                     XSet := Pt.Pos;
                     XdSet := F_Vec3Scale(Pt.Vel, OrgScale.Ovr);
                     XddSet := F_Vec3Add(F_Vec3Scale(Pt.Acc, OrgScale.Ovr * OrgScale.Ovr), F_Vec3Scale(Pt.Vel, OrgScale.OvrDot));
                 ELSE
-                    Prof := F_MotionLaw(E_MotionLaw#LawModifiedSine, OrgScale.Tau / OrgT, Group.Config.JerkFactor, 0.5);
+                    Prof := F_MotionLaw(LawModifiedSine, OrgScale.Tau / OrgT, Group.Config.JerkFactor, 0.5);
                     FOR I := 1 TO 3 DO
                         QSet[I] := OrgQ0[I] + (OrgQ1[I] - OrgQ0[I]) * Prof.S;
                         QdSet[I] := (OrgQ1[I] - OrgQ0[I]) * Prof.V / OrgT * OrgScale.Ovr;
@@ -533,12 +525,12 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
             END_IF;
             IF (Motion = MoIdle) AND NOT StopReq THEN
                 (* fig. 4-6: at the origin, switch to computed torque: ready *)
-                Group.Ctrl := E_CtrlMode#CtrlComputedTorque;
+                Group.Ctrl := CtrlComputedTorque;
                 Group.Ready := TRUE;
                 XSet := Group.Config.Origin;
                 Group.DoneSeq := Group.ActiveSeq;
                 Group.ActiveSeq := 0;
-                Group.State := E_GroupState#GroupStandby;
+                Group.State := GroupStandby;
             END_IF;
         MoJog:
             IF Group.JogHold AND NOT StopReq THEN
@@ -546,7 +538,7 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
             ELSE
                 Target := 0.0;
             END_IF;
-            IF JogMode = E_JogMode#JogCartesian THEN
+            IF JogMode = JogCartesian THEN
                 DV := Group.Config.JogCartAcc * CycT;
             ELSE
                 DV := Group.Config.JogJointAcc * CycT;
@@ -560,7 +552,7 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
                 JogV := Target;
             END_IF;
             IF JogV <> 0.0 THEN
-                IF JogMode = E_JogMode#JogCartesian THEN
+                IF JogMode = JogCartesian THEN
                     Xn := XSet;
                     IF JogAxis = 1 THEN
                         Xn.X := Xn.X + JogV * CycT;
@@ -569,7 +561,7 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
                     ELSE
                         Xn.Z := Xn.Z + JogV * CycT;
                     END_IF;
-                    IF F_CheckTaskPoint(Group.Config, Xn) = E_MotionError#MotionOk THEN
+                    IF F_CheckTaskPoint(Group.Config, Xn) = MotionOk THEN
                         XSet := Xn;
                         IF JogAxis = 1 THEN
                             XdSet.X := JogV;  XddSet.X := (JogV - VPrev) / CycT;
@@ -586,7 +578,7 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
                     Qn := JogQ;
                     Qn[JogAxis] := Qn[JogAxis] + JogV * CycT;
                     Fk := F_DeltaFk(Group.Config.Geo, Qn);
-                    IF (Fk.Error = E_KinError#Ok) AND (F_CheckTaskPoint(Group.Config, Fk.Pos) = E_MotionError#MotionOk) THEN
+                    IF (Fk.Error = KinOk) AND (F_CheckTaskPoint(Group.Config, Fk.Pos) = MotionOk) THEN
                         JogQ := Qn;
                         XSet := Fk.Pos;
                         Jac := F_DeltaJacobian(Group.Config.Geo, Qn, Fk.Pos);
@@ -624,17 +616,17 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
                 IF NOT StopReq THEN
                     Group.DoneSeq := Group.ActiveSeq;
                     Group.ActiveSeq := 0;
-                    Group.State := E_GroupState#GroupStandby;
+                    Group.State := GroupStandby;
                 END_IF;
             END_IF;
         MoPlan:
             PlanWait := PlanWait + CycT;
             IF (PlanResult.Id = PlanId) AND (PlanId <> 0) THEN
                 IF NOT PlanResult.Valid THEN
-                    CmdErr := E_MotionError#ErrPlanFailed;
+                    CmdErr := ErrPlanFailed;
                 ELSIF (MoveCmd.MotionTime > 0.0)
                       AND (MoveCmd.MotionTime < MAX(PlanResult.TGo, PlanResult.TBack)) THEN
-                    CmdErr := E_MotionError#ErrPeriodTooShort;
+                    CmdErr := ErrPeriodTooShort;
                 ELSE
                     IF MoveCmd.MotionTime > 0.0 THEN
                         TGo := MoveCmd.MotionTime;
@@ -660,7 +652,7 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
                     Motion := MoCycle;
                 END_IF;
             ELSIF PlanWait > Group.Config.PlanTimeout THEN
-                CmdErr := E_MotionError#ErrPlanTimeout;
+                CmdErr := ErrPlanTimeout;
             END_IF;
         MoCycle:
             Cycle(Start := TRUE, Stop := StopReq, StopTime := StopT, StartPos := CycleStart,
@@ -675,17 +667,17 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
                 Motion := MoIdle;
                 Group.DoneSeq := Group.ActiveSeq;
                 Group.ActiveSeq := 0;
-                Group.State := E_GroupState#GroupStandby;
+                Group.State := GroupStandby;
             ELSIF Cycle.Stopped THEN
                 Motion := MoIdle;
             END_IF;
     END_CASE;
-    IF CmdErr <> E_MotionError#MotionOk THEN
+    IF CmdErr <> MotionOk THEN
         Group.FailSeq := Group.ActiveSeq;
         Group.FailID := CmdErr;
         Group.ActiveSeq := 0;
         Motion := MoIdle;
-        Group.State := E_GroupState#GroupStandby;
+        Group.State := GroupStandby;
     END_IF;
     (* controlled stop: Done at rest, Standby once the stop's Execute falls *)
     IF StopReq AND (Motion = MoIdle) THEN
@@ -700,22 +692,22 @@ IF (Fail = E_MotionError#MotionOk) AND ((Group.State = E_GroupState#GroupHoming)
             StopReq := FALSE;
         END_IF;
     END_IF;
-    IF Group.State <> E_GroupState#GroupErrorStop THEN
+    IF Group.State <> GroupErrorStop THEN
         IF StopReq THEN
-            Group.State := E_GroupState#GroupStopping;
+            Group.State := GroupStopping;
         ELSIF (Motion = MoSearch) OR (Motion = MoOrigin) THEN
-            Group.State := E_GroupState#GroupHoming;
+            Group.State := GroupHoming;
         ELSIF Motion <> MoIdle THEN
-            Group.State := E_GroupState#GroupMoving;
+            Group.State := GroupMoving;
         ELSE
-            Group.State := E_GroupState#GroupStandby;
+            Group.State := GroupStandby;
         END_IF;
     END_IF;
 END_IF;
 Group.AtLimit := AtLim;
 
 (* ------------------------------------------------------- 6. controllers *)
-IF Group.Ctrl = E_CtrlMode#CtrlComputedTorque THEN
+IF Group.Ctrl = CtrlComputedTorque THEN
     Cascade(Enable := FALSE);
     Ctc(Enable := TRUE, Geo := Group.Config.Geo, Mass := Group.Config.CtrlMass,
         PosDes := XSet, VelDes := XdSet, AccDes := XddSet, Q := Q, Qd := Qd,
@@ -723,38 +715,38 @@ IF Group.Ctrl = E_CtrlMode#CtrlComputedTorque THEN
         MinParallelMeasure := Group.Config.CtcMinParallel, MinSerialMeasure := Group.Config.CtcMinSerial);
     TauCmd := Ctc.Torque;
     Ik := F_DeltaIkVec(Group.Config.Geo, XSet);
-    IF Ik.Error = E_KinError#Ok THEN
+    IF Ik.Error = KinOk THEN
         QSet := Ik.Theta;
     END_IF;
     Group.Pos := Ctc.Pos;
-    IF Fail = E_MotionError#MotionOk THEN
+    IF Fail = MotionOk THEN
         IF Ctc.Error THEN
-            Fail := E_MotionError#ErrControllerFault;
+            Fail := ErrControllerFault;
         ELSIF Ctc.PosErrNorm > Group.Config.MaxPosError THEN
-            Fail := E_MotionError#ErrFollowingError;
+            Fail := ErrFollowingError;
         END_IF;
     END_IF;
-ELSIF Group.Ctrl = E_CtrlMode#CtrlJointPid THEN
+ELSIF Group.Ctrl = CtrlJointPid THEN
     Ctc(Enable := FALSE);
     Cascade(Enable := TRUE, PosDes := QSet, VelFf := QdSet, Q := Q, Qd := Qd,
             Gains := Group.Config.Gains, TrackTorque := TauPrev);
     TauCmd := Cascade.Torque;
     IF Group.Homed THEN
         Fk := F_DeltaFk(Group.Config.Geo, Q);
-        IF Fk.Error = E_KinError#Ok THEN
+        IF Fk.Error = KinOk THEN
             Group.Pos := Fk.Pos;
         END_IF;
     END_IF;
-    IF Fail = E_MotionError#MotionOk THEN
+    IF Fail = MotionOk THEN
         IF Cascade.Error THEN
-            Fail := E_MotionError#ErrControllerFault;
+            Fail := ErrControllerFault;
         ELSE
             Err := 0.0;
             FOR I := 1 TO 3 DO
                 Err := MAX(Err, ABS(QSet[I] - Q[I]));
             END_FOR;
             IF NOT (Err <= Group.Config.MaxJointError) THEN
-                Fail := E_MotionError#ErrFollowingError;
+                Fail := ErrFollowingError;
             END_IF;
         END_IF;
     END_IF;
@@ -767,16 +759,16 @@ ELSE
 END_IF;
 
 (* ----------------------------------------------------- 7. safety stage *)
-TorqueOff := EStop OR (Fail <> E_MotionError#MotionOk) OR (Group.State = E_GroupState#GroupErrorStop)
-    OR (Group.State = E_GroupState#GroupDisabled) OR (Group.Ctrl = E_CtrlMode#CtrlOff) OR NOT AllEnabled;
+TorqueOff := EStop OR (Fail <> MotionOk) OR (Group.State = GroupErrorStop)
+    OR (Group.State = GroupDisabled) OR (Group.Ctrl = CtrlOff) OR NOT AllEnabled;
 Safety(TorqueOff := TorqueOff, TorqueIn := TauCmd, TorqueMax := Group.Config.TorqueMax);
-IF Safety.NotFinite AND (Fail = E_MotionError#MotionOk) AND NOT TorqueOff THEN
-    Fail := E_MotionError#ErrTorqueNotFinite;
+IF Safety.NotFinite AND (Fail = MotionOk) AND NOT TorqueOff THEN
+    Fail := ErrTorqueNotFinite;
 END_IF;
 
 (* ----------------------------------------------- 8. enter GroupErrorStop *)
-IF (Fail <> E_MotionError#MotionOk) AND (Group.State <> E_GroupState#GroupErrorStop) THEN
-    Group.State := E_GroupState#GroupErrorStop;
+IF (Fail <> MotionOk) AND (Group.State <> GroupErrorStop) THEN
+    Group.State := GroupErrorStop;
     Group.ErrorID := Fail;
     Group.ErrorAxis := FailAxis;
     IF (FailAxis >= 1) AND (FailAxis <= 3) THEN
@@ -801,7 +793,7 @@ IF (Fail <> E_MotionError#MotionOk) AND (Group.State <> E_GroupState#GroupErrorS
     ResetActive := FALSE;
     DriveEnable := FALSE;
     Group.Ready := FALSE;
-    Group.Ctrl := E_CtrlMode#CtrlOff;
+    Group.Ctrl := CtrlOff;
     Ctc(Enable := FALSE);
     Cascade(Enable := FALSE);
     Safety(TorqueOff := TRUE, TorqueIn := TauCmd, TorqueMax := Group.Config.TorqueMax);
@@ -809,15 +801,15 @@ IF (Fail <> E_MotionError#MotionOk) AND (Group.State <> E_GroupState#GroupErrorS
 END_IF;
 
 (* ------------------------------------------------------------ 9. drives *)
-Drive1(Enable := DriveEnable, QuickStop := EStop OR ((Group.State = E_GroupState#GroupErrorStop) AND NOT ResetActive),
+Drive1(Enable := DriveEnable, QuickStop := EStop OR ((Group.State = GroupErrorStop) AND NOT ResetActive),
        FaultReset := ResetActive, ArmProbe := Home1.ArmProbe, TorqueCmd := Safety.Torque[1], In := In1,
        Scaling := Group.Config.Scaling, RefCount := RefCount[1], RefAngle := RefAngle[1],
        CycleTime := CycT, EnableTimeout := Group.Config.EnableTimeout);
-Drive2(Enable := DriveEnable, QuickStop := EStop OR ((Group.State = E_GroupState#GroupErrorStop) AND NOT ResetActive),
+Drive2(Enable := DriveEnable, QuickStop := EStop OR ((Group.State = GroupErrorStop) AND NOT ResetActive),
        FaultReset := ResetActive, ArmProbe := Home2.ArmProbe, TorqueCmd := Safety.Torque[2], In := In2,
        Scaling := Group.Config.Scaling, RefCount := RefCount[2], RefAngle := RefAngle[2],
        CycleTime := CycT, EnableTimeout := Group.Config.EnableTimeout);
-Drive3(Enable := DriveEnable, QuickStop := EStop OR ((Group.State = E_GroupState#GroupErrorStop) AND NOT ResetActive),
+Drive3(Enable := DriveEnable, QuickStop := EStop OR ((Group.State = GroupErrorStop) AND NOT ResetActive),
        FaultReset := ResetActive, ArmProbe := Home3.ArmProbe, TorqueCmd := Safety.Torque[3], In := In3,
        Scaling := Group.Config.Scaling, RefCount := RefCount[3], RefAngle := RefAngle[3],
        CycleTime := CycT, EnableTimeout := Group.Config.EnableTimeout);
@@ -833,8 +825,8 @@ TauPrev := Safety.Torque;
 
 (* ------------------------------------------------------------ 10. status *)
 Group.EStop := EStop;
-Group.PowerOn := AllEnabled AND (Group.State <> E_GroupState#GroupDisabled)
-    AND (Group.State <> E_GroupState#GroupErrorStop);
+Group.PowerOn := AllEnabled AND (Group.State <> GroupDisabled)
+    AND (Group.State <> GroupErrorStop);
 Group.Q := Q;
 Group.Qd := Qd;
 Group.CmdQ := QSet;
@@ -842,43 +834,43 @@ Group.CmdPos := XSet;
 Group.Torque := Safety.Torque;
 Group.Standstill := (Motion = MoIdle);
 CASE Group.State OF
-    E_GroupState#GroupDisabled:
+    GroupDisabled:
         IF Group.PowerRequest THEN
-            Group.Phase := E_RobotPhase#PhaseEnabling;
+            Group.Phase := PhaseEnabling;
         ELSE
-            Group.Phase := E_RobotPhase#PhasePowerUp;
+            Group.Phase := PhasePowerUp;
         END_IF;
-    E_GroupState#GroupStandby:
+    GroupStandby:
         IF Group.Ready THEN
-            Group.Phase := E_RobotPhase#PhaseReady;
+            Group.Phase := PhaseReady;
         ELSE
-            Group.Phase := E_RobotPhase#PhaseJointHold;
+            Group.Phase := PhaseJointHold;
         END_IF;
-    E_GroupState#GroupHoming:
+    GroupHoming:
         IF Motion = MoOrigin THEN
-            Group.Phase := E_RobotPhase#PhaseToOrigin;
+            Group.Phase := PhaseToOrigin;
         ELSIF (Home1.Stage >= 3) OR (Home2.Stage >= 3) OR (Home3.Stage >= 3) THEN
-            Group.Phase := E_RobotPhase#PhaseHomingIndex;
+            Group.Phase := PhaseHomingIndex;
         ELSE
-            Group.Phase := E_RobotPhase#PhaseHomingSearch;
+            Group.Phase := PhaseHomingSearch;
         END_IF;
-    E_GroupState#GroupMoving:
+    GroupMoving:
         IF Motion = MoJog THEN
-            Group.Phase := E_RobotPhase#PhaseManual;
+            Group.Phase := PhaseManual;
         ELSIF Motion = MoPlan THEN
-            Group.Phase := E_RobotPhase#PhasePlanning;
+            Group.Phase := PhasePlanning;
         ELSE
-            Group.Phase := E_RobotPhase#PhaseAuto;
+            Group.Phase := PhaseAuto;
         END_IF;
-    E_GroupState#GroupStopping:
-        Group.Phase := E_RobotPhase#PhaseStopping;
-    E_GroupState#GroupErrorStop:
+    GroupStopping:
+        Group.Phase := PhaseStopping;
+    GroupErrorStop:
         IF ResetActive THEN
-            Group.Phase := E_RobotPhase#PhaseResetting;
-        ELSIF Group.ErrorID = E_MotionError#ErrEStop THEN
-            Group.Phase := E_RobotPhase#PhaseEStop;
+            Group.Phase := PhaseResetting;
+        ELSIF Group.ErrorID = ErrEStop THEN
+            Group.Phase := PhaseEStop;
         ELSE
-            Group.Phase := E_RobotPhase#PhaseFault;
+            Group.Phase := PhaseFault;
         END_IF;
 END_CASE;
 END_FUNCTION_BLOCK

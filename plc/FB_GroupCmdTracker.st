@@ -46,7 +46,7 @@ IF Post THEN
     Seq := AxesGroup.CmdSeq;
     AxesGroup.Cmd := Cmd;
     Result := 1;
-    ErrorID := E_MotionError#MotionOk;
+    ErrorID := MotionOk;
     ShownLow := FALSE;
 ELSIF Reject THEN
     Result := 3;
@@ -85,6 +85,6 @@ Done := Result = 2;
 Error := Result = 3;
 CommandAborted := Result = 4;
 IF NOT Error THEN
-    ErrorID := E_MotionError#MotionOk;
+    ErrorID := MotionOk;
 END_IF;
 END_FUNCTION_BLOCK

@@ -27,14 +27,14 @@ END_VAR
 AxesGroup.PowerRequest := Enable;
 Status := AxesGroup.PowerOn;
 Valid := Enable;
-Busy := Enable AND NOT Status AND (AxesGroup.State = E_GroupState#GroupDisabled);
-Error := Enable AND (AxesGroup.State = E_GroupState#GroupErrorStop)
-    AND ((AxesGroup.ErrorID = E_MotionError#ErrDriveFault)
-         OR (AxesGroup.ErrorID = E_MotionError#ErrDriveEnableTimeout)
-         OR (AxesGroup.ErrorID = E_MotionError#ErrDriveDisabled));
+Busy := Enable AND NOT Status AND (AxesGroup.State = GroupDisabled);
+Error := Enable AND (AxesGroup.State = GroupErrorStop)
+    AND ((AxesGroup.ErrorID = ErrDriveFault)
+         OR (AxesGroup.ErrorID = ErrDriveEnableTimeout)
+         OR (AxesGroup.ErrorID = ErrDriveDisabled));
 IF Error THEN
     ErrorID := AxesGroup.ErrorID;
 ELSE
-    ErrorID := E_MotionError#MotionOk;
+    ErrorID := MotionOk;
 END_IF;
 END_FUNCTION_BLOCK

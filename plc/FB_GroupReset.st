@@ -30,11 +30,11 @@ END_VAR
 
 Trig(CLK := Execute);
 IF Trig.Q THEN
-    Res := F_CmdStateError(E_GroupCmd#CmdReset, E_JogMode#JogJoint, AxesGroup.State,
+    Res := F_CmdStateError(CmdReset, JogJoint, AxesGroup.State,
                            AxesGroup.Homed, AxesGroup.Ready, AxesGroup.EStop);
-    Cmd.Kind := E_GroupCmd#CmdReset;
-    Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := Res = E_MotionError#MotionOk,
-            Reject := Res <> E_MotionError#MotionOk, RejectID := Res, Cmd := Cmd);
+    Cmd.Kind := CmdReset;
+    Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := Res = MotionOk,
+            Reject := Res <> MotionOk, RejectID := Res, Cmd := Cmd);
 ELSE
     Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := FALSE, Reject := FALSE);
 END_IF;

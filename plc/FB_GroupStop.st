@@ -36,16 +36,16 @@ END_VAR
 
 Trig(CLK := Execute);
 IF Trig.Q THEN
-    Res := F_CmdStateError(E_GroupCmd#CmdStop, E_JogMode#JogJoint, AxesGroup.State,
+    Res := F_CmdStateError(CmdStop, JogJoint, AxesGroup.State,
                            AxesGroup.Homed, AxesGroup.Ready, AxesGroup.EStop);
-    IF (Res = E_MotionError#MotionOk) AND NOT (F_IsFiniteBounded(StopTime, 1.0E6) AND (StopTime >= 0.0)
+    IF (Res = MotionOk) AND NOT (F_IsFiniteBounded(StopTime, 1.0E6) AND (StopTime >= 0.0)
             AND (StopTime <= AxesGroup.Config.StopTimeMax)) THEN
-        Res := E_MotionError#ErrInvalidParameter;
+        Res := ErrInvalidParameter;
     END_IF;
-    Cmd.Kind := E_GroupCmd#CmdStop;
+    Cmd.Kind := CmdStop;
     Cmd.StopTime := StopTime;
-    Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := Res = E_MotionError#MotionOk,
-            Reject := Res <> E_MotionError#MotionOk, RejectID := Res, Cmd := Cmd);
+    Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := Res = MotionOk,
+            Reject := Res <> MotionOk, RejectID := Res, Cmd := Cmd);
 ELSE
     Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := FALSE, Reject := FALSE);
 END_IF;

@@ -41,31 +41,31 @@ END_VAR
 
 Trig(CLK := Execute);
 IF Trig.Q THEN
-    Res := F_CmdStateError(E_GroupCmd#CmdJog, Mode, AxesGroup.State,
+    Res := F_CmdStateError(CmdJog, Mode, AxesGroup.State,
                            AxesGroup.Homed, AxesGroup.Ready, AxesGroup.EStop);
-    IF Mode = E_JogMode#JogCartesian THEN
+    IF Mode = JogCartesian THEN
         VMax := AxesGroup.Config.JogCartVelMax;
     ELSE
         VMax := AxesGroup.Config.JogJointVelMax;
     END_IF;
-    IF Res = E_MotionError#MotionOk THEN
+    IF Res = MotionOk THEN
         IF (Axis < 1) OR (Axis > 3) THEN
-            Res := E_MotionError#ErrInvalidAxis;
+            Res := ErrInvalidAxis;
         ELSIF NOT F_IsFiniteBounded(Velocity, 1.0E6) THEN
-            Res := E_MotionError#ErrNotFinite;
+            Res := ErrNotFinite;
         ELSIF (Velocity = 0.0) OR (ABS(Velocity) > VMax) THEN
-            Res := E_MotionError#ErrVelocityOutOfRange;
+            Res := ErrVelocityOutOfRange;
         END_IF;
     END_IF;
-    Cmd.Kind := E_GroupCmd#CmdJog;
+    Cmd.Kind := CmdJog;
     Cmd.JogMode := Mode;
     Cmd.JogAxis := Axis;
     Cmd.JogVelocity := Velocity;
-    IF Res = E_MotionError#MotionOk THEN
+    IF Res = MotionOk THEN
         AxesGroup.JogHold := Execute;
     END_IF;
-    Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := Res = E_MotionError#MotionOk,
-            Reject := Res <> E_MotionError#MotionOk, RejectID := Res, Cmd := Cmd);
+    Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := Res = MotionOk,
+            Reject := Res <> MotionOk, RejectID := Res, Cmd := Cmd);
 ELSE
     Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := FALSE, Reject := FALSE);
     IF Tracker.Busy THEN

@@ -61,7 +61,7 @@ IF Trig.Q THEN
     Done := FALSE;
     Aborted := FALSE;
     Error := FALSE;
-    ErrorID := E_MotionError#MotionOk;
+    ErrorID := MotionOk;
     Vel := 0.0;
     StartQ := Q;
     OffSwitch := FALSE;
@@ -69,7 +69,7 @@ IF Trig.Q THEN
             AND (SearchRange > 0.0) AND (IndexRange > 0.0)) THEN
         Stage := 8;
         Error := TRUE;
-        ErrorID := E_MotionError#ErrInvalidConfig;
+        ErrorID := ErrInvalidConfig;
     ELSIF NegLimit THEN
         Stage := 3;
     ELSE
@@ -132,7 +132,7 @@ END_CASE;
 IF Stage = 8 THEN
     IF NOT Error THEN
         Error := TRUE;
-        ErrorID := E_MotionError#ErrHomingFailed;
+        ErrorID := ErrHomingFailed;
     END_IF;
     Vel := 0.0;
 ELSIF (Stage >= 1) AND (Stage <= 6) THEN

@@ -46,20 +46,20 @@ END_VAR
 
 Trig(CLK := Execute);
 IF Trig.Q THEN
-    Res := F_CmdStateError(E_GroupCmd#CmdMovePickPlace, E_JogMode#JogJoint, AxesGroup.State,
+    Res := F_CmdStateError(CmdMovePickPlace, JogJoint, AxesGroup.State,
                            AxesGroup.Homed, AxesGroup.Ready, AxesGroup.EStop);
-    IF Res = E_MotionError#MotionOk THEN
+    IF Res = MotionOk THEN
         Res := F_CheckPickPlace(AxesGroup.Config, AxesGroup.CmdPos, P1, P2, Height, MotionTime, Dwell, Cycles);
     END_IF;
-    Cmd.Kind := E_GroupCmd#CmdMovePickPlace;
+    Cmd.Kind := CmdMovePickPlace;
     Cmd.P1 := P1;
     Cmd.P2 := P2;
     Cmd.Height := Height;
     Cmd.MotionTime := MotionTime;
     Cmd.Dwell := Dwell;
     Cmd.Cycles := Cycles;
-    Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := Res = E_MotionError#MotionOk,
-            Reject := Res <> E_MotionError#MotionOk, RejectID := Res, Cmd := Cmd);
+    Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := Res = MotionOk,
+            Reject := Res <> MotionOk, RejectID := Res, Cmd := Cmd);
 ELSE
     Tracker(AxesGroup := AxesGroup, Execute := Execute, Post := FALSE, Reject := FALSE);
 END_IF;

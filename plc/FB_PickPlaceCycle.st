@@ -43,7 +43,7 @@ VAR_OUTPUT
 END_VAR
 VAR
     Trig    : R_TRIG;
-    Scale   : FB_TimeScale;
+    TimeScale   : FB_TimeScale;
     Go      : ST_EllipsePath;  (* P1 -> P2 *)
     Back    : ST_EllipsePath;  (* P2 -> P1 *)
     Appr    : ST_EllipsePath;  (* StartPos -> P1, straight (lift 0) *)
@@ -69,7 +69,7 @@ IF Trig.Q THEN
     Pos := StartPos;
     Vel := Zero;
     Acc := Zero;
-    IF (Appr.Error = E_PlanError#PlanOk) AND (LApprT > 0.0) THEN
+    IF (Appr.Error = PlanOk) AND (LApprT > 0.0) THEN
         Stage := 1;
     ELSE
         Stage := 2;   (* already at P1 *)
@@ -80,7 +80,7 @@ IF Trig.Q THEN
 END_IF;
 
 IF Restart THEN
-    Scale(Start := FALSE);
+    TimeScale(Start := FALSE);
     Restart := FALSE;
 END_IF;
 
@@ -92,19 +92,19 @@ END_IF;
 CASE Stage OF
     1, 2, 4:
         IF Stage = 1 THEN
-            Scale(Start := TRUE, Stop := Stop, StopTime := StopTime, Duration := LApprT, CycleTime := CycleTime);
-            Pt := F_EllipseAtTime(Appr, E_MotionLaw#LawModifiedSine, LA, 0.5, LApprT, Scale.Tau);
+            TimeScale(Start := TRUE, Stop := Stop, StopTime := StopTime, Duration := LApprT, CycleTime := CycleTime);
+            Pt := F_EllipseAtTime(Appr, LawModifiedSine, LA, 0.5, LApprT, TimeScale.Tau);
         ELSIF Stage = 2 THEN
-            Scale(Start := TRUE, Stop := Stop, StopTime := StopTime, Duration := LTGo, CycleTime := CycleTime);
-            Pt := F_EllipseAtTime(Go, E_MotionLaw#LawModifiedSine, LA, LAfGo, LTGo, Scale.Tau);
+            TimeScale(Start := TRUE, Stop := Stop, StopTime := StopTime, Duration := LTGo, CycleTime := CycleTime);
+            Pt := F_EllipseAtTime(Go, LawModifiedSine, LA, LAfGo, LTGo, TimeScale.Tau);
         ELSE
-            Scale(Start := TRUE, Stop := Stop, StopTime := StopTime, Duration := LTBack, CycleTime := CycleTime);
-            Pt := F_EllipseAtTime(Back, E_MotionLaw#LawModifiedSine, LA, LAfBack, LTBack, Scale.Tau);
+            TimeScale(Start := TRUE, Stop := Stop, StopTime := StopTime, Duration := LTBack, CycleTime := CycleTime);
+            Pt := F_EllipseAtTime(Back, LawModifiedSine, LA, LAfBack, LTBack, TimeScale.Tau);
         END_IF;
         Pos := Pt.Pos;
-        Vel := F_Vec3Scale(Pt.Vel, Scale.Ovr);
-        Acc := F_Vec3Add(F_Vec3Scale(Pt.Acc, Scale.Ovr * Scale.Ovr), F_Vec3Scale(Pt.Vel, Scale.OvrDot));
-        IF Scale.Finished THEN
+        Vel := F_Vec3Scale(Pt.Vel, TimeScale.Ovr);
+        Acc := F_Vec3Add(F_Vec3Scale(Pt.Acc, TimeScale.Ovr * TimeScale.Ovr), F_Vec3Scale(Pt.Vel, TimeScale.OvrDot));
+        IF TimeScale.Finished THEN
             Vel := Zero;
             Acc := Zero;
             Rest := 0.0;
@@ -119,7 +119,7 @@ CASE Stage OF
             IF Stop THEN
                 Stage := 7;
             END_IF;
-        ELSIF Scale.Stopped THEN
+        ELSIF TimeScale.Stopped THEN
             Vel := Zero;
             Acc := Zero;
             Stage := 7;

@@ -17,21 +17,21 @@ END_VAR
 M4F := Statusword AND WORD#16#004F;
 M6F := Statusword AND WORD#16#006F;
 IF M4F = WORD#16#0008 THEN
-    F_Cia402State := E_Cia402State#Cia402Fault;
+    F_Cia402State := Cia402Fault;
 ELSIF M4F = WORD#16#000F THEN
-    F_Cia402State := E_Cia402State#Cia402FaultReactionActive;
+    F_Cia402State := Cia402FaultReactionActive;
 ELSIF M4F = WORD#16#0040 THEN
-    F_Cia402State := E_Cia402State#Cia402SwitchOnDisabled;
+    F_Cia402State := Cia402SwitchOnDisabled;
 ELSIF M6F = WORD#16#0021 THEN
-    F_Cia402State := E_Cia402State#Cia402ReadyToSwitchOn;
+    F_Cia402State := Cia402ReadyToSwitchOn;
 ELSIF M6F = WORD#16#0023 THEN
-    F_Cia402State := E_Cia402State#Cia402SwitchedOn;
+    F_Cia402State := Cia402SwitchedOn;
 ELSIF M6F = WORD#16#0027 THEN
-    F_Cia402State := E_Cia402State#Cia402OperationEnabled;
+    F_Cia402State := Cia402OperationEnabled;
 ELSIF M6F = WORD#16#0007 THEN
-    F_Cia402State := E_Cia402State#Cia402QuickStopActive;
+    F_Cia402State := Cia402QuickStopActive;
 ELSE
-    F_Cia402State := E_Cia402State#Cia402NotReady;
+    F_Cia402State := Cia402NotReady;
 END_IF;
 END_FUNCTION
 
@@ -101,13 +101,16 @@ END_FUNCTION
    st_lib/control (cascade), drives of section 5.1, the workspace on which
    FB_ComputedTorque's measures stay above 0.50 / 0.68 (st_lib/control). *)
 FUNCTION F_GroupConfigThesis : ST_GroupConfig
+VAR_INPUT
+    CycleTime : LREAL;  (* period of the motion task, s (0.001: the gains are tuned for it) *)
+END_VAR
 VAR
     C : ST_GroupConfig;
 END_VAR
-C.Geo := F_DeltaGeometryThesis();
-C.CtrlMass := F_DeltaMassRobot();
-C.CycleTime := 0.001;
-C.Gains.CycleTime := 0.001;
+C.Geo := F_DeltaGeometryThesis(1.0);
+C.CtrlMass := F_DeltaMassRobot(9.81);
+C.CycleTime := CycleTime;
+C.Gains.CycleTime := CycleTime;
 C.CtcKp := 8000.0;
 C.CtcKv := 80.0;
 C.CtcMinParallel := 0.1;
@@ -203,34 +206,34 @@ VAR
     I   : INT;
 END_VAR
 IF NOT (F_IsFiniteBounded(Pos.X, 1.0E6) AND F_IsFiniteBounded(Pos.Y, 1.0E6) AND F_IsFiniteBounded(Pos.Z, 1.0E6)) THEN
-    F_CheckTaskPoint := E_MotionError#ErrNotFinite;
+    F_CheckTaskPoint := ErrNotFinite;
     RETURN;
 END_IF;
 Ik := F_DeltaIkVec(C.Geo, Pos);
-IF Ik.Error = E_KinError#NotFinite THEN
-    F_CheckTaskPoint := E_MotionError#ErrNotFinite;
+IF Ik.Error = KinNotFinite THEN
+    F_CheckTaskPoint := ErrNotFinite;
     RETURN;
-ELSIF Ik.Error <> E_KinError#Ok THEN
-    F_CheckTaskPoint := E_MotionError#ErrTargetUnreachable;
+ELSIF Ik.Error <> KinOk THEN
+    F_CheckTaskPoint := ErrTargetUnreachable;
     RETURN;
 END_IF;
 IF (Pos.X * Pos.X + Pos.Y * Pos.Y > C.RadiusMax * C.RadiusMax) OR (Pos.Z < C.ZMin) OR (Pos.Z > C.ZMax) THEN
-    F_CheckTaskPoint := E_MotionError#ErrOutsideWorkspace;
+    F_CheckTaskPoint := ErrOutsideWorkspace;
     RETURN;
 END_IF;
 FOR I := 1 TO 3 DO
     IF (Ik.Theta[I] < C.JointMin) OR (Ik.Theta[I] > C.JointMax) THEN
-        F_CheckTaskPoint := E_MotionError#ErrOutsideWorkspace;
+        F_CheckTaskPoint := ErrOutsideWorkspace;
         RETURN;
     END_IF;
 END_FOR;
 Jac := F_DeltaJacobian(C.Geo, Ik.Theta, Pos);
-IF (Jac.Error <> E_KinError#Ok) OR NOT (Jac.ParallelMeasure >= C.MinParallel)
+IF (Jac.Error <> KinOk) OR NOT (Jac.ParallelMeasure >= C.MinParallel)
    OR NOT (Jac.SerialMeasure >= C.MinSerial) THEN
-    F_CheckTaskPoint := E_MotionError#ErrNearSingular;
+    F_CheckTaskPoint := ErrNearSingular;
     RETURN;
 END_IF;
-F_CheckTaskPoint := E_MotionError#MotionOk;
+F_CheckTaskPoint := MotionOk;
 END_FUNCTION
 
 (* F_CheckEllipse - F_CheckTaskPoint at Samples + 1 equally spaced points
@@ -252,20 +255,20 @@ VAR
     Res  : E_MotionError;
 END_VAR
 Path := F_EllipsePathMake(P1, P2, Height);
-IF Path.Error <> E_PlanError#PlanOk THEN
-    F_CheckEllipse := E_MotionError#ErrNotFinite;
+IF Path.Error <> PlanOk THEN
+    F_CheckEllipse := ErrNotFinite;
     RETURN;
 END_IF;
 N := MAX(Samples, INT#1);
 FOR K := 0 TO N DO
     Pt := F_EllipsePoint(Path, INT_TO_LREAL(K) / INT_TO_LREAL(N));
     Res := F_CheckTaskPoint(C, Pt.Pos);
-    IF Res <> E_MotionError#MotionOk THEN
+    IF Res <> MotionOk THEN
         F_CheckEllipse := Res;
         RETURN;
     END_IF;
 END_FOR;
-F_CheckEllipse := E_MotionError#MotionOk;
+F_CheckEllipse := MotionOk;
 END_FUNCTION
 
 (* F_CheckPickPlace - validation of a pick-and-place command (without the
@@ -293,38 +296,38 @@ IF NOT (F_IsFiniteBounded(P1.X, 1.0E6) AND F_IsFiniteBounded(P1.Y, 1.0E6) AND F_
         AND F_IsFiniteBounded(P2.X, 1.0E6) AND F_IsFiniteBounded(P2.Y, 1.0E6) AND F_IsFiniteBounded(P2.Z, 1.0E6)
         AND F_IsFiniteBounded(Height, 1.0E6) AND F_IsFiniteBounded(MotionTime, 1.0E6)
         AND F_IsFiniteBounded(Dwell, 1.0E6)) THEN
-    F_CheckPickPlace := E_MotionError#ErrNotFinite;
+    F_CheckPickPlace := ErrNotFinite;
     RETURN;
 END_IF;
 IF (Height < C.HeightMin) OR (Height > C.HeightMax) THEN
-    F_CheckPickPlace := E_MotionError#ErrHeightOutOfRange;
+    F_CheckPickPlace := ErrHeightOutOfRange;
     RETURN;
 END_IF;
 IF (MotionTime <> 0.0) AND ((MotionTime < C.MotionTimeMin) OR (MotionTime > C.MotionTimeMax)) THEN
-    F_CheckPickPlace := E_MotionError#ErrPeriodOutOfRange;
+    F_CheckPickPlace := ErrPeriodOutOfRange;
     RETURN;
 END_IF;
 IF (Dwell < 0.0) OR (Dwell > C.DwellMax) THEN
-    F_CheckPickPlace := E_MotionError#ErrDwellOutOfRange;
+    F_CheckPickPlace := ErrDwellOutOfRange;
     RETURN;
 END_IF;
 IF Cycles < 0 THEN
-    F_CheckPickPlace := E_MotionError#ErrInvalidParameter;
+    F_CheckPickPlace := ErrInvalidParameter;
     RETURN;
 END_IF;
 D := F_Vec3Sub(P2, P1);
 IF F_Vec3Norm(D) < C.PointDistMin THEN
-    F_CheckPickPlace := E_MotionError#ErrPointsTooClose;
+    F_CheckPickPlace := ErrPointsTooClose;
     RETURN;
 END_IF;
 Res := F_CheckTaskPoint(C, P1);
-IF Res = E_MotionError#MotionOk THEN
+IF Res = MotionOk THEN
     Res := F_CheckTaskPoint(C, P2);
 END_IF;
-IF Res = E_MotionError#MotionOk THEN
+IF Res = MotionOk THEN
     Res := F_CheckEllipse(C, P1, P2, Height, C.PathSamples);
 END_IF;
-IF (Res = E_MotionError#MotionOk) AND (F_Vec3Norm(F_Vec3Sub(P1, StartPos)) > 1.0E-6) THEN
+IF (Res = MotionOk) AND (F_Vec3Norm(F_Vec3Sub(P1, StartPos)) > 1.0E-6) THEN
     Res := F_CheckEllipse(C, StartPos, P1, 0.0, C.PathSamples);
 END_IF;
 F_CheckPickPlace := Res;
@@ -337,14 +340,14 @@ VAR_INPUT
     State : E_GroupState;  (* group state, - *)
 END_VAR
 CASE State OF
-    E_GroupState#GroupStandby:
-        F_StateError := E_MotionError#MotionOk;
-    E_GroupState#GroupDisabled:
-        F_StateError := E_MotionError#ErrNotPowered;
-    E_GroupState#GroupErrorStop:
-        F_StateError := E_MotionError#ErrGroupErrorStop;
+    GroupStandby:
+        F_StateError := MotionOk;
+    GroupDisabled:
+        F_StateError := ErrNotPowered;
+    GroupErrorStop:
+        F_StateError := ErrGroupErrorStop;
 ELSE
-    F_StateError := E_MotionError#ErrGroupBusy;
+    F_StateError := ErrGroupBusy;
 END_CASE;
 END_FUNCTION
 
@@ -370,44 +373,44 @@ VAR
     Res : E_MotionError;
 END_VAR
 CASE Kind OF
-    E_GroupCmd#CmdHome:
+    CmdHome:
         Res := F_StateError(State);
-    E_GroupCmd#CmdMovePickPlace:
+    CmdMovePickPlace:
         Res := F_StateError(State);
-        IF Res = E_MotionError#MotionOk THEN
+        IF Res = MotionOk THEN
             IF NOT Homed THEN
-                Res := E_MotionError#ErrNotHomed;
+                Res := ErrNotHomed;
             ELSIF NOT Ready THEN
-                Res := E_MotionError#ErrNotReady;
+                Res := ErrNotReady;
             END_IF;
         END_IF;
-    E_GroupCmd#CmdJog:
+    CmdJog:
         Res := F_StateError(State);
-        IF (Res = E_MotionError#MotionOk) AND (JogMode = E_JogMode#JogCartesian) THEN
+        IF (Res = MotionOk) AND (JogMode = JogCartesian) THEN
             IF NOT Homed THEN
-                Res := E_MotionError#ErrNotHomed;
+                Res := ErrNotHomed;
             ELSIF NOT Ready THEN
-                Res := E_MotionError#ErrNotReady;
+                Res := ErrNotReady;
             END_IF;
         END_IF;
-    E_GroupCmd#CmdStop:
-        IF State = E_GroupState#GroupDisabled THEN
-            Res := E_MotionError#ErrNotPowered;
-        ELSIF State = E_GroupState#GroupErrorStop THEN
-            Res := E_MotionError#ErrGroupErrorStop;
+    CmdStop:
+        IF State = GroupDisabled THEN
+            Res := ErrNotPowered;
+        ELSIF State = GroupErrorStop THEN
+            Res := ErrGroupErrorStop;
         ELSE
-            Res := E_MotionError#MotionOk;
+            Res := MotionOk;
         END_IF;
-    E_GroupCmd#CmdReset:
-        IF State <> E_GroupState#GroupErrorStop THEN
-            Res := E_MotionError#ErrWrongState;
+    CmdReset:
+        IF State <> GroupErrorStop THEN
+            Res := ErrWrongState;
         ELSIF EStop THEN
-            Res := E_MotionError#ErrEStopActive;
+            Res := ErrEStopActive;
         ELSE
-            Res := E_MotionError#MotionOk;
+            Res := MotionOk;
         END_IF;
 ELSE
-    Res := E_MotionError#ErrWrongState;
+    Res := ErrWrongState;
 END_CASE;
 F_CmdStateError := Res;
 END_FUNCTION

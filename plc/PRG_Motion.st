@@ -44,8 +44,8 @@ VAR
     Kernel : FB_DeltaGroup;     (* group kernel *)
     Power  : FB_GroupPower;     (* system start *)
     Home   : FB_GroupHome;      (* homing / return to origin *)
-    Move   : FB_MovePickPlace;  (* automatic *)
-    JogCmd : FB_Jog;            (* manual *)
+    MoveCmd : FB_MovePickPlace;  (* automatic *)
+    JogCmd  : FB_Jog;            (* manual *)
     Stop   : FB_GroupStop;      (* controlled stop *)
     Reset  : FB_GroupReset;     (* fault reset *)
     In1, In2, In3 : ST_Cia402In;  (* TxPDOs *)
@@ -56,7 +56,7 @@ END_VAR
 
 IF NOT Init THEN
     IF NOT G_ConfigSet THEN
-        G_Config := F_GroupConfigThesis();
+        G_Config := F_GroupConfigThesis(0.001);
         G_ConfigSet := TRUE;
     END_IF;
     Group.Config := G_Config;
@@ -84,7 +84,7 @@ In3.TouchProbePos := G_Drive3ProbePosition;
 (* 2. host commands -> PLCopen blocks *)
 Power(AxesGroup := Group, Enable := G_HostCmd.Power);
 Home(AxesGroup := Group, Execute := G_HostCmd.Home, ForceSearch := G_HostCmd.ForceSearch);
-Move(AxesGroup := Group, Execute := G_HostCmd.Auto, P1 := G_HostCmd.P1, P2 := G_HostCmd.P2,
+MoveCmd(AxesGroup := Group, Execute := G_HostCmd.Auto, P1 := G_HostCmd.P1, P2 := G_HostCmd.P2,
      Height := G_HostCmd.Height, MotionTime := G_HostCmd.MotionTime, Dwell := G_HostCmd.Dwell,
      Cycles := G_HostCmd.Cycles);
 JogCmd(AxesGroup := Group, Execute := G_HostCmd.Jog AND (G_HostAlive OR (G_HostCmd.Heartbeat = 0)),
@@ -93,8 +93,8 @@ Stop(AxesGroup := Group, Execute := G_HostCmd.Stop, StopTime := G_HostCmd.StopTi
 Reset(AxesGroup := Group, Execute := G_HostCmd.Reset);
 IF Home.Error THEN
     LastCmdError := Home.ErrorID;
-ELSIF Move.Error THEN
-    LastCmdError := Move.ErrorID;
+ELSIF MoveCmd.Error THEN
+    LastCmdError := MoveCmd.ErrorID;
 ELSIF JogCmd.Error THEN
     LastCmdError := JogCmd.ErrorID;
 ELSIF Stop.Error THEN

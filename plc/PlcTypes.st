@@ -113,6 +113,17 @@ TYPE
         CmdJog            (* FB_Jog *)
     );
 
+    (* Motion stage of FB_DeltaGroup (what the joints are doing) *)
+    E_GroupMotion :
+    (
+        MoIdle,    (* holding *)
+        MoSearch,  (* homing: switch and index search *)
+        MoOrigin,  (* move to the origin *)
+        MoJog,     (* jog *)
+        MoPlan,    (* waiting for the plan *)
+        MoCycle    (* pick-and-place cycle *)
+    );
+
     (* What FB_Jog moves *)
     E_JogMode :
     (

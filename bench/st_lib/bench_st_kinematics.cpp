@@ -43,8 +43,8 @@ struct Sample {
 };
 
 const deltaplc::sim::RobotParams kParams = deltaplc::sim::robot_params();
-const deltaplc_st::ST_DeltaGeometry kGeo = deltaplc_st::F_DeltaGeometryThesis();
-const deltaplc_st::ST_DeltaMass kMass = deltaplc_st::F_DeltaMassRobot();
+const deltaplc_st::ST_DeltaGeometry kGeo = deltaplc_st::F_DeltaGeometryThesis(1.0);
+const deltaplc_st::ST_DeltaMass kMass = deltaplc_st::F_DeltaMassRobot(9.81);
 
 const std::vector<Sample>& samples() {
   static const std::vector<Sample> ring = [] {

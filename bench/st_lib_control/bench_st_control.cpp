@@ -66,8 +66,8 @@ void BM_St_ComputedTorque(benchmark::State& state) {
   const std::vector<Sample>& s = samples();
   deltaplc_st::FB_ComputedTorque fb;
   fb.Enable = true;
-  fb.Geo = deltaplc_st::F_DeltaGeometryThesis();
-  fb.Mass = deltaplc_st::F_DeltaMassSimController();
+  fb.Geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
+  fb.Mass = deltaplc_st::F_DeltaMassSimController(9.81);
   std::size_t i = 0;
   for (auto _ : state) {
     const Sample& x = s[i];

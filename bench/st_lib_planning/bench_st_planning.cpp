@@ -29,9 +29,9 @@ FB_TimeOptimalPickPlace& planner(bool friction, bool fixed) {
   fb.FixedAf = fixed;
   fb.Af = 0.5;
   fb.UseFriction = friction;
-  fb.Geo = F_DeltaGeometryThesis();
-  fb.Mass = F_DeltaMassRobot();
-  fb.Limits = F_PlanLimitsThesis();
+  fb.Geo = F_DeltaGeometryThesis(1.0);
+  fb.Mass = F_DeltaMassRobot(9.81);
+  fb.Limits = F_PlanLimitsThesis(1.0e-3);
   fb.StepsPerCall = 0;
   return fb;
 }
@@ -77,8 +77,8 @@ constexpr int GC_PlanNodes = static_cast<int>(decltype(ST_PlanPathTable::Val)::u
 
 void BM_Plan_PathTable(benchmark::State& state) {
   Parts& p = parts();
-  const ST_DeltaGeometry geo = F_DeltaGeometryThesis();
-  const ST_DeltaMass mass = F_DeltaMassRobot();
+  const ST_DeltaGeometry geo = F_DeltaGeometryThesis(1.0);
+  const ST_DeltaMass mass = F_DeltaMassRobot(9.81);
   for (auto _ : state) {
     for (int j = 0; j <= GC_PlanNodes; ++j)
       F_PlanTableSetNode(p.tab, j, F_PlanPathCoefAt(geo, mass, p.path, double(j) / GC_PlanNodes));
@@ -89,8 +89,8 @@ void BM_Plan_PathTable(benchmark::State& state) {
 
 void BM_Plan_EvalAf(benchmark::State& state) {
   Parts& p = parts();
-  const ST_DeltaGeometry geo = F_DeltaGeometryThesis();
-  const ST_DeltaMass mass = F_DeltaMassRobot();
+  const ST_DeltaGeometry geo = F_DeltaGeometryThesis(1.0);
+  const ST_DeltaMass mass = F_DeltaMassRobot(9.81);
   for (int j = 0; j <= GC_PlanNodes; ++j)
     F_PlanTableSetNode(p.tab, j, F_PlanPathCoefAt(geo, mass, p.path, double(j) / GC_PlanNodes));
   F_PlanTableFinish(p.tab);

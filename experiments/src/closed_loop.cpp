@@ -68,7 +68,7 @@ struct ClosedLoop::Impl {
   const MotionPlan& plan;
   RunConfig cfg;
   plant::Plant plant;
-  st::ST_DeltaGeometry geo = st::F_DeltaGeometryThesis();
+  st::ST_DeltaGeometry geo = st::F_DeltaGeometryThesis(1.0);
   st::FB_ComputedTorque ctc;
   st::FB_DeltaCascade3 cascade;
   std::array<double, 3> rad_per_count{}, offset{};  // homing: q = offset + counts·rad_per_count
@@ -120,7 +120,7 @@ struct ClosedLoop::Impl {
       offset[i] = enc.line_angle(enc.homed_line()) - plant.txpdo(i).position_actual_value * enc.resolution();
     }
     Vector3d hold = Vector3d::Zero();  // bumpless start of the cascade: the model's gravity torque
-    const auto dyn = st::F_DeltaDynTask(geo, st::F_DeltaMassRobot(), to_vec(plan.go().from), to_vec(Vector3d::Zero()),
+    const auto dyn = st::F_DeltaDynTask(geo, st::F_DeltaMassRobot(9.81), to_vec(plan.go().from), to_vec(Vector3d::Zero()),
                                         to_vec(Vector3d::Zero()));
     hold = from_joint(dyn.Total);
     ctc.Enable = true;
@@ -162,7 +162,7 @@ struct ClosedLoop::Impl {
       return from_joint(ctc.Torque);
     }
     const auto ik = st::F_DeltaIk(geo, d.X(0), d.X(1), d.X(2));
-    if (ik.Error != st::E_KinError::Ok) {
+    if (ik.Error != st::E_KinError::KinOk) {
       fail("F_DeltaIk failed on the plan");
       return tau_cmd;
     }

@@ -95,7 +95,7 @@ std::string write_report(const std::string& dir, const AllResults& r, bool figur
           "target torque in ‰ of rated.\n",
           kTorqueLimit);
   md += "- **Plant**: parameter set `robot` (tables 3-2/5-1) with friction Kv = 2.3, Fc = 1.3 in all three studies "
-        "(the thesis's experiments ran on the real robot, which has friction). The CTC model is `F_DeltaMassRobot()` "
+        "(the thesis's experiments ran on the real robot, which has friction). The CTC model is `F_DeltaMassRobot(9.81)` "
         "(the thesis used measured parameters); the plant differs from it by its separate C++ implementation, the "
         "motor lag, quantisation, delayed velocity and the smoothing of the Coulomb sign.\n";
   md += f("- **Motion**: %d round trips per run, 50 ms dwell after each stroke, 300 ms hold before the first "

@@ -29,7 +29,7 @@ st::ST_Vec3 vec(const Vector3d& v) { return st::F_Vec3(v(0), v(1), v(2)); }
 
 void add(Study& s, const std::string& label, const std::string& key, const Stroke& go, const Stroke& back,
          const RunConfig& cfg, const Options& o,
-         const st::ST_DeltaMass& plant_model = st::F_DeltaMassRobot()) {
+         const st::ST_DeltaMass& plant_model = st::F_DeltaMassRobot(9.81)) {
   Run r;
   r.label = label;
   r.key = key;
@@ -63,7 +63,7 @@ const Run* Study::find(const std::string& label, const std::string& key) const {
 }
 
 double planned_peak_torque_pct(const MotionPlan& plan, const st::ST_DeltaMass& mass) {
-  const st::ST_DeltaGeometry geo = st::F_DeltaGeometryThesis();
+  const st::ST_DeltaGeometry geo = st::F_DeltaGeometryThesis(1.0);
   double peak = 0.0;
   const double h = 0.25e-3;
   for (double t = plan.motion_start(); t <= plan.duration(); t += h) {
@@ -123,9 +123,9 @@ PlannedPath plan_time_optimal(int path, const Vector3d& P1, const Vector3d& P2, 
     fb->A = 0.125;
     fb->FixedAf = false;
     fb->UseFriction = true;
-    fb->Geo = st::F_DeltaGeometryThesis();
-    fb->Mass = st::F_DeltaMassRobot();
-    fb->Limits = st::F_PlanLimitsThesis();
+    fb->Geo = st::F_DeltaGeometryThesis(1.0);
+    fb->Mass = st::F_DeltaMassRobot(9.81);
+    fb->Limits = st::F_PlanLimitsThesis(1.0e-3);
     fb->StepsPerCall = 0;
     fb->body();
     const bool ok = fb->Done && !fb->Error;
@@ -180,10 +180,10 @@ Study study_mismatch(const Options& o) {
     RunConfig cfg;
     cfg.plant_set = sim::plant::ParameterSet::sim_plant;
     cfg.friction = false;
-    cfg.model = st::F_DeltaMassSimPlant();
-    add(s, "CTC, matched model", period_key(T), go, reversed(go), cfg, o, st::F_DeltaMassSimPlant());
-    cfg.model = st::F_DeltaMassSimController();
-    add(s, "CTC, section 3.3 model", period_key(T), go, reversed(go), cfg, o, st::F_DeltaMassSimPlant());
+    cfg.model = st::F_DeltaMassSimPlant(9.81);
+    add(s, "CTC, matched model", period_key(T), go, reversed(go), cfg, o, st::F_DeltaMassSimPlant(9.81));
+    cfg.model = st::F_DeltaMassSimController(9.81);
+    add(s, "CTC, section 3.3 model", period_key(T), go, reversed(go), cfg, o, st::F_DeltaMassSimPlant(9.81));
   }
   return s;
 }

@@ -189,7 +189,7 @@ struct DeltaApplication::Plc {
       cmd_pos[i] = &v.at(std::string("G_HostStatus.CmdPos.") + xyz[i]);
       torque[i] = &v.at("G_HostStatus.Torque[" + std::to_string(i + 1) + "]");
     }
-    const char* instance[] = {"Motion.Home", "Motion.Move", "Motion.JogCmd", "Motion.Stop", "Motion.Reset"};
+    const char* instance[] = {"Motion.Home", "Motion.MoveCmd", "Motion.JogCmd", "Motion.Stop", "Motion.Reset"};
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const std::string p = instance[k];
       blocks[k].busy = &v.at(p + ".Busy");

@@ -5,7 +5,7 @@
 // position, the motors' true torque). It never computes control itself.
 //
 // Host sequence with --auto: Power → (PowerOn, Standby) Home → (Home.Done) Auto with P1/P2/
-// height/period/dwell/cycles → (Move.Done) done. A command the PLC refuses ends the sequence
+// height/period/dwell/cycles → (MoveCmd.Done) done. A command the PLC refuses ends the sequence
 // (exit status 3). Shutdown: Stop (FB_GroupStop, on the path) → at rest: Power off → drives
 // disabled by the PLC → the runtime writes the safe (all-zero) outputs.
 //

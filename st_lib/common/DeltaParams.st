@@ -35,16 +35,20 @@ F_DeltaGeometryMake := Res;
 END_FUNCTION
 
 (* F_DeltaGeometryThesis - the thesis robot (tables 3-1, 3-2, 5-1):
-   R = 0.200 m, a = 0.347 m, b = 0.806 m, r = 0.050 m, arms at 0/120/240 deg.
+   R = 0.200 m, a = 0.347 m, b = 0.806 m, r = 0.050 m, arms at 0/120/240 deg,
+   every length times LengthScale (1.0 = the thesis robot, exactly).
    The azimuth cosines/sines are exact constants (no trig at run time). *)
 FUNCTION F_DeltaGeometryThesis : ST_DeltaGeometry
+VAR_INPUT
+    LengthScale : LREAL;  (* factor on every length, 1.0 for the thesis robot, - *)
+END_VAR
 VAR
     Res : ST_DeltaGeometry;
 END_VAR
-Res.BaseRadius := 0.200;
-Res.ActiveArm := 0.347;
-Res.PassiveArm := 0.806;
-Res.PlatformRadius := 0.050;
+Res.BaseRadius := 0.200 * LengthScale;
+Res.ActiveArm := 0.347 * LengthScale;
+Res.PassiveArm := 0.806 * LengthScale;
+Res.PlatformRadius := 0.050 * LengthScale;
 Res.Azimuth[1] := 0.0;
 Res.Azimuth[2] := 2.09439510239319549231;  (* 2*pi/3 *)
 Res.Azimuth[3] := 4.18879020478639098462;  (* 4*pi/3 *)
@@ -60,6 +64,9 @@ END_FUNCTION
 (* F_DeltaMassRobot - the real robot (tables 3-2, 5-1): Sanyo R2AA08075F
    motors with 16:1 reducers, friction of table 3-2. *)
 FUNCTION F_DeltaMassRobot : ST_DeltaMass
+VAR_INPUT
+    Gravity : LREAL;  (* local gravitational acceleration, m/s^2 (9.81 in the thesis) *)
+END_VAR
 VAR
     Res : ST_DeltaMass;
 END_VAR
@@ -72,13 +79,16 @@ Res.PlatformMass := 1.1766;
 Res.ViscousFriction := 2.3;
 Res.CoulombFriction := 1.3;
 Res.FrictionEps := 0.01;
-Res.Gravity := 9.81;
+Res.Gravity := Gravity;
 F_DeltaMassRobot := Res;
 END_FUNCTION
 
 (* F_DeltaMassSimController - the simulation study, parameters used by the
    controller (table 3-1, deliberately mismatched; no friction). *)
 FUNCTION F_DeltaMassSimController : ST_DeltaMass
+VAR_INPUT
+    Gravity : LREAL;  (* local gravitational acceleration, m/s^2 (9.81 in the thesis) *)
+END_VAR
 VAR
     Res : ST_DeltaMass;
 END_VAR
@@ -91,13 +101,16 @@ Res.PlatformMass := 1.0;
 Res.ViscousFriction := 0.0;
 Res.CoulombFriction := 0.0;
 Res.FrictionEps := 0.01;
-Res.Gravity := 9.81;
+Res.Gravity := Gravity;
 F_DeltaMassSimController := Res;
 END_FUNCTION
 
 (* F_DeltaMassSimPlant - the simulation study, parameters of the simulated
    robot (table 3-1; no friction). *)
 FUNCTION F_DeltaMassSimPlant : ST_DeltaMass
+VAR_INPUT
+    Gravity : LREAL;  (* local gravitational acceleration, m/s^2 (9.81 in the thesis) *)
+END_VAR
 VAR
     Res : ST_DeltaMass;
 END_VAR
@@ -110,6 +123,6 @@ Res.PlatformMass := 1.8310481;
 Res.ViscousFriction := 0.0;
 Res.CoulombFriction := 0.0;
 Res.FrictionEps := 0.01;
-Res.Gravity := 9.81;
+Res.Gravity := Gravity;
 F_DeltaMassSimPlant := Res;
 END_FUNCTION

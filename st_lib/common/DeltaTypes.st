@@ -17,11 +17,11 @@ TYPE
     (* Error code of every kinematic / dynamic result *)
     E_KinError :
     (
-        Ok,           (* result is valid *)
-        Unreachable,  (* pose outside the workspace: no real solution *)
-        NotFinite,    (* an input is NaN, infinite or beyond the sanity bound *)
-        Singular,     (* a matrix that must be inverted is (nearly) singular *)
-        WrongAssemblyMode  (* IK: the point is reachable only in the other assembly
+        KinOk,           (* result is valid *)
+        KinUnreachable,  (* pose outside the workspace: no real solution *)
+        KinNotFinite,    (* an input is NaN, infinite or beyond the sanity bound *)
+        KinSingular,     (* a matrix that must be inverted is (nearly) singular *)
+        KinWrongAssemblyMode  (* IK: the point is reachable only in the other assembly
                               mode (platform above the plane of the elbows); F_DeltaFk
                               of the angles would give its mirror image *)
     );

@@ -113,7 +113,7 @@ C12 := A.M[2, 3] * A.M[3, 1] - A.M[2, 1] * A.M[3, 3];
 C13 := A.M[2, 1] * A.M[3, 2] - A.M[2, 2] * A.M[3, 1];
 Res.Det := A.M[1, 1] * C11 + A.M[1, 2] * C12 + A.M[1, 3] * C13;
 IF NOT (ABS(Res.Det) > MinAbsDet) THEN
-    Res.Error := E_KinError#Singular;
+    Res.Error := KinSingular;
     F_Mat3Inverse := Res;
     RETURN;
 END_IF;
@@ -127,7 +127,7 @@ Res.Inv.M[3, 2] := (A.M[1, 2] * A.M[3, 1] - A.M[1, 1] * A.M[3, 2]) * InvDet;
 Res.Inv.M[1, 3] := (A.M[1, 2] * A.M[2, 3] - A.M[1, 3] * A.M[2, 2]) * InvDet;
 Res.Inv.M[2, 3] := (A.M[1, 3] * A.M[2, 1] - A.M[1, 1] * A.M[2, 3]) * InvDet;
 Res.Inv.M[3, 3] := (A.M[1, 1] * A.M[2, 2] - A.M[1, 2] * A.M[2, 1]) * InvDet;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_Mat3Inverse := Res;
 END_FUNCTION
 
@@ -150,7 +150,7 @@ C12 := A.M[2, 3] * A.M[3, 1] - A.M[2, 1] * A.M[3, 3];
 C13 := A.M[2, 1] * A.M[3, 2] - A.M[2, 2] * A.M[3, 1];
 Det := A.M[1, 1] * C11 + A.M[1, 2] * C12 + A.M[1, 3] * C13;
 IF NOT (ABS(Det) > MinAbsDet) THEN
-    Res.Error := E_KinError#Singular;
+    Res.Error := KinSingular;
     F_Mat3Solve := Res;
     RETURN;
 END_IF;
@@ -165,20 +165,20 @@ Res.V.Y := (C12 * V.X
 Res.V.Z := (C13 * V.X
           + (A.M[1, 2] * A.M[3, 1] - A.M[1, 1] * A.M[3, 2]) * V.Y
           + (A.M[1, 1] * A.M[2, 2] - A.M[1, 2] * A.M[2, 1]) * V.Z) * InvDet;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_Mat3Solve := Res;
 END_FUNCTION
 
 (* F_Mat3Identity - 3x3 identity *)
 FUNCTION F_Mat3Identity : ST_Mat3
 VAR_INPUT
-    Scale : LREAL;  (* value on the diagonal (1.0 for the identity) *)
+    Diagonal : LREAL;  (* value on the diagonal (1.0 for the identity) *)
 END_VAR
 VAR
     Res : ST_Mat3;
 END_VAR
-Res.M[1, 1] := Scale;
-Res.M[2, 2] := Scale;
-Res.M[3, 3] := Scale;
+Res.M[1, 1] := Diagonal;
+Res.M[2, 2] := Diagonal;
+Res.M[3, 3] := Diagonal;
 F_Mat3Identity := Res;
 END_FUNCTION

@@ -8,19 +8,19 @@ TYPE
     (* ErrorID of the control blocks (PLCopen-style Error/ErrorID pair) *)
     E_CtrlError :
     (
-        NoError,           (* no error *)
-        InvalidParameter,  (* a gain, limit, period or model parameter is out of range or not finite *)
-        NotFiniteInput,    (* a setpoint or measured value is NaN, infinite or beyond 1.0E6 *)
-        KinematicsFailed,  (* forward kinematics of the measured joints failed (unreachable / no solution) *)
-        NearSingular,      (* the measured pose is closer to a singularity than the thresholds allow *)
-        NotFiniteResult    (* the control law produced a non-finite value (never passed on) *)
+        CtrlOk,           (* no error *)
+        CtrlInvalidParameter,  (* a gain, limit, period or model parameter is out of range or not finite *)
+        CtrlNotFiniteInput,    (* a setpoint or measured value is NaN, infinite or beyond 1.0E6 *)
+        CtrlKinematicsFailed,  (* forward kinematics of the measured joints failed (unreachable / no solution) *)
+        CtrlNearSingular,      (* the measured pose is closer to a singularity than the thresholds allow *)
+        CtrlNotFiniteResult    (* the control law produced a non-finite value (never passed on) *)
     );
 
     (* Discrete PID algorithm of FB_Pid *)
     E_PidForm :
     (
-        Positional,   (* eq. 2-7: u_k = P_k + I_k + D_k *)
-        Incremental   (* eq. 2-9: u_k = u_(k-1) + delta u_k *)
+        PidPositional,   (* eq. 2-7: u_k = P_k + I_k + D_k *)
+        PidIncremental   (* eq. 2-9: u_k = u_(k-1) + delta u_k *)
     );
 
     (* Gains of one joint of the single-axis cascade (thesis section 5.2):

@@ -9,7 +9,7 @@
                                tau_fb = Mx*(Kv*edot + Kp*e)                      (eq. 2-13)
    giving the error dynamics e_ddot + Kv*edot + Kp*e = 0 (eq. 2-11) when the
    model is exact.  The model is F_DeltaDynTaskKin with the CONTROLLER's
-   parameter set Mass (e.g. F_DeltaMassSimController(), thesis section 3.3),
+   parameter set Mass (e.g. F_DeltaMassSimController(9.81), thesis section 3.3),
    not the plant's.  Each joint torque is limited to +/-TorqueMax (Saturated).
 
    Refusal (Error latched until Enable falls, Valid = FALSE) when:
@@ -79,7 +79,7 @@ IF NOT Enable THEN
     Valid := FALSE;
     Busy := FALSE;
     Error := FALSE;
-    ErrorID := E_CtrlError#NoError;
+    ErrorID := CtrlOk;
     Saturated := FALSE;
     HoldValid := FALSE;
     FOR I := 1 TO 3 DO
@@ -108,31 +108,31 @@ IF NOT Error THEN
         AND F_IsFiniteBounded(Mass.FrictionEps, 1.0E6) AND F_IsFiniteBounded(Mass.Gravity, 1.0E3);
     IF NOT ParamOk THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#InvalidParameter;
+        ErrorID := CtrlInvalidParameter;
     ELSIF NOT (F_IsFiniteBounded(Q[1], 1.0E6) AND F_IsFiniteBounded(Q[2], 1.0E6) AND F_IsFiniteBounded(Q[3], 1.0E6)
                AND F_IsFiniteBounded(Qd[1], 1.0E6) AND F_IsFiniteBounded(Qd[2], 1.0E6) AND F_IsFiniteBounded(Qd[3], 1.0E6)
                AND F_IsFiniteBounded(PosDes.X, 1.0E6) AND F_IsFiniteBounded(PosDes.Y, 1.0E6) AND F_IsFiniteBounded(PosDes.Z, 1.0E6)
                AND F_IsFiniteBounded(VelDes.X, 1.0E6) AND F_IsFiniteBounded(VelDes.Y, 1.0E6) AND F_IsFiniteBounded(VelDes.Z, 1.0E6)
                AND F_IsFiniteBounded(AccDes.X, 1.0E6) AND F_IsFiniteBounded(AccDes.Y, 1.0E6) AND F_IsFiniteBounded(AccDes.Z, 1.0E6)) THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#NotFiniteInput;
+        ErrorID := CtrlNotFiniteInput;
     END_IF;
 END_IF;
 
 IF NOT Error THEN
     (* measured task-space state *)
     Fk := F_DeltaFk(Geo, Q);
-    IF Fk.Error <> E_KinError#Ok THEN
+    IF Fk.Error <> KinOk THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#KinematicsFailed;
+        ErrorID := CtrlKinematicsFailed;
     ELSE
         Kin := F_DeltaJacobian(Geo, Q, Fk.Pos);
         ParallelMeasure := Kin.ParallelMeasure;
         SerialMeasure := Kin.SerialMeasure;
-        IF Kin.Error <> E_KinError#Ok OR NOT (Kin.ParallelMeasure >= MinParallelMeasure)
+        IF Kin.Error <> KinOk OR NOT (Kin.ParallelMeasure >= MinParallelMeasure)
            OR NOT (Kin.SerialMeasure >= MinSerialMeasure) OR NOT (Kin.SerialMeasure > 0.0) THEN
             Error := TRUE;
-            ErrorID := E_CtrlError#NearSingular;
+            ErrorID := CtrlNearSingular;
         END_IF;
     END_IF;
 END_IF;
@@ -149,12 +149,12 @@ IF NOT Error THEN
     Cmd := F_Vec3Add(AccDes, Fb);
     (* model at the commanded acceleration, measured velocity (eq. 3-37, 2-13) *)
     Dyn := F_DeltaDynTaskKin(Geo, Mass, Kin, Vel, Cmd);
-    IF Dyn.Error = E_KinError#Singular THEN
+    IF Dyn.Error = KinSingular THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#NearSingular;
-    ELSIF Dyn.Error <> E_KinError#Ok THEN
+        ErrorID := CtrlNearSingular;
+    ELSIF Dyn.Error <> KinOk THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#NotFiniteResult;  (* e.g. a measured velocity J*qdot beyond 1.0E6 *)
+        ErrorID := CtrlNotFiniteResult;  (* e.g. a measured velocity J*qdot beyond 1.0E6 *)
     END_IF;
 END_IF;
 
@@ -166,7 +166,7 @@ IF NOT Error THEN
         Tau := Dyn.Total[I];
         IF NOT (F_IsFiniteBounded(Tau, 1.0E9) AND F_IsFiniteBounded(Dyn.Gravity[I], 1.0E9)) THEN
             Error := TRUE;
-            ErrorID := E_CtrlError#NotFiniteResult;
+            ErrorID := CtrlNotFiniteResult;
         ELSIF Tau > TorqueMax THEN
             Torque[I] := TorqueMax;
             Saturated := TRUE;

@@ -52,7 +52,7 @@ IF NOT Enable THEN
     Valid := FALSE;
     Busy := FALSE;
     Error := FALSE;
-    ErrorID := E_CtrlError#NoError;
+    ErrorID := CtrlOk;
     Torque := 0.0;
     VelCmd := 0.0;
     PosErr := 0.0;
@@ -75,11 +75,11 @@ END_IF;
 IF NOT Error THEN
     IF NOT ParamOk THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#InvalidParameter;
+        ErrorID := CtrlInvalidParameter;
     ELSIF NOT (F_IsFiniteBounded(PosDes, 1.0E6) AND F_IsFiniteBounded(Pos, 1.0E6)
                AND F_IsFiniteBounded(VelFf, 1.0E6)) THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#NotFiniteInput;
+        ErrorID := CtrlNotFiniteInput;
     END_IF;
 END_IF;
 
@@ -102,7 +102,7 @@ IF NOT Error THEN
             CycleTime := Gains.CycleTime,
             OutMin := -Gains.TorqueMax,
             OutMax := Gains.TorqueMax,
-            Form := E_PidForm#Positional,
+            Form := PidPositional,
             TrackValue := TrackTorque,
             SafeValue := Safe);
     IF VelLoop.Error THEN
@@ -183,7 +183,7 @@ ELSIF Axis2.Error THEN
 ELSIF Axis3.Error THEN
     ErrorID := Axis3.ErrorID;
 ELSE
-    ErrorID := E_CtrlError#NoError;
+    ErrorID := CtrlOk;
 END_IF;
 Valid := Axis1.Valid AND Axis2.Valid AND Axis3.Valid;
 Busy := Enable AND NOT Error;

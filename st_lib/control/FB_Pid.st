@@ -48,7 +48,7 @@ VAR_INPUT
     CycleTime       : LREAL := 0.001;                     (* T, period between calls, s *)
     OutMin          : LREAL := -1.0E6;                    (* lower output limit, output unit *)
     OutMax          : LREAL := 1.0E6;                     (* upper output limit, output unit *)
-    Form            : E_PidForm := E_PidForm#Positional;  (* eq. 2-7 or eq. 2-9, - *)
+    Form            : E_PidForm := PidPositional;  (* eq. 2-7 or eq. 2-9, - *)
     TrackValue      : LREAL;                              (* output of the enabling cycle (bumpless start), output unit *)
     SafeValue       : LREAL;                              (* output after an error, output unit *)
 END_VAR
@@ -90,7 +90,7 @@ IF NOT Enable THEN
     Valid := FALSE;
     Busy := FALSE;
     Error := FALSE;
-    ErrorID := E_CtrlError#NoError;
+    ErrorID := CtrlOk;
     Output := 0.0;
     Saturated := FALSE;
     PTerm := 0.0;
@@ -118,12 +118,12 @@ END_IF;
 IF NOT Error THEN
     IF NOT ParamOk THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#InvalidParameter;
+        ErrorID := CtrlInvalidParameter;
     ELSIF NOT (F_IsFiniteBounded(Setpoint, 1.0E6) AND F_IsFiniteBounded(Actual, 1.0E6)
                AND F_IsFiniteBounded(Feedforward, 1.0E6)
                AND (Running OR F_IsFiniteBounded(TrackValue, 1.0E6))) THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#NotFiniteInput;
+        ErrorID := CtrlNotFiniteInput;
     END_IF;
 END_IF;
 IF Error THEN
@@ -165,7 +165,7 @@ Alpha := DerivFilterTime / (DerivFilterTime + CycleTime);
 Coef := Kd / (DerivFilterTime + CycleTime);
 IncI := Ki * CycleTime * Err;
 
-IF Form = E_PidForm#Incremental THEN
+IF Form = PidIncremental THEN
     (* eq. 2-9, derivative on the measurement, filtered *)
     DInc := Alpha * DInc - Coef * (Actual - 2.0 * PrevAct + PrevAct2);
     Unlim := PidOut + Kp * (Err - PrevErr) + IncI + DInc;
@@ -173,7 +173,7 @@ IF Form = E_PidForm#Incremental THEN
     Saturated := Lim <> Unlim;
     IF NOT F_IsFiniteBounded(Lim, 1.0E12) THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#NotFiniteResult;
+        ErrorID := CtrlNotFiniteResult;
     ELSE
         PidOut := Lim;
         DState := DState + DInc;
@@ -190,7 +190,7 @@ ELSE
     Saturated := Lim <> Unlim;
     IF NOT F_IsFiniteBounded(Unlim, 1.0E12) THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#NotFiniteResult;
+        ErrorID := CtrlNotFiniteResult;
     ELSE
         IF Saturated THEN
             IF TrackingTime > 0.0 THEN

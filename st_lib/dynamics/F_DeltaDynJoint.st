@@ -50,7 +50,7 @@ VAR
     Xbx, Xby, Xbz : LREAL;         (* velocity part of Xdd, m/s^2 *)
 END_VAR
 
-IF Kin.Error <> E_KinError#Ok THEN
+IF Kin.Error <> KinOk THEN
     Res.Error := Kin.Error;
     F_DeltaDynJointKin := Res;
     RETURN;
@@ -58,7 +58,7 @@ END_IF;
 IF NOT (F_IsFiniteBounded(Qd[1], 1.0E6) AND F_IsFiniteBounded(Qd[2], 1.0E6)
         AND F_IsFiniteBounded(Qd[3], 1.0E6) AND F_IsFiniteBounded(Qdd[1], 1.0E6)
         AND F_IsFiniteBounded(Qdd[2], 1.0E6) AND F_IsFiniteBounded(Qdd[3], 1.0E6)) THEN
-    Res.Error := E_KinError#NotFinite;
+    Res.Error := KinNotFinite;
     F_DeltaDynJointKin := Res;
     RETURN;
 END_IF;
@@ -167,7 +167,7 @@ Res.Pos := Kin.Pos;
 Res.Vel.X := Vx;  Res.Vel.Y := Vy;  Res.Vel.Z := Vz;
 Res.Qd := Qd;
 Res.Qdd := Qdd;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_DeltaDynJointKin := Res;
 END_FUNCTION
 
@@ -190,7 +190,7 @@ VAR
 END_VAR
 
 Fk := F_DeltaFk(Geo, Theta);
-IF Fk.Error <> E_KinError#Ok THEN
+IF Fk.Error <> KinOk THEN
     Res.Error := Fk.Error;
     F_DeltaDynJoint := Res;
     RETURN;

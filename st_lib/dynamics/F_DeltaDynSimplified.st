@@ -34,7 +34,7 @@ VAR
     Xbx, Xby, Xbz : LREAL;         (* velocity part of Xdd, m/s^2 *)
 END_VAR
 
-IF Kin.Error <> E_KinError#Ok THEN
+IF Kin.Error <> KinOk THEN
     Res.Error := Kin.Error;
     F_DeltaDynSimpJointKin := Res;
     RETURN;
@@ -42,7 +42,7 @@ END_IF;
 IF NOT (F_IsFiniteBounded(Qd[1], 1.0E6) AND F_IsFiniteBounded(Qd[2], 1.0E6)
         AND F_IsFiniteBounded(Qd[3], 1.0E6) AND F_IsFiniteBounded(Qdd[1], 1.0E6)
         AND F_IsFiniteBounded(Qdd[2], 1.0E6) AND F_IsFiniteBounded(Qdd[3], 1.0E6)) THEN
-    Res.Error := E_KinError#NotFinite;
+    Res.Error := KinNotFinite;
     F_DeltaDynSimpJointKin := Res;
     RETURN;
 END_IF;
@@ -131,7 +131,7 @@ Res.Pos := Kin.Pos;
 Res.Vel.X := Vx;  Res.Vel.Y := Vy;  Res.Vel.Z := Vz;
 Res.Qd := Qd;
 Res.Qdd := Qdd;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_DeltaDynSimpJointKin := Res;
 END_FUNCTION
 
@@ -153,7 +153,7 @@ VAR
 END_VAR
 
 Fk := F_DeltaFk(Geo, Theta);
-IF Fk.Error <> E_KinError#Ok THEN
+IF Fk.Error <> KinOk THEN
     Res.Error := Fk.Error;
     F_DeltaDynSimpJoint := Res;
     RETURN;
@@ -201,7 +201,7 @@ VAR
     Mq : ST_Mat3;                  (* joint-space mass matrix, kg*m^2 *)
 END_VAR
 
-IF Kin.Error <> E_KinError#Ok THEN
+IF Kin.Error <> KinOk THEN
     Res.Error := Kin.Error;
     F_DeltaDynSimpTaskKin := Res;
     RETURN;
@@ -209,13 +209,13 @@ END_IF;
 IF NOT (F_IsFiniteBounded(Vel.X, 1.0E6) AND F_IsFiniteBounded(Vel.Y, 1.0E6)
         AND F_IsFiniteBounded(Vel.Z, 1.0E6) AND F_IsFiniteBounded(Acc.X, 1.0E6)
         AND F_IsFiniteBounded(Acc.Y, 1.0E6) AND F_IsFiniteBounded(Acc.Z, 1.0E6)) THEN
-    Res.Error := E_KinError#NotFinite;
+    Res.Error := KinNotFinite;
     F_DeltaDynSimpTaskKin := Res;
     RETURN;
 END_IF;
 (* serial singularity: J^-1 = Jq^-1 * Jx needs Jq_ii <> 0 *)
 IF NOT (Kin.SerialMeasure > 1.0E-12) THEN
-    Res.Error := E_KinError#Singular;
+    Res.Error := KinSingular;
     F_DeltaDynSimpTaskKin := Res;
     RETURN;
 END_IF;
@@ -320,7 +320,7 @@ Res.Pos := Kin.Pos;
 Res.Vel.X := Vx;  Res.Vel.Y := Vy;  Res.Vel.Z := Vz;
 Res.Qd[1] := Qd1;  Res.Qd[2] := Qd2;  Res.Qd[3] := Qd3;
 Res.Acc := Acc;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_DeltaDynSimpTaskKin := Res;
 END_FUNCTION
 
@@ -342,7 +342,7 @@ VAR
 END_VAR
 
 Ik := F_DeltaIk(Geo, Pos.X, Pos.Y, Pos.Z);
-IF Ik.Error <> E_KinError#Ok THEN
+IF Ik.Error <> KinOk THEN
     Res.Error := Ik.Error;
     F_DeltaDynSimpTask := Res;
     RETURN;

@@ -57,7 +57,7 @@ VAR
     Mq : ST_Mat3;                  (* joint-space mass matrix, kg*m^2 *)
 END_VAR
 
-IF Kin.Error <> E_KinError#Ok THEN
+IF Kin.Error <> KinOk THEN
     Res.Error := Kin.Error;
     F_DeltaDynTaskKin := Res;
     RETURN;
@@ -65,13 +65,13 @@ END_IF;
 IF NOT (F_IsFiniteBounded(Vel.X, 1.0E6) AND F_IsFiniteBounded(Vel.Y, 1.0E6)
         AND F_IsFiniteBounded(Vel.Z, 1.0E6) AND F_IsFiniteBounded(Acc.X, 1.0E6)
         AND F_IsFiniteBounded(Acc.Y, 1.0E6) AND F_IsFiniteBounded(Acc.Z, 1.0E6)) THEN
-    Res.Error := E_KinError#NotFinite;
+    Res.Error := KinNotFinite;
     F_DeltaDynTaskKin := Res;
     RETURN;
 END_IF;
 (* serial singularity: J^-1 = Jq^-1 * Jx needs Jq_ii <> 0 *)
 IF NOT (Kin.SerialMeasure > 1.0E-12) THEN
-    Res.Error := E_KinError#Singular;
+    Res.Error := KinSingular;
     F_DeltaDynTaskKin := Res;
     RETURN;
 END_IF;
@@ -196,7 +196,7 @@ Res.Pos := Kin.Pos;
 Res.Vel.X := Vx;  Res.Vel.Y := Vy;  Res.Vel.Z := Vz;
 Res.Qd[1] := Qd1;  Res.Qd[2] := Qd2;  Res.Qd[3] := Qd3;
 Res.Acc := Acc;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_DeltaDynTaskKin := Res;
 END_FUNCTION
 
@@ -219,7 +219,7 @@ VAR
 END_VAR
 
 Ik := F_DeltaIk(Geo, Pos.X, Pos.Y, Pos.Z);
-IF Ik.Error <> E_KinError#Ok THEN
+IF Ik.Error <> KinOk THEN
     Res.Error := Ik.Error;
     F_DeltaDynTask := Res;
     RETURN;

@@ -48,12 +48,12 @@ VAR
     Alpha, Beta : LREAL;          (* circumcentre O = B1 + Alpha*U + Beta*V, - *)
     Ox, Oy, Oz : LREAL;           (* O - B1, m *)
     H2 : LREAL;                   (* b^2 - rho^2 (squared distance from O), m^2 *)
-    Scale : LREAL;                (* signed SQRT(H2)/|N|, 1/m *)
+    Gain : LREAL;                (* signed SQRT(H2)/|N|, 1/m *)
 END_VAR
 
 IF (Theta[1] <> Theta[1]) OR (Theta[2] <> Theta[2]) OR (Theta[3] <> Theta[3])
    OR NOT ((ABS(Theta[1]) <= 1.0E6) AND (ABS(Theta[2]) <= 1.0E6) AND (ABS(Theta[3]) <= 1.0E6)) THEN
-    Res.Error := E_KinError#NotFinite;
+    Res.Error := KinNotFinite;
     F_DeltaFk := Res;
     RETURN;
 END_IF;
@@ -91,7 +91,7 @@ Ny := Uz * Vx - Ux * Vz;
 Nz := Ux * Vy - Uy * Vx;
 N2 := Nx * Nx + Ny * Ny + Nz * Nz;
 IF NOT (N2 > 1.0E-24 * Geo.PassiveArm * Geo.PassiveArm * Geo.PassiveArm * Geo.PassiveArm) THEN
-    Res.Error := E_KinError#Singular;   (* elbows collinear: a circle of solutions *)
+    Res.Error := KinSingular;   (* elbows collinear: a circle of solutions *)
     F_DeltaFk := Res;
     RETURN;
 END_IF;
@@ -111,18 +111,18 @@ Oz := Alpha * Uz + Beta * Vz;
 (* distance from the circumcentre along the normal (sphere 1, eq. 3-6) *)
 H2 := Geo.PassiveArm * Geo.PassiveArm - (Ox * Ox + Oy * Oy + Oz * Oz);
 IF NOT (H2 >= 0.0) THEN
-    Res.Error := E_KinError#Unreachable;
+    Res.Error := KinUnreachable;
     F_DeltaFk := Res;
     RETURN;
 END_IF;
-Scale := SQRT(H2 * InvN2);
+Gain := SQRT(H2 * InvN2);
 IF Nz < 0.0 THEN
-    Scale := -Scale;   (* the solution with the larger z *)
+    Gain := -Gain;   (* the solution with the larger z *)
 END_IF;
 
-Res.Pos.X := B1x + Ox + Scale * Nx;
-Res.Pos.Y := B1y + Oy + Scale * Ny;
-Res.Pos.Z := B1z + Oz + Scale * Nz;
-Res.Error := E_KinError#Ok;
+Res.Pos.X := B1x + Ox + Gain * Nx;
+Res.Pos.Y := B1y + Oy + Gain * Ny;
+Res.Pos.Z := B1z + Oz + Gain * Nz;
+Res.Error := KinOk;
 F_DeltaFk := Res;
 END_FUNCTION

@@ -71,7 +71,7 @@ END_VAR
 (* reject infinite / absurd inputs and NaN (x <> x) *)
 IF NOT ((ABS(X) <= 1.0E6) AND (ABS(Y) <= 1.0E6) AND (ABS(Z) <= 1.0E6))
    OR (X <> X) OR (Y <> Y) OR (Z <> Z) THEN
-    Res.Error := E_KinError#NotFinite;
+    Res.Error := KinNotFinite;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -92,7 +92,7 @@ Cxa := TwoA * (Radial - Offs);
 Ka := SumSq - TwoOffs * Radial;
 Disc := Cxa * Cxa + ZaSq - Ka * Ka;
 IF Disc < 0.0 THEN
-    Res.Error := E_KinError#Unreachable;
+    Res.Error := KinUnreachable;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -112,7 +112,7 @@ Cxa := TwoA * (Radial - Offs);
 Ka := SumSq - TwoOffs * Radial;
 Disc := Cxa * Cxa + ZaSq - Ka * Ka;
 IF Disc < 0.0 THEN
-    Res.Error := E_KinError#Unreachable;
+    Res.Error := KinUnreachable;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -132,7 +132,7 @@ Cxa := TwoA * (Radial - Offs);
 Ka := SumSq - TwoOffs * Radial;
 Disc := Cxa * Cxa + ZaSq - Ka * Ka;
 IF Disc < 0.0 THEN
-    Res.Error := E_KinError#Unreachable;
+    Res.Error := KinUnreachable;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -153,7 +153,7 @@ A3 := U1x * U2y - U1y * U2x;
 NzQ := Q1 * A1 + Q2 * A2 + Q3 * A3;
 DetQ := Z * NzQ - TwoA * (Nd1 * A1 + Nd2 * A2 + Nd3 * A3);
 IF ((NzQ >= 0.0) AND (DetQ < 0.0)) OR ((NzQ < 0.0) AND (DetQ > 0.0)) THEN
-    Res.Error := E_KinError#WrongAssemblyMode;
+    Res.Error := KinWrongAssemblyMode;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -175,7 +175,7 @@ ELSE
     Res.Theta[3] := F_WrapPi(2.0 * F_Atan2(Num3, Den3));
 END_IF;
 
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_DeltaIk := Res;
 END_FUNCTION
 

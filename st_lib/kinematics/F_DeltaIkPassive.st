@@ -26,7 +26,7 @@ END_VAR
 IF NOT (F_IsFiniteBounded(Pos.X, 1.0E6) AND F_IsFiniteBounded(Pos.Y, 1.0E6)
         AND F_IsFiniteBounded(Pos.Z, 1.0E6) AND F_IsFiniteBounded(Theta[1], 1.0E6)
         AND F_IsFiniteBounded(Theta[2], 1.0E6) AND F_IsFiniteBounded(Theta[3], 1.0E6)) THEN
-    Res.Error := E_KinError#NotFinite;
+    Res.Error := KinNotFinite;
     F_DeltaIkPassive := Res;
     RETURN;
 END_IF;
@@ -37,7 +37,7 @@ FOR I := 1 TO 3 DO
     Cy := Geo.CosAzimuth[I] * Pos.Y - Geo.SinAzimuth[I] * Pos.X;
     Ratio := Cy / Geo.PassiveArm;
     IF ABS(Ratio) > 1.0 THEN
-        Res.Error := E_KinError#Unreachable;
+        Res.Error := KinUnreachable;
         Res.Theta2[1] := 0.0; Res.Theta2[2] := 0.0; Res.Theta2[3] := 0.0;
         Res.Theta3[1] := 0.0; Res.Theta3[2] := 0.0; Res.Theta3[3] := 0.0;
         F_DeltaIkPassive := Res;
@@ -48,6 +48,6 @@ FOR I := 1 TO 3 DO
                      Cx - Geo.ActiveArm * COS(Theta[I]));                  (* eq. 3-1 *)
     Res.Theta2[I] := F_WrapPi(Sum12 - Theta[I]);
 END_FOR;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_DeltaIkPassive := Res;
 END_FUNCTION

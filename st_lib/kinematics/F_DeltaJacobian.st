@@ -41,7 +41,7 @@ END_VAR
 IF NOT (F_IsFiniteBounded(Pos.X, 1.0E6) AND F_IsFiniteBounded(Pos.Y, 1.0E6)
         AND F_IsFiniteBounded(Pos.Z, 1.0E6) AND F_IsFiniteBounded(Theta[1], 1.0E6)
         AND F_IsFiniteBounded(Theta[2], 1.0E6) AND F_IsFiniteBounded(Theta[3], 1.0E6)) THEN
-    Res.Error := E_KinError#NotFinite;
+    Res.Error := KinNotFinite;
     F_DeltaJacobian := Res;
     RETURN;
 END_IF;
@@ -106,7 +106,7 @@ Bcube := Geo.PassiveArm * Geo.PassiveArm * Geo.PassiveArm;
 Res.ParallelMeasure := ABS(Det) / Bcube;
 Res.SerialMeasure := MIN(ABS(Jq1), ABS(Jq2), ABS(Jq3)) / (Geo.ActiveArm * Geo.PassiveArm);
 IF NOT (Res.ParallelMeasure > 1.0E-12) THEN
-    Res.Error := E_KinError#Singular;
+    Res.Error := KinSingular;
     F_DeltaJacobian := Res;
     RETURN;
 END_IF;
@@ -120,6 +120,6 @@ Res.J.M[1, 1] := Res.JxInv.M[1, 1] * Jq1;  Res.J.M[1, 2] := Res.JxInv.M[1, 2] * 
 Res.J.M[2, 1] := Res.JxInv.M[2, 1] * Jq1;  Res.J.M[2, 2] := Res.JxInv.M[2, 2] * Jq2;  Res.J.M[2, 3] := Res.JxInv.M[2, 3] * Jq3;
 Res.J.M[3, 1] := Res.JxInv.M[3, 1] * Jq1;  Res.J.M[3, 2] := Res.JxInv.M[3, 2] * Jq2;  Res.J.M[3, 3] := Res.JxInv.M[3, 3] * Jq3;
 
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_DeltaJacobian := Res;
 END_FUNCTION

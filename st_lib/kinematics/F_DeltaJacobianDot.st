@@ -25,7 +25,7 @@ VAR
 END_VAR
 
 Res.Error := Jac.Error;
-IF Jac.Error <> E_KinError#Ok THEN
+IF Jac.Error <> KinOk THEN
     F_DeltaJacobianDot := Res;
     RETURN;
 END_IF;

@@ -51,23 +51,23 @@ END_VAR
 Trig(CLK := Execute);
 IF Trig.Q THEN
     LKind := PathKind;  LLaw := Law;  LA := A;  LAf := Af;  LDur := Duration;  LCycle := CycleTime;
-    Done := FALSE;  Error := FALSE;  ErrorID := E_PlanError#PlanOk;  ShownLow := FALSE;
+    Done := FALSE;  Error := FALSE;  ErrorID := PlanOk;  ShownLow := FALSE;
     Ok := F_IsFiniteBounded(LDur, 1.0E3) AND (LDur > 0.0)
           AND F_IsFiniteBounded(LCycle, 1.0E3) AND (LCycle > 0.0);
-    IF LLaw = E_MotionLaw#LawModifiedSine THEN
+    IF LLaw = LawModifiedSine THEN
         Ok := Ok AND F_ModSineValid(LA, LAf);
     END_IF;
-    IF LKind = E_PickPlacePath#PathRectangle THEN
+    IF LKind = PathRectangle THEN
         Rect := F_RectPathMake(P1, P2, Height);
-        Ok := Ok AND (Rect.Error = E_PlanError#PlanOk);
+        Ok := Ok AND (Rect.Error = PlanOk);
     ELSE
         Ell := F_EllipsePathMake(P1, P2, Height);
-        Ok := Ok AND (Ell.Error = E_PlanError#PlanOk);
+        Ok := Ok AND (Ell.Error = PlanOk);
     END_IF;
     IF NOT Ok THEN
         Busy := FALSE;
         Error := TRUE;
-        ErrorID := E_PlanError#BadInput;
+        ErrorID := PlanBadInput;
         Vel := Zero;
         Acc := Zero;
         ShownLow := NOT Execute;
@@ -90,7 +90,7 @@ ELSE
     RETURN;
 END_IF;
 
-IF LKind = E_PickPlacePath#PathRectangle THEN
+IF LKind = PathRectangle THEN
     Pt := F_RectAtTime(Rect, LLaw, LA, LAf, LDur, Elapsed);
 ELSE
     Pt := F_EllipseAtTime(Ell, LLaw, LA, LAf, LDur, Elapsed);

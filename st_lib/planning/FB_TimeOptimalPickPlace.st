@@ -142,6 +142,7 @@ VAR
     Finish  : E_PlanError;        (* result to publish at the end of this call *)
     Lim     : ST_PlanLimits;
     Ok      : BOOL;
+    Stored  : BOOL;               (* result of the table builders (TRUE: indices in range) *)
 END_VAR
 
 Trig(CLK := Execute);
@@ -152,14 +153,14 @@ IF Trig.Q THEN
         LMass.ViscousFriction := 0.0;
         LMass.CoulombFriction := 0.0;
     END_IF;
-    Done := FALSE;  Error := FALSE;  ErrorID := E_PlanError#PlanOk;  ShownLow := FALSE;
+    Done := FALSE;  Error := FALSE;  ErrorID := PlanOk;  ShownLow := FALSE;
     OptimalAf := 0.0;  MotionTime := 0.0;  TimeRise := 0.0;  TimeFall := 0.0;
     PeakTorque[1] := 0.0;  PeakTorque[2] := 0.0;  PeakTorque[3] := 0.0;
-    Binding := E_PlanBinding#BindNone;  BindingAxis := 0;  BindingU := 0.0;
+    Binding := BindNone;  BindingAxis := 0;  BindingU := 0.0;
     Evaluations := 0;  Progress := 0.0;  StepsDone := 0;  Polish := 0;  PeaksDone := FALSE;
     Tab.Filled := 0;
     Path := F_EllipsePathMake(P1, P2, Height);
-    Ok := (Path.Error = E_PlanError#PlanOk) AND F_ModSineValid(LA, 0.5)
+    Ok := (Path.Error = PlanOk) AND F_ModSineValid(LA, 0.5)
           AND F_IsFiniteBounded(Lim.TorqueMax, 1.0E6) AND (Lim.TorqueMax > 0.0)
           AND F_IsFiniteBounded(Lim.VelMax, 1.0E6) AND (Lim.VelMax > 0.0)
           AND F_IsFiniteBounded(Lim.AccMax, 1.0E9) AND (Lim.AccMax > 0.0)
@@ -190,7 +191,7 @@ IF Trig.Q THEN
         State := 9;
         Busy := FALSE;
         Error := TRUE;
-        ErrorID := E_PlanError#BadInput;
+        ErrorID := PlanBadInput;
         ShownLow := NOT Execute;
         RETURN;
     END_IF;
@@ -215,7 +216,7 @@ IF StepsPerCall > 0 THEN
 ELSE
     Budget := 32767;
 END_IF;
-Finish := E_PlanError#PlanOk;
+Finish := PlanOk;
 
 WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
     Budget := Budget - 1;
@@ -223,19 +224,19 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
     CASE State OF
     1:  (* one node of the path table *)
         Coef := F_PlanPathCoefAt(LGeo, LMass, Path, INT_TO_LREAL(Tab.Filled) / INT_TO_LREAL(GC_PlanNodes));
-        IF Coef.Error <> E_PlanError#PlanOk THEN
+        IF Coef.Error <> PlanOk THEN
             Finish := Coef.Error;
             State := 9;
         ELSE
-            F_PlanTableSetNode(Tab := Tab, J := Tab.Filled, Coef := Coef);
+            Stored := F_PlanTableSetNode(Tab := Tab, J := Tab.Filled, Coef := Coef);
             Tab.Filled := Tab.Filled + 1;
             IF Tab.Filled > GC_PlanNodes THEN
-                F_PlanTableFinish(Tab := Tab);
+                Stored := F_PlanTableFinish(Tab := Tab);
                 State := 2;
             END_IF;
         END_IF;
     2:  (* profile table of the jerk factor *)
-        F_PlanProfileBuild(Prof := Prof, A := LA);
+        Stored := F_PlanProfileBuild(Prof := Prof, A := LA);
         IF LFixed THEN
             Ev := F_PlanEvalAf(Tab, Prof, LAf, Model, 0.0, 0.0);
             Evaluations := Evaluations + 1;
@@ -309,7 +310,7 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         END_IF;
     6:  (* smooth Coulomb sign: T at XRef = 1/T until it settles (peaks at that T too) *)
         IF NOT Best.Feasible THEN
-            Finish := E_PlanError#Infeasible;
+            Finish := PlanInfeasible;
             State := 9;
         ELSIF (Model.Coulomb > 0.0) AND (Model.Eps > 0.0) AND (Best.T > 0.0) AND (Polish < MaxPolish) THEN
             TPrev := Best.T;
@@ -326,7 +327,7 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         END_IF;
     7:  (* peak torques at the optimum *)
         IF NOT (Best.T > 0.0) THEN
-            Finish := E_PlanError#Infeasible;
+            Finish := PlanInfeasible;
             State := 9;
         ELSE
             IF NOT PeaksDone THEN

@@ -315,11 +315,11 @@ VAR_INPUT
     Af  : LREAL;        (* asymmetry factor Af (modified sine), - *)
 END_VAR
 CASE Law OF
-    E_MotionLaw#LawTrapezoid:
+    LawTrapezoid:
         F_MotionLaw := F_ProfileTrapezoid(U);
-    E_MotionLaw#LawCubic:
+    LawCubic:
         F_MotionLaw := F_ProfileCubic(U);
-    E_MotionLaw#LawSCurve:
+    LawSCurve:
         F_MotionLaw := F_ProfileSCurve(U);
 ELSE
     F_MotionLaw := F_ProfileModSine(U, A, Af);

@@ -29,14 +29,14 @@ VAR
 END_VAR
 IF NOT (F_PlanVecFinite(P1) AND F_PlanVecFinite(P2) AND F_IsFiniteBounded(Height, 1.0E6)
         AND (Height >= 0.0)) THEN
-    Res.Error := E_PlanError#BadInput;
+    Res.Error := PlanBadInput;
     F_EllipsePathMake := Res;
     RETURN;
 END_IF;
 Dx := P1.X - P2.X;
 Dy := P1.Y - P2.Y;
 IF (Dx = 0.0) AND (Dy = 0.0) AND (P1.Z = P2.Z) AND (Height = 0.0) THEN
-    Res.Error := E_PlanError#BadInput;
+    Res.Error := PlanBadInput;
     F_EllipsePathMake := Res;
     RETURN;
 END_IF;
@@ -52,7 +52,7 @@ ELSE
 END_IF;
 Res.LiftB := -Height;                 (* eq. 3-42 with z down *)
 Res.HalfC := 0.5 * (P1.Z - P2.Z);     (* eq. 3-43 *)
-Res.Error := E_PlanError#PlanOk;
+Res.Error := PlanOk;
 F_EllipsePathMake := Res;
 END_FUNCTION
 
@@ -115,7 +115,7 @@ VAR
 END_VAR
 IF NOT (F_PlanVecFinite(P1) AND F_PlanVecFinite(P2) AND F_IsFiniteBounded(Height, 1.0E6)
         AND (Height > 0.0)) THEN
-    Res.Error := E_PlanError#BadInput;
+    Res.Error := PlanBadInput;
     F_RectPathMake := Res;
     RETURN;
 END_IF;
@@ -123,7 +123,7 @@ Dx := P2.X - P1.X;
 Dy := P2.Y - P1.Y;
 Dist := SQRT(Dx * Dx + Dy * Dy);
 IF NOT (Dist >= Height) THEN
-    Res.Error := E_PlanError#BadInput;
+    Res.Error := PlanBadInput;
     F_RectPathMake := Res;
     RETURN;
 END_IF;
@@ -141,7 +141,7 @@ Res.Ends[5] := Res.Ends[4] + (P2.Z - Res.TopZ) - R;  (* down leg *)
 Res.Length := Res.Ends[5];
 Res.Corner1 := F_Vec3(P1.X + R * Res.Dir.X, P1.Y + R * Res.Dir.Y, Res.TopZ + R);
 Res.Corner2 := F_Vec3(P2.X - R * Res.Dir.X, P2.Y - R * Res.Dir.Y, Res.TopZ + R);
-Res.Error := E_PlanError#PlanOk;
+Res.Error := PlanOk;
 F_RectPathMake := Res;
 END_FUNCTION
 

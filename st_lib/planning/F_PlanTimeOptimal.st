@@ -35,31 +35,31 @@ VAR
     I   : INT;
 END_VAR
 Res.S := S;
-IF Path.Error <> E_PlanError#PlanOk THEN
-    Res.Error := E_PlanError#BadInput;
+IF Path.Error <> PlanOk THEN
+    Res.Error := PlanBadInput;
     F_PlanPathCoefAt := Res;
     RETURN;
 END_IF;
 Pt := F_EllipsePoint(Path, S);
 Res.Pos := Pt.Pos;
 Ik := F_DeltaIkVec(Geo, Pt.Pos);
-IF Ik.Error <> E_KinError#Ok THEN
+IF Ik.Error <> KinOk THEN
     (* a point reachable only in the other assembly mode is outside this robot's workspace too *)
-    IF Ik.Error = E_KinError#Unreachable OR Ik.Error = E_KinError#WrongAssemblyMode THEN
-        Res.Error := E_PlanError#PathUnreachable;
+    IF Ik.Error = KinUnreachable OR Ik.Error = KinWrongAssemblyMode THEN
+        Res.Error := PlanUnreachable;
     ELSE
-        Res.Error := E_PlanError#BadInput;
+        Res.Error := PlanBadInput;
     END_IF;
     F_PlanPathCoefAt := Res;
     RETURN;
 END_IF;
 Kin := F_DeltaJacobian(Geo, Ik.Theta, Pt.Pos);
 Dyn := F_DeltaDynTaskKin(Geo, Mass, Kin, Pt.D1, Pt.D2);
-IF Dyn.Error <> E_KinError#Ok THEN
-    IF Dyn.Error = E_KinError#Singular THEN
-        Res.Error := E_PlanError#PathSingular;
+IF Dyn.Error <> KinOk THEN
+    IF Dyn.Error = KinSingular THEN
+        Res.Error := PlanSingular;
     ELSE
-        Res.Error := E_PlanError#BadInput;
+        Res.Error := PlanBadInput;
     END_IF;
     F_PlanPathCoefAt := Res;
     RETURN;
@@ -72,7 +72,7 @@ FOR I := 1 TO 3 DO
     Res.Cs[I] := Dyn.Inertial[I] + Dyn.Bias[I];
     Res.Ns[I] := Dyn.Gravity[I];
 END_FOR;
-Res.Error := E_PlanError#PlanOk;
+Res.Error := PlanOk;
 F_PlanPathCoefAt := Res;
 END_FUNCTION
 
@@ -276,14 +276,14 @@ FOR I := 1 TO 3 DO
         IF Disc >= 0.0 THEN
             Tc := (Bq + SQRT(Disc)) / (2.0 * Up);
             IF Tc > Acc.TTau THEN
-                Acc.TTau := Tc;  Acc.BindT := E_PlanBinding#BindTorqueMax;  Acc.BindI := I;  Acc.BindK := K;
+                Acc.TTau := Tc;  Acc.BindT := BindTorqueMax;  Acc.BindI := I;  Acc.BindK := K;
             END_IF;
         END_IF;
         Disc := Bq * Bq - 4.0 * Aq * Dn;
         IF Disc >= 0.0 THEN
             Tc := (SQRT(Disc) - Bq) / (2.0 * Dn);
             IF Tc > Acc.TTau THEN
-                Acc.TTau := Tc;  Acc.BindT := E_PlanBinding#BindTorqueMin;  Acc.BindI := I;  Acc.BindK := K;
+                Acc.TTau := Tc;  Acc.BindT := BindTorqueMin;  Acc.BindI := I;  Acc.BindK := K;
             END_IF;
         END_IF;
     ELSE
@@ -341,6 +341,7 @@ VAR
     HalfBind : E_PlanBinding;
     HalfAxis : INT;
     HalfU : LREAL;
+    Sampled : BOOL;  (* result of F_PlanEvalSample (always TRUE) *)
 END_VAR
 NodesL := INT_TO_LREAL(GC_PlanNodes);
 Res.Af := Af;
@@ -358,9 +359,9 @@ FOR Half := 0 TO 1 DO
                 IF (B < GC_PlanNodes - 2) AND (Y >= INT_TO_LREAL(B + 1)) THEN
                     EXIT;  (* next row *)
                 END_IF;
-                F_PlanEvalSample(Row := Tab.Row[B], Acc := Acc, Tl := Y - INT_TO_LREAL(B),
-                                 Sd := Prof.Vel[K], Sdd := Prof.AccF[K] * InvF, K := K,
-                                 Model := Model, XRef := XRef, XPeak := XPeak);
+                Sampled := F_PlanEvalSample(Row := Tab.Row[B], Acc := Acc, Tl := Y - INT_TO_LREAL(B),
+                                            Sd := Prof.Vel[K], Sdd := Prof.AccF[K] * InvF, K := K,
+                                            Model := Model, XRef := XRef, XPeak := XPeak);
                 K := K + 1;
             END_WHILE;
         END_FOR;
@@ -374,9 +375,9 @@ FOR Half := 0 TO 1 DO
                 IF (B > 1) AND (Y < INT_TO_LREAL(B)) THEN
                     EXIT;  (* next row down *)
                 END_IF;
-                F_PlanEvalSample(Row := Tab.Row[B], Acc := Acc, Tl := Y - INT_TO_LREAL(B),
-                                 Sd := Prof.Vel[K], Sdd := -Prof.AccF[K] * InvF, K := K,
-                                 Model := Model, XRef := XRef, XPeak := XPeak);
+                Sampled := F_PlanEvalSample(Row := Tab.Row[B], Acc := Acc, Tl := Y - INT_TO_LREAL(B),
+                                            Sd := Prof.Vel[K], Sdd := -Prof.AccF[K] * InvF, K := K,
+                                            Model := Model, XRef := XRef, XPeak := XPeak);
                 K := K + 1;
             END_WHILE;
         END_FOR;
@@ -390,11 +391,11 @@ FOR Half := 0 TO 1 DO
     (* the binding constraint of this half *)
     THalf := Acc.TTau;  HalfBind := Acc.BindT;  HalfAxis := Acc.BindI;  HalfU := Prof.UFrac[Acc.BindK];
     IF Acc.VMax / Model.VelLim > THalf THEN
-        THalf := Acc.VMax / Model.VelLim;  HalfBind := E_PlanBinding#BindVelocity;
+        THalf := Acc.VMax / Model.VelLim;  HalfBind := BindVelocity;
         HalfAxis := Acc.VelI;  HalfU := Prof.UFrac[Acc.VelK];
     END_IF;
     IF SQRT(Acc.AMax / Model.AccLim) > THalf THEN
-        THalf := SQRT(Acc.AMax / Model.AccLim);  HalfBind := E_PlanBinding#BindAcceleration;
+        THalf := SQRT(Acc.AMax / Model.AccLim);  HalfBind := BindAcceleration;
         HalfAxis := Acc.AccI;  HalfU := Prof.UFrac[Acc.AccK];
     END_IF;
     IF Half = 0 THEN
@@ -411,15 +412,18 @@ F_PlanEvalAf := Res;
 END_FUNCTION
 
 (* F_PlanLimitsThesis - the limits of section 3.4.2: 1.5 x the rated output
-   torque 36.358 N*m, 39.27 rad/s, 1937.5 rad/s^2, with a 1e-3 margin at the
-   samples *)
+   torque 36.358 N*m, 39.27 rad/s, 1937.5 rad/s^2, with the given margin at
+   the samples (1e-3 in the thesis set) *)
 FUNCTION F_PlanLimitsThesis : ST_PlanLimits
+VAR_INPUT
+    Margin : LREAL;  (* relative margin kept below every limit, - (1.0E-3 in the thesis set) *)
+END_VAR
 VAR
     Res : ST_PlanLimits;
 END_VAR
 Res.TorqueMax := 1.5 * 36.358;
 Res.VelMax := 39.27;
 Res.AccMax := 1937.5;
-Res.Margin := 1.0E-3;
+Res.Margin := Margin;
 F_PlanLimitsThesis := Res;
 END_FUNCTION

@@ -35,11 +35,11 @@ TYPE
     E_PlanError :
     (
         PlanOk,          (* no error *)
-        BadInput,        (* NaN / out-of-range parameter, degenerate path *)
-        PathUnreachable, (* a point of the path is outside the workspace *)
-        PathSingular,    (* a point of the path is (nearly) singular *)
-        Infeasible,      (* a limit is violated at rest (gravity + Coulomb) *)
-        TableFull        (* a requested size exceeds the planner's arrays *)
+        PlanBadInput,        (* NaN / out-of-range parameter, degenerate path *)
+        PlanUnreachable, (* a point of the path is outside the workspace *)
+        PlanSingular,    (* a point of the path is (nearly) singular *)
+        PlanInfeasible,      (* a limit is violated at rest (gravity + Coulomb) *)
+        PlanTableFull        (* a requested size exceeds the planner's arrays *)
     );
 
     (* 1-D motion laws of section 2.2 and eq. 3-44 *)
@@ -202,9 +202,12 @@ TYPE
         VMax : LREAL;           (* largest |Q1*sd|, rad *)
         AMax : LREAL;           (* largest |Q1*sdd + Q2*sd^2|, rad *)
         BindT : E_PlanBinding;  (* torque bound that set TTau *)
-        BindI, BindK : INT;     (* its joint and sample *)
-        VelI, VelK : INT;       (* joint and sample of VMax *)
-        AccI, AccK : INT;       (* joint and sample of AMax *)
+        BindI : INT;            (* its joint, - *)
+        BindK : INT;            (* its sample, - *)
+        VelI : INT;             (* joint of VMax, - *)
+        VelK : INT;             (* sample of VMax, - *)
+        AccI : INT;             (* joint of AMax, - *)
+        AccK : INT;             (* sample of AMax, - *)
         Infeasible : BOOL;      (* |gravity + Coulomb| >= bound at some sample *)
         Peak : T_Joint3;        (* max |tau| per joint at XPeak (when asked), N*m *)
     END_STRUCT;

@@ -224,8 +224,8 @@ inline RunStats run_closed_loop(const RoundTrips& traj, Plant& plant, const Cont
 /// The ST computed-torque controller with the controller's own (mismatched) parameter set.
 inline Controller make_ctc(deltaplc_st::FB_ComputedTorque& fb, const RoundTrips& traj) {
   fb.Enable = true;
-  fb.Geo = deltaplc_st::F_DeltaGeometryThesis();
-  fb.Mass = deltaplc_st::F_DeltaMassSimController();
+  fb.Geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
+  fb.Mass = deltaplc_st::F_DeltaMassSimController(9.81);
   return [&fb, &traj](double t, const PlantState& s, bool& error, bool& saturated) {
     const TaskPoint d = traj.at(t);
     fb.PosDes = to_vec(d.X);
@@ -250,10 +250,10 @@ inline Controller make_cascade(deltaplc_st::FB_DeltaCascade3& fb, const RoundTri
   fb.Gains = gains;
   fb.TrackTorque = to_joint(track_torque);
   return [&fb, &traj, velocity_ff](double t, const PlantState& s, bool& error, bool& saturated) {
-    static const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+    static const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
     const TaskPoint d = traj.at(t);
     const auto ik = deltaplc_st::F_DeltaIk(geo, d.X(0), d.X(1), d.X(2));
-    if (ik.Error != deltaplc_st::E_KinError::Ok) {
+    if (ik.Error != deltaplc_st::E_KinError::KinOk) {
       error = true;
       return Vector3d(Vector3d::Zero());
     }

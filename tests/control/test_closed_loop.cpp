@@ -43,7 +43,7 @@ void print(const char* name, double T, const RunStats& s) {
 
 TEST(ClosedLoop, ComputedTorqueWithMismatchedParametersTracksWithin5mm) {
   RoundTrips traj;  // T = 0.30 s
-  const RunStats s = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimController());
+  const RunStats s = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimController(9.81));
   print("CTC, controller parameters", traj.T, s);
   ASSERT_TRUE(s.ok);
   EXPECT_GT(s.samples, 30000);
@@ -61,8 +61,8 @@ TEST(ClosedLoop, MismatchIsWhatTheFeedbackCorrects) {
   // Same loop with the plant's own parameters in the controller: the remaining error is due to the
   // unmodelled motor lag and hold only, so it must be clearly smaller than with the mismatched set.
   RoundTrips traj;
-  const RunStats mism = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimController());
-  const RunStats match = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimPlant());
+  const RunStats mism = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimController(9.81));
+  const RunStats match = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimPlant(9.81));
   print("CTC, controller parameters", traj.T, mism);
   print("CTC, plant parameters (matched)", traj.T, match);
   ASSERT_TRUE(mism.ok && match.ok);
@@ -90,7 +90,7 @@ TEST(ClosedLoop, SingleAxisSchemeHasLargerErrorThanComputedTorque) {
   for (double T : {0.35, 0.30, 0.25}) {
     RoundTrips traj;
     traj.T = T;
-    const RunStats ctc = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimController());
+    const RunStats ctc = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimController(9.81));
     const RunStats pid = run_cascade(traj, false);
     print("CTC, controller parameters", T, ctc);
     print("single-axis cascade (thesis 5.2)", T, pid);
@@ -120,7 +120,7 @@ TEST(ClosedLoop, VelocityFeedforwardVariantOfTheCascade) {
   RoundTrips traj;
   const RunStats ff = run_cascade(traj, true);
   const RunStats plain = run_cascade(traj, false);
-  const RunStats ctc = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimController());
+  const RunStats ctc = run_ctc(traj, sim::sim_plant_params(), deltaplc_st::F_DeltaMassSimController(9.81));
   print("cascade + velocity feedforward", traj.T, ff);
   std::printf("  ratio (cascade + velocity ff) / CTC: max %.3f, mean %.3f\n", ff.max_err / ctc.max_err,
               ff.mean_err / ctc.mean_err);
@@ -179,7 +179,7 @@ TEST(ClosedLoop, NonFiniteMeasurementGivesAFiniteSafeTorque) {
   const RunStats st = run_closed_loop(traj, plant, ctl);
   EXPECT_TRUE(refused);
   EXPECT_TRUE(fb.Error);
-  EXPECT_EQ(fb.ErrorID, deltaplc_st::E_CtrlError::NotFiniteInput);
+  EXPECT_EQ(fb.ErrorID, deltaplc_st::E_CtrlError::CtrlNotFiniteInput);
   EXPECT_TRUE(st.ok);
   for (int i = 1; i <= 3; ++i) {
     EXPECT_TRUE(std::isfinite(fb.Torque[i]));

@@ -16,7 +16,7 @@ using st_eigen::to_vec;
 
 /// The thesis robot parameters without friction (Kv = Fc = 0).
 inline deltaplc_st::ST_DeltaMass robot_mass_frictionless() {
-  deltaplc_st::ST_DeltaMass m = deltaplc_st::F_DeltaMassRobot();
+  deltaplc_st::ST_DeltaMass m = deltaplc_st::F_DeltaMassRobot(9.81);
   m.ViscousFriction = 0.0;
   m.CoulombFriction = 0.0;
   return m;

@@ -157,7 +157,7 @@ struct Row {
 Row evaluate(double T) {
   const ModifiedSine ms(kA, kAf);
   const EllipsePath path(kP1, kP2, kDelta);
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   const deltaplc_st::ST_DeltaMass mass = robot_mass_frictionless();
   Row r;
   r.T = T;
@@ -172,8 +172,8 @@ Row evaluate(double T) {
     const Vector3d V = dP * sdot, Acc = ddP * sdot * sdot + dP * sddot;
     const auto full = deltaplc_st::F_DeltaDynTask(geo, mass, to_vec(P), to_vec(V), to_vec(Acc));
     const auto simp = deltaplc_st::F_DeltaDynSimpTask(geo, mass, to_vec(P), to_vec(V), to_vec(Acc));
-    EXPECT_EQ(full.Error, E_KinError::Ok);
-    EXPECT_EQ(simp.Error, E_KinError::Ok);
+    EXPECT_EQ(full.Error, E_KinError::KinOk);
+    EXPECT_EQ(simp.Error, E_KinError::KinOk);
     const Vector3d tf = from_joint(full.Total), ts = from_joint(simp.Total);
     for (int i = 0; i < 3; ++i) {
       const auto j = static_cast<std::size_t>(i);

@@ -45,7 +45,7 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
 constexpr double kPi = 3.14159265358979323846;
-const deltaplc_st::ST_DeltaGeometry kGeo = deltaplc_st::F_DeltaGeometryThesis();
+const deltaplc_st::ST_DeltaGeometry kGeo = deltaplc_st::F_DeltaGeometryThesis(1.0);
 const sim::Geometry kSimGeo{};
 
 /// Uniform doubles from a 64-bit Mersenne twister (the bit stream is portable).
@@ -132,9 +132,9 @@ std::vector<Vector3d> elbow_out_configurations(std::size_t n, std::uint64_t seed
   while (qs.size() < n) {
     const Vector3d q = u.vec(-lim, lim);
     const deltaplc_st::ST_FkResult fk = deltaplc_st::F_DeltaFk(kGeo, to_joint(q));
-    if (fk.Error != E_KinError::Ok) continue;
+    if (fk.Error != E_KinError::KinOk) continue;
     const deltaplc_st::ST_DeltaJacobian jac = deltaplc_st::F_DeltaJacobian(kGeo, to_joint(q), fk.Pos);
-    if (jac.Error == E_KinError::Ok && from_joint(jac.Jq).minCoeff() > 0.0) qs.push_back(q);
+    if (jac.Error == E_KinError::KinOk && from_joint(jac.Jq).minCoeff() > 0.0) qs.push_back(q);
   }
   return qs;
 }
@@ -149,9 +149,9 @@ RoundTrip forward_of_inverse(const std::vector<Vector3d>& pts) {
   RoundTrip w;
   for (const Vector3d& X : pts) {
     const deltaplc_st::ST_IkResult ik = deltaplc_st::F_DeltaIk(kGeo, X(0), X(1), X(2));
-    EXPECT_EQ(ik.Error, E_KinError::Ok) << "X = " << X.transpose();
+    EXPECT_EQ(ik.Error, E_KinError::KinOk) << "X = " << X.transpose();
     const deltaplc_st::ST_FkResult fk = deltaplc_st::F_DeltaFk(kGeo, ik.Theta);
-    EXPECT_EQ(fk.Error, E_KinError::Ok) << "X = " << X.transpose();
+    EXPECT_EQ(fk.Error, E_KinError::KinOk) << "X = " << X.transpose();
     w.fk_ik = std::max(w.fk_ik, (from_vec(fk.Pos) - X).norm());
     const sim::IkResult ref = sim::inverse_kinematics(kSimGeo, X);
     w.ik_vs_ref = std::max(w.ik_vs_ref, max_angle_diff(from_joint(ik.Theta), ref.q));
@@ -170,7 +170,7 @@ RoundTrip inverse_of_forward(const std::vector<Vector3d>& qs) {
     const deltaplc_st::ST_FkResult fk = deltaplc_st::F_DeltaFk(kGeo, to_joint(q));
     const Vector3d X = from_vec(fk.Pos);
     const deltaplc_st::ST_IkResult ik = deltaplc_st::F_DeltaIk(kGeo, X(0), X(1), X(2));
-    EXPECT_EQ(ik.Error, E_KinError::Ok) << "q = " << q.transpose();
+    EXPECT_EQ(ik.Error, E_KinError::KinOk) << "q = " << q.transpose();
     w.fk_ik = std::max(w.fk_ik, max_angle_diff(from_joint(ik.Theta), q));
     const sim::FkResult ref = sim::forward_kinematics(kSimGeo, q);
     EXPECT_TRUE(ref.ok()) << sim::to_string(ref.status) << " q = " << q.transpose();
@@ -252,13 +252,13 @@ TEST(KnownIssues, FkAccurateWithVerticalElbowPlane) {
     const sim::JacobianResult J = sim::jacobian(kSimGeo, q, ref.X);
     ASSERT_TRUE(J.ok());
     const deltaplc_st::ST_FkResult fk = deltaplc_st::F_DeltaFk(kGeo, to_joint(q));
-    EXPECT_EQ(fk.Error, E_KinError::Ok) << "offset " << d;
+    EXPECT_EQ(fk.Error, E_KinError::KinOk) << "offset " << d;
     EXPECT_LT((from_vec(fk.Pos) - ref.X).norm(), 1e-9) << "offset " << d << ", X = " << ref.X.transpose();
     worst = std::max(worst, (from_vec(fk.Pos) - ref.X).norm());
   }
   const Vector3d q0(t1, t23, t23);
   const deltaplc_st::ST_FkResult fk0 = deltaplc_st::F_DeltaFk(kGeo, to_joint(q0));
-  EXPECT_EQ(fk0.Error, E_KinError::Ok) << "on the vertical plane";
+  EXPECT_EQ(fk0.Error, E_KinError::KinOk) << "on the vertical plane";
   double residual = 0.0;
   for (int i = 0; i < 3; ++i) {
     const double len = (from_vec(fk0.Pos) - sim::elbow_position(kSimGeo, i, q0(i))).norm();
@@ -281,10 +281,10 @@ TEST(KnownIssues, IkRejectsPointsOfTheOtherAssemblyMode) {
     if (sim::inverse_kinematics(kSimGeo, X).status != sim::Status::wrong_assembly_mode) continue;
     ++found;
     const deltaplc_st::ST_IkResult ik = deltaplc_st::F_DeltaIk(kGeo, X(0), X(1), X(2));
-    EXPECT_NE(ik.Error, E_KinError::Ok) << "X = " << X.transpose();
-    EXPECT_EQ(ik.Error, E_KinError::WrongAssemblyMode) << "X = " << X.transpose();
-    if (ik.Error == E_KinError::WrongAssemblyMode) ++rejected;
-    if (ik.Error == E_KinError::Ok) {
+    EXPECT_NE(ik.Error, E_KinError::KinOk) << "X = " << X.transpose();
+    EXPECT_EQ(ik.Error, E_KinError::KinWrongAssemblyMode) << "X = " << X.transpose();
+    if (ik.Error == E_KinError::KinWrongAssemblyMode) ++rejected;
+    if (ik.Error == E_KinError::KinOk) {
       const deltaplc_st::ST_FkResult fk = deltaplc_st::F_DeltaFk(kGeo, ik.Theta);
       EXPECT_LT((from_vec(fk.Pos) - X).norm(), 1e-9) << "FK(IK(X)) is the mirror point";
     }
@@ -306,15 +306,15 @@ TEST(StKinematics, OutsideTheWorkspaceGivesUnreachableNeverNaN) {
     const sim::IkResult ref = sim::inverse_kinematics(kSimGeo, X);
     if (ref.status == sim::Status::unreachable) {
       ++unreachable;
-      ASSERT_EQ(ik.Error, E_KinError::Unreachable) << "X = " << X.transpose();
+      ASSERT_EQ(ik.Error, E_KinError::KinUnreachable) << "X = " << X.transpose();
       EXPECT_EQ(from_joint(ik.Theta), Vector3d::Zero());
     } else if (ref.status == sim::Status::wrong_assembly_mode) {
       // a point above the plane of the elbows: F_DeltaFk of its angles is the mirror point below
       ++other_mode;
-      ASSERT_EQ(ik.Error, E_KinError::WrongAssemblyMode) << "X = " << X.transpose();
+      ASSERT_EQ(ik.Error, E_KinError::KinWrongAssemblyMode) << "X = " << X.transpose();
       EXPECT_EQ(from_joint(ik.Theta), Vector3d::Zero());
     } else {
-      ASSERT_EQ(ik.Error, E_KinError::Ok) << "X = " << X.transpose();
+      ASSERT_EQ(ik.Error, E_KinError::KinOk) << "X = " << X.transpose();
     }
   }
   std::printf("  %zu of 20000 box points unreachable; %zu reachable only in the other assembly mode\n",
@@ -327,11 +327,11 @@ TEST(StKinematics, OutsideTheWorkspaceGivesUnreachableNeverNaN) {
     const deltaplc_st::ST_FkResult fk = deltaplc_st::F_DeltaFk(kGeo, to_joint(q));
     ASSERT_TRUE(all_finite(fk));
     const sim::FkResult ref = sim::forward_kinematics(kSimGeo, q);
-    if (fk.Error == E_KinError::Unreachable) {
+    if (fk.Error == E_KinError::KinUnreachable) {
       ++fk_unreachable;
       EXPECT_EQ(ref.status, sim::Status::unreachable) << "q = " << q.transpose();
     } else {
-      EXPECT_EQ(fk.Error, E_KinError::Ok);
+      EXPECT_EQ(fk.Error, E_KinError::KinOk);
       EXPECT_TRUE(ref.ok()) << sim::to_string(ref.status) << " q = " << q.transpose();
       if (ref.ok()) {  // loose bound, kept from when F_DeltaFk lost digits in folded poses
         EXPECT_LT((from_vec(fk.Pos) - ref.X).norm(), 1e-6);
@@ -345,10 +345,10 @@ TEST(StKinematics, NaNInfAndHugeInputsGiveNotFiniteNeverNaN) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   const double bad[] = {nan, -nan, inf, -inf, 1e7, -1e300};
-  const deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot();
+  const deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot(9.81);
   const Vector3d good_x(0.05, -0.02, 0.72);
   const deltaplc_st::ST_IkResult good_ik = deltaplc_st::F_DeltaIk(kGeo, good_x(0), good_x(1), good_x(2));
-  ASSERT_EQ(good_ik.Error, E_KinError::Ok);
+  ASSERT_EQ(good_ik.Error, E_KinError::KinOk);
   const Vector3d good_q = from_joint(good_ik.Theta);
   for (const double b : bad) {
     for (int k = 0; k < 3; ++k) {
@@ -356,16 +356,16 @@ TEST(StKinematics, NaNInfAndHugeInputsGiveNotFiniteNeverNaN) {
       X(k) = b;
       q(k) = b;
       const auto ik = deltaplc_st::F_DeltaIk(kGeo, X(0), X(1), X(2));
-      EXPECT_EQ(ik.Error, E_KinError::NotFinite);
+      EXPECT_EQ(ik.Error, E_KinError::KinNotFinite);
       EXPECT_EQ(from_joint(ik.Theta), Vector3d::Zero());
       const auto fk = deltaplc_st::F_DeltaFk(kGeo, to_joint(q));
-      EXPECT_EQ(fk.Error, E_KinError::NotFinite);
+      EXPECT_EQ(fk.Error, E_KinError::KinNotFinite);
       EXPECT_TRUE(all_finite(fk));
       const auto jac = deltaplc_st::F_DeltaJacobian(kGeo, to_joint(q), to_vec(good_x));
-      EXPECT_EQ(jac.Error, E_KinError::NotFinite);
+      EXPECT_EQ(jac.Error, E_KinError::KinNotFinite);
       EXPECT_TRUE(all_finite(jac));
       const auto jac2 = deltaplc_st::F_DeltaJacobian(kGeo, to_joint(good_q), to_vec(X));
-      EXPECT_EQ(jac2.Error, E_KinError::NotFinite);
+      EXPECT_EQ(jac2.Error, E_KinError::KinNotFinite);
       EXPECT_TRUE(all_finite(jac2));
       // dynamics: a bad angle, velocity or acceleration (joint space) / position, velocity or
       // acceleration (task space)
@@ -373,17 +373,17 @@ TEST(StKinematics, NaNInfAndHugeInputsGiveNotFiniteNeverNaN) {
       for (int which = 0; which < 3; ++which) {
         const Vector3d a0 = which == 0 ? q : good_q, a1 = which == 1 ? q : z, a2 = which == 2 ? q : z;
         const auto dj = deltaplc_st::F_DeltaDynJoint(kGeo, mass, to_joint(a0), to_joint(a1), to_joint(a2));
-        EXPECT_EQ(dj.Error, E_KinError::NotFinite);
+        EXPECT_EQ(dj.Error, E_KinError::KinNotFinite);
         EXPECT_TRUE(all_finite(dj));
         const auto sj = deltaplc_st::F_DeltaDynSimpJoint(kGeo, mass, to_joint(a0), to_joint(a1), to_joint(a2));
-        EXPECT_EQ(sj.Error, E_KinError::NotFinite);
+        EXPECT_EQ(sj.Error, E_KinError::KinNotFinite);
         EXPECT_TRUE(all_finite(sj));
         const Vector3d p0 = which == 0 ? X : good_x, p1 = which == 1 ? X : z, p2 = which == 2 ? X : z;
         const auto dt = deltaplc_st::F_DeltaDynTask(kGeo, mass, to_vec(p0), to_vec(p1), to_vec(p2));
-        EXPECT_EQ(dt.Error, E_KinError::NotFinite);
+        EXPECT_EQ(dt.Error, E_KinError::KinNotFinite);
         EXPECT_TRUE(all_finite(dt));
         const auto st = deltaplc_st::F_DeltaDynSimpTask(kGeo, mass, to_vec(p0), to_vec(p1), to_vec(p2));
-        EXPECT_EQ(st.Error, E_KinError::NotFinite);
+        EXPECT_EQ(st.Error, E_KinError::KinNotFinite);
         EXPECT_TRUE(all_finite(st));
       }
     }
@@ -391,7 +391,7 @@ TEST(StKinematics, NaNInfAndHugeInputsGiveNotFiniteNeverNaN) {
   // unreachable task-space poses: the dynamics pass the IK's error on, with finite (zero) outputs
   const auto far = deltaplc_st::F_DeltaDynTask(kGeo, mass, deltaplc_st::F_Vec3(1.5, 0, 0.7),
                                                deltaplc_st::F_Vec3(0, 0, 0), deltaplc_st::F_Vec3(0, 0, 0));
-  EXPECT_EQ(far.Error, E_KinError::Unreachable);
+  EXPECT_EQ(far.Error, E_KinError::KinUnreachable);
   EXPECT_TRUE(all_finite(far));
 }
 
@@ -409,9 +409,9 @@ TEST(StKinematics, JacobianMatchesCentralDifferencesOfIkAndFk) {
     const double rho = 0.35 * std::sqrt(u(0.0, 1.0)), az = u(-kPi, kPi);
     const Vector3d X(rho * std::cos(az), rho * std::sin(az), u(0.6, 0.9));
     const auto ik = deltaplc_st::F_DeltaIk(kGeo, X(0), X(1), X(2));
-    ASSERT_EQ(ik.Error, E_KinError::Ok);
+    ASSERT_EQ(ik.Error, E_KinError::KinOk);
     const auto jac = deltaplc_st::F_DeltaJacobian(kGeo, ik.Theta, to_vec(X));
-    ASSERT_EQ(jac.Error, E_KinError::Ok);
+    ASSERT_EQ(jac.Error, E_KinError::KinOk);
     if (jac.SerialMeasure < 1e-2 || jac.ParallelMeasure < 1e-2) continue;
     ++n;
     const Matrix3d J = from_mat(jac.J);
@@ -423,14 +423,14 @@ TEST(StKinematics, JacobianMatchesCentralDifferencesOfIkAndFk) {
       const Vector3d Xp = X + e, Xm = X - e;
       const auto ip = deltaplc_st::F_DeltaIk(kGeo, Xp(0), Xp(1), Xp(2));
       const auto im = deltaplc_st::F_DeltaIk(kGeo, Xm(0), Xm(1), Xm(2));
-      ASSERT_EQ(ip.Error, E_KinError::Ok);
-      ASSERT_EQ(im.Error, E_KinError::Ok);
+      ASSERT_EQ(ip.Error, E_KinError::KinOk);
+      ASSERT_EQ(im.Error, E_KinError::KinOk);
       dq_dx.col(k) = (from_joint(ip.Theta) - from_joint(im.Theta)) / (2.0 * h);
       const Vector3d q = from_joint(ik.Theta);
       const auto fp = deltaplc_st::F_DeltaFk(kGeo, to_joint(q + e));
       const auto fm = deltaplc_st::F_DeltaFk(kGeo, to_joint(q - e));
-      ASSERT_EQ(fp.Error, E_KinError::Ok);
-      ASSERT_EQ(fm.Error, E_KinError::Ok);
+      ASSERT_EQ(fp.Error, E_KinError::KinOk);
+      ASSERT_EQ(fm.Error, E_KinError::KinOk);
       dx_dq.col(k) = (from_vec(fp.Pos) - from_vec(fm.Pos)) / (2.0 * h);
     }
     worst_ik = std::max(worst_ik, (dq_dx - Jinv).norm() / Jinv.norm());
@@ -510,12 +510,12 @@ std::vector<std::vector<Sample>> random_trajectories(std::size_t count, int per_
       Sample& x = s[static_cast<std::size_t>(k)];
       p.eval(p.T * k / (per_traj - 1), x.q, x.qd, x.qdd);
       const auto fk = deltaplc_st::F_DeltaFk(kGeo, to_joint(x.q));
-      if (fk.Error != E_KinError::Ok) {
+      if (fk.Error != E_KinError::KinOk) {
         ok = false;
         break;
       }
       const auto jac = deltaplc_st::F_DeltaJacobian(kGeo, to_joint(x.q), fk.Pos);
-      ok = jac.Error == E_KinError::Ok && jac.SerialMeasure >= 0.05 && jac.ParallelMeasure >= 0.05 &&
+      ok = jac.Error == E_KinError::KinOk && jac.SerialMeasure >= 0.05 && jac.ParallelMeasure >= 0.05 &&
            from_joint(jac.Jq).minCoeff() > 0.0;
     }
     if (ok) out.push_back(std::move(s));
@@ -542,9 +542,9 @@ TEST(StDynamics, InverseDynamicsMatchesReferenceAlongRandomTrajectories) {
   const auto trajs = random_trajectories(kTrajectories, kSamplesPerTrajectory, 15);
   const sim::RobotParams p = sim::robot_params();  // Kv = 2.3, Fc = 1.3
   const deltaplc_st::ST_DeltaMass m_off = robot_mass_frictionless();
-  deltaplc_st::ST_DeltaMass m_sgn = deltaplc_st::F_DeltaMassRobot();  // friction, exact sgn (ε = 0)
+  deltaplc_st::ST_DeltaMass m_sgn = deltaplc_st::F_DeltaMassRobot(9.81);  // friction, exact sgn (ε = 0)
   m_sgn.FrictionEps = 0.0;
-  const deltaplc_st::ST_DeltaMass m_thesis = deltaplc_st::F_DeltaMassRobot();  // ε = 0.01 rad/s
+  const deltaplc_st::ST_DeltaMass m_thesis = deltaplc_st::F_DeltaMassRobot(9.81);  // ε = 0.01 rad/s
   ASSERT_EQ(m_sgn.ViscousFriction, p.friction.Kv);
   ASSERT_EQ(m_sgn.CoulombFriction, p.friction.Fc);
   const double eps = m_thesis.FrictionEps;
@@ -563,7 +563,7 @@ TEST(StDynamics, InverseDynamicsMatchesReferenceAlongRandomTrajectories) {
 
       // joint space, friction off: total, parts and mass matrix
       const auto dj = deltaplc_st::F_DeltaDynJoint(kGeo, m_off, to_joint(s.q), to_joint(s.qd), to_joint(s.qdd));
-      ASSERT_EQ(dj.Error, E_KinError::Ok);
+      ASSERT_EQ(dj.Error, E_KinError::KinOk);
       w_joint = std::max(w_joint, rel(from_joint(dj.Total), tau_ref));
       const double scale = std::max(tau_ref.cwiseAbs().maxCoeff(), 1.0);
       w_parts = std::max({w_parts, (from_joint(dj.Inertial) - ref.inertial).cwiseAbs().maxCoeff() / scale,
@@ -578,7 +578,7 @@ TEST(StDynamics, InverseDynamicsMatchesReferenceAlongRandomTrajectories) {
 
       // joint space, friction on (exact sgn on both sides)
       const auto djf = deltaplc_st::F_DeltaDynJoint(kGeo, m_sgn, to_joint(s.q), to_joint(s.qd), to_joint(s.qdd));
-      ASSERT_EQ(djf.Error, E_KinError::Ok);
+      ASSERT_EQ(djf.Error, E_KinError::KinOk);
       w_joint_fric = std::max(w_joint_fric, rel(from_joint(djf.Total), tau_ref + fric_sgn));
 
       // task space (eq. 3-37): the platform motion of the same instant from the reference (AD
@@ -586,7 +586,7 @@ TEST(StDynamics, InverseDynamicsMatchesReferenceAlongRandomTrajectories) {
       const sim::TaskMotion tm = sim::task_motion_from_joint(kSimGeo, s.q, s.qd, s.qdd);
       ASSERT_TRUE(tm.ok());
       const auto dt = deltaplc_st::F_DeltaDynTask(kGeo, m_off, to_vec(tm.X), to_vec(tm.Xd), to_vec(tm.Xdd));
-      ASSERT_EQ(dt.Error, E_KinError::Ok);
+      ASSERT_EQ(dt.Error, E_KinError::KinOk);
       w_task = std::max(w_task, rel(from_joint(dt.Total), tau_ref));
       const double qscale = std::max({s.qd.cwiseAbs().maxCoeff(), s.qdd.cwiseAbs().maxCoeff(), 1.0});
       w_task_joint_motion =
@@ -594,13 +594,13 @@ TEST(StDynamics, InverseDynamicsMatchesReferenceAlongRandomTrajectories) {
                     (from_joint(dt.Qd) - s.qd).cwiseAbs().maxCoeff() / qscale,
                     (from_joint(dt.Qdd) - s.qdd).cwiseAbs().maxCoeff() / qscale});
       const auto dtf = deltaplc_st::F_DeltaDynTask(kGeo, m_sgn, to_vec(tm.X), to_vec(tm.Xd), to_vec(tm.Xdd));
-      ASSERT_EQ(dtf.Error, E_KinError::Ok);
+      ASSERT_EQ(dtf.Error, E_KinError::KinOk);
       w_task_fric = std::max(w_task_fric, rel(from_joint(dtf.Total), tau_ref + fric_sgn));
 
       // the thesis's smooth sign (ε = 0.01 rad/s) vs the reference's tanh, where |q̇| ≥ 100 ε:
       // |x/√(x²+ε²) − tanh(x/ε)| ≤ ε²/(2x²) there (tanh is within e^-200 of ±1)
       const auto dth = deltaplc_st::F_DeltaDynJoint(kGeo, m_thesis, to_joint(s.q), to_joint(s.qd), to_joint(s.qdd));
-      ASSERT_EQ(dth.Error, E_KinError::Ok);
+      ASSERT_EQ(dth.Error, E_KinError::KinOk);
       const Vector3d f_ref = sim::friction_torque(p, s.qd, eps);
       for (int i = 0; i < 3; ++i) {
         const double v = std::fabs(s.qd(i));
@@ -640,18 +640,18 @@ TEST(StDynamics, InverseDynamicsMatchesReferenceAlongRandomTrajectories) {
 // the ST's own kinematics supply the task motion (Ẋ and Ẍ reported by F_DeltaDynJoint).
 TEST(StDynamics, JointAndTaskFormsAgree) {
   const auto trajs = random_trajectories(20, 101, 16);
-  const deltaplc_st::ST_DeltaMass m = deltaplc_st::F_DeltaMassRobot();
+  const deltaplc_st::ST_DeltaMass m = deltaplc_st::F_DeltaMassRobot(9.81);
   double worst = 0.0, worst_simp = 0.0;
   for (const auto& traj : trajs) {
     for (const Sample& s : traj) {
       const auto dj = deltaplc_st::F_DeltaDynJoint(kGeo, m, to_joint(s.q), to_joint(s.qd), to_joint(s.qdd));
-      ASSERT_EQ(dj.Error, E_KinError::Ok);
+      ASSERT_EQ(dj.Error, E_KinError::KinOk);
       const auto dt = deltaplc_st::F_DeltaDynTask(kGeo, m, dj.Pos, dj.Vel, dj.Acc);
-      ASSERT_EQ(dt.Error, E_KinError::Ok);
+      ASSERT_EQ(dt.Error, E_KinError::KinOk);
       worst = std::max(worst, rel(from_joint(dt.Total), from_joint(dj.Total)));
       const auto sj = deltaplc_st::F_DeltaDynSimpJoint(kGeo, m, to_joint(s.q), to_joint(s.qd), to_joint(s.qdd));
       const auto st = deltaplc_st::F_DeltaDynSimpTask(kGeo, m, sj.Pos, sj.Vel, sj.Acc);
-      ASSERT_EQ(st.Error, E_KinError::Ok);
+      ASSERT_EQ(st.Error, E_KinError::KinOk);
       worst_simp = std::max(worst_simp, rel(from_joint(st.Total), from_joint(sj.Total)));
     }
   }

@@ -31,7 +31,7 @@ constexpr Case kPath2Friction{-0.05, 0.2, 0.05, -0.2, true};
 constexpr double kA = 0.125;
 
 ST_DeltaMass model_mass(const Case& c) {
-  ST_DeltaMass m = F_DeltaMassRobot();
+  ST_DeltaMass m = F_DeltaMassRobot(9.81);
   if (!c.friction) {
     m.ViscousFriction = 0.0;
     m.CoulombFriction = 0.0;
@@ -56,9 +56,9 @@ Optimum run_fb(const Case& c, bool fixed = false, double af = 0.5) {
   fb.FixedAf = fixed;
   fb.Af = af;
   fb.UseFriction = c.friction;
-  fb.Geo = F_DeltaGeometryThesis();
-  fb.Mass = F_DeltaMassRobot();
-  fb.Limits = F_PlanLimitsThesis();
+  fb.Geo = F_DeltaGeometryThesis(1.0);
+  fb.Mass = F_DeltaMassRobot(9.81);
+  fb.Limits = F_PlanLimitsThesis(1.0e-3);
   fb.StepsPerCall = 0;
   fb.body();
   EXPECT_TRUE(fb.Done);
@@ -72,7 +72,7 @@ Optimum run_fb(const Case& c, bool fixed = false, double af = 0.5) {
 double worst_ratio(const Case& c, double af, double t, double tau_max, double vel_max, double acc_max,
                    int per_segment, bool uniform = false, int n_uniform = 0) {
   const ST_EllipsePath path = F_EllipsePathMake(F_Vec3(c.x1, c.y1, 0.75), F_Vec3(c.x2, c.y2, 0.75), 0.025);
-  const ST_DeltaGeometry geo = F_DeltaGeometryThesis();
+  const ST_DeltaGeometry geo = F_DeltaGeometryThesis(1.0);
   const ST_DeltaMass mass = model_mass(c);
   std::vector<double> us;
   if (uniform) {
@@ -87,7 +87,7 @@ double worst_ratio(const Case& c, double af, double t, double tau_max, double ve
   for (double u : us) {
     const ST_TrajPoint tp = F_EllipseAtTime(path, E_MotionLaw::LawModifiedSine, kA, af, t, u * t);
     const ST_DeltaDynResult d = F_DeltaDynTask(geo, mass, tp.Pos, tp.Vel, tp.Acc);
-    EXPECT_EQ(d.Error, E_KinError::Ok);
+    EXPECT_EQ(d.Error, E_KinError::KinOk);
     for (int i = 1; i <= 3; ++i) {
       worst = std::max(worst, std::fabs(d.Total[i]) / tau_max);
       worst = std::max(worst, std::fabs(d.Qd[i]) / vel_max);
@@ -102,11 +102,11 @@ struct Bounds {
   double tau, vel, acc;
 };
 Bounds derated() {
-  const ST_PlanLimits l = F_PlanLimitsThesis();
+  const ST_PlanLimits l = F_PlanLimitsThesis(1.0e-3);
   return {l.TorqueMax * (1 - l.Margin), l.VelMax * (1 - l.Margin), l.AccMax * (1 - l.Margin)};
 }
 Bounds full_limits() {
-  const ST_PlanLimits l = F_PlanLimitsThesis();
+  const ST_PlanLimits l = F_PlanLimitsThesis(1.0e-3);
   return {l.TorqueMax, l.VelMax, l.AccMax};
 }
 

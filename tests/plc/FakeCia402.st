@@ -76,7 +76,7 @@ K := TwoPi / (16.0 * 131072.0);
 Pitch := TwoPi / 16.0;
 IF NOT Started THEN
     Started := TRUE;
-    State := E_Cia402State#Cia402NotReady;
+    State := Cia402NotReady;
     PrevTheta := Theta;
     PrevCounts := CountOffset + LREAL_TO_DINT(Theta / K);
 END_IF;
@@ -97,57 +97,57 @@ END_IF;
 NewState := State;
 IF NOT Stuck THEN
     Cycles := Cycles + 1;
-    IF FaultLatched AND (State <> E_Cia402State#Cia402Fault) AND (State <> E_Cia402State#Cia402FaultReactionActive) THEN
-        NewState := E_Cia402State#Cia402FaultReactionActive;
+    IF FaultLatched AND (State <> Cia402Fault) AND (State <> Cia402FaultReactionActive) THEN
+        NewState := Cia402FaultReactionActive;
     ELSE
         CASE State OF
-            E_Cia402State#Cia402NotReady:
+            Cia402NotReady:
                 IF Cycles > InitCycles THEN
-                    NewState := E_Cia402State#Cia402SwitchOnDisabled;
+                    NewState := Cia402SwitchOnDisabled;
                 END_IF;
-            E_Cia402State#Cia402SwitchOnDisabled:
+            Cia402SwitchOnDisabled:
                 IF (Cw AND WORD#16#0087) = WORD#16#0006 THEN
-                    NewState := E_Cia402State#Cia402ReadyToSwitchOn;     (* 2 shutdown *)
+                    NewState := Cia402ReadyToSwitchOn;     (* 2 shutdown *)
                 END_IF;
-            E_Cia402State#Cia402ReadyToSwitchOn:
+            Cia402ReadyToSwitchOn:
                 IF (Cw AND WORD#16#0082) = WORD#0 OR (Cw AND WORD#16#0086) = WORD#16#0002 THEN
-                    NewState := E_Cia402State#Cia402SwitchOnDisabled;    (* 7 *)
+                    NewState := Cia402SwitchOnDisabled;    (* 7 *)
                 ELSIF (Cw AND WORD#16#008F) = WORD#16#0007 THEN
-                    NewState := E_Cia402State#Cia402SwitchedOn;          (* 3 switch on *)
+                    NewState := Cia402SwitchedOn;          (* 3 switch on *)
                 END_IF;
-            E_Cia402State#Cia402SwitchedOn:
+            Cia402SwitchedOn:
                 IF (Cw AND WORD#16#0082) = WORD#0 OR (Cw AND WORD#16#0086) = WORD#16#0002 THEN
-                    NewState := E_Cia402State#Cia402SwitchOnDisabled;    (* 10 *)
+                    NewState := Cia402SwitchOnDisabled;    (* 10 *)
                 ELSIF (Cw AND WORD#16#0087) = WORD#16#0006 THEN
-                    NewState := E_Cia402State#Cia402ReadyToSwitchOn;     (* 6 *)
+                    NewState := Cia402ReadyToSwitchOn;     (* 6 *)
                 ELSIF (Cw AND WORD#16#008F) = WORD#16#000F THEN
-                    NewState := E_Cia402State#Cia402OperationEnabled;    (* 4 enable operation *)
+                    NewState := Cia402OperationEnabled;    (* 4 enable operation *)
                 END_IF;
-            E_Cia402State#Cia402OperationEnabled:
+            Cia402OperationEnabled:
                 IF (Cw AND WORD#16#0082) = WORD#0 THEN
-                    NewState := E_Cia402State#Cia402SwitchOnDisabled;    (* 9 *)
+                    NewState := Cia402SwitchOnDisabled;    (* 9 *)
                 ELSIF (Cw AND WORD#16#0086) = WORD#16#0002 THEN
-                    NewState := E_Cia402State#Cia402QuickStopActive;     (* 11 *)
+                    NewState := Cia402QuickStopActive;     (* 11 *)
                     QsCount := 0;
                 ELSIF (Cw AND WORD#16#0087) = WORD#16#0006 THEN
-                    NewState := E_Cia402State#Cia402ReadyToSwitchOn;     (* 8 *)
+                    NewState := Cia402ReadyToSwitchOn;     (* 8 *)
                 ELSIF (Cw AND WORD#16#008F) = WORD#16#0007 THEN
-                    NewState := E_Cia402State#Cia402SwitchedOn;          (* 5 *)
+                    NewState := Cia402SwitchedOn;          (* 5 *)
                 END_IF;
-            E_Cia402State#Cia402QuickStopActive:
+            Cia402QuickStopActive:
                 QsCount := QsCount + 1;
                 IF (Cw AND WORD#16#0082) = WORD#0 THEN
-                    NewState := E_Cia402State#Cia402SwitchOnDisabled;    (* 12 disable voltage *)
+                    NewState := Cia402SwitchOnDisabled;    (* 12 disable voltage *)
                 ELSIF (QuickStopOption = 2) AND (QsCount >= QuickStopCycles) THEN
-                    NewState := E_Cia402State#Cia402SwitchOnDisabled;    (* 12 stop finished *)
+                    NewState := Cia402SwitchOnDisabled;    (* 12 stop finished *)
                 ELSIF (QuickStopOption = 6) AND ((Cw AND WORD#16#008F) = WORD#16#000F) THEN
-                    NewState := E_Cia402State#Cia402OperationEnabled;    (* 16 *)
+                    NewState := Cia402OperationEnabled;    (* 16 *)
                 END_IF;
-            E_Cia402State#Cia402FaultReactionActive:
-                NewState := E_Cia402State#Cia402Fault;                   (* 14 *)
-            E_Cia402State#Cia402Fault:
+            Cia402FaultReactionActive:
+                NewState := Cia402Fault;                   (* 14 *)
+            Cia402Fault:
                 IF Edge7 AND NOT Persistent THEN
-                    NewState := E_Cia402State#Cia402SwitchOnDisabled;    (* 15 *)
+                    NewState := Cia402SwitchOnDisabled;    (* 15 *)
                     FaultLatched := FALSE;
                 END_IF;
         END_CASE;
@@ -183,21 +183,21 @@ ELSE
 END_IF;
 
 CASE State OF
-    E_Cia402State#Cia402NotReady:           Sw := WORD#16#0000;
-    E_Cia402State#Cia402SwitchOnDisabled:   Sw := WORD#16#0250;
-    E_Cia402State#Cia402ReadyToSwitchOn:    Sw := WORD#16#0231;
-    E_Cia402State#Cia402SwitchedOn:         Sw := WORD#16#0233;
-    E_Cia402State#Cia402OperationEnabled:   Sw := WORD#16#1237;
-    E_Cia402State#Cia402QuickStopActive:    Sw := WORD#16#0217;
-    E_Cia402State#Cia402FaultReactionActive: Sw := WORD#16#021F;
-    E_Cia402State#Cia402Fault:              Sw := WORD#16#0218;
+    Cia402NotReady:           Sw := WORD#16#0000;
+    Cia402SwitchOnDisabled:   Sw := WORD#16#0250;
+    Cia402ReadyToSwitchOn:    Sw := WORD#16#0231;
+    Cia402SwitchedOn:         Sw := WORD#16#0233;
+    Cia402OperationEnabled:   Sw := WORD#16#1237;
+    Cia402QuickStopActive:    Sw := WORD#16#0217;
+    Cia402FaultReactionActive: Sw := WORD#16#021F;
+    Cia402Fault:              Sw := WORD#16#0218;
 END_CASE;
 Tx.Statusword := Sw;
 Tx.ModesDisplay := Mode;
 Tx.PositionActual := Counts;
 Tx.VelocityActual := LREAL_TO_DINT(DINT_TO_LREAL(Counts - PrevCounts) / CycleTime);
 Tx.TorqueActual := AppliedTorque;
-IF (State = E_Cia402State#Cia402Fault) OR (State = E_Cia402State#Cia402FaultReactionActive) THEN
+IF (State = Cia402Fault) OR (State = Cia402FaultReactionActive) THEN
     Tx.ErrorCode := ErrorCode;
 ELSE
     Tx.ErrorCode := WORD#0;
@@ -214,7 +214,7 @@ IF (Theta - MarkTheta) < 2048.0 * K THEN
 END_IF;
 Tx.TouchProbeStatus := TpStatus;
 Tx.TouchProbePos := TpValue;
-IF (State = E_Cia402State#Cia402OperationEnabled) AND (Mode = SINT#10) THEN
+IF (State = Cia402OperationEnabled) AND (Mode = SINT#10) THEN
     AppliedTorque := Rx.TargetTorque;
 ELSE
     AppliedTorque := 0;
@@ -247,13 +247,13 @@ VAR
     Theta      : T_Joint3;            (* true joint angles, rad *)
 END_VAR
 IF Follow THEN
-    IF (D1.State = E_Cia402State#Cia402OperationEnabled) AND (D1.Tx.ModesDisplay = SINT#10) THEN
+    IF (D1.State = Cia402OperationEnabled) AND (D1.Tx.ModesDisplay = SINT#10) THEN
         Theta[1] := Theta[1] + (CmdQ[1] - Q[1]);
     END_IF;
-    IF (D2.State = E_Cia402State#Cia402OperationEnabled) AND (D2.Tx.ModesDisplay = SINT#10) THEN
+    IF (D2.State = Cia402OperationEnabled) AND (D2.Tx.ModesDisplay = SINT#10) THEN
         Theta[2] := Theta[2] + (CmdQ[2] - Q[2]);
     END_IF;
-    IF (D3.State = E_Cia402State#Cia402OperationEnabled) AND (D3.Tx.ModesDisplay = SINT#10) THEN
+    IF (D3.State = Cia402OperationEnabled) AND (D3.Tx.ModesDisplay = SINT#10) THEN
         Theta[3] := Theta[3] + (CmdQ[3] - Q[3]);
     END_IF;
 END_IF;

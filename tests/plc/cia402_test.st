@@ -3,21 +3,21 @@
    fake drive of FakeCia402.st. *)
 
 TEST 'F_Cia402State decodes every state with the 0x4F / 0x6F masks, extra bits ignored'
-    ASSERT_TRUE(F_Cia402State(WORD#16#0000) = E_Cia402State#Cia402NotReady);
-    ASSERT_TRUE(F_Cia402State(WORD#16#0040) = E_Cia402State#Cia402SwitchOnDisabled);
-    ASSERT_TRUE(F_Cia402State(WORD#16#FE70) = E_Cia402State#Cia402SwitchOnDisabled, 'bit 5 and high bits do not matter');
-    ASSERT_TRUE(F_Cia402State(WORD#16#0021) = E_Cia402State#Cia402ReadyToSwitchOn);
-    ASSERT_TRUE(F_Cia402State(WORD#16#0231) = E_Cia402State#Cia402ReadyToSwitchOn);
-    ASSERT_TRUE(F_Cia402State(WORD#16#0023) = E_Cia402State#Cia402SwitchedOn);
-    ASSERT_TRUE(F_Cia402State(WORD#16#0027) = E_Cia402State#Cia402OperationEnabled);
-    ASSERT_TRUE(F_Cia402State(WORD#16#1637) = E_Cia402State#Cia402OperationEnabled);
-    ASSERT_TRUE(F_Cia402State(WORD#16#0007) = E_Cia402State#Cia402QuickStopActive);
-    ASSERT_TRUE(F_Cia402State(WORD#16#000F) = E_Cia402State#Cia402FaultReactionActive);
-    ASSERT_TRUE(F_Cia402State(WORD#16#002F) = E_Cia402State#Cia402FaultReactionActive);
-    ASSERT_TRUE(F_Cia402State(WORD#16#0008) = E_Cia402State#Cia402Fault);
-    ASSERT_TRUE(F_Cia402State(WORD#16#0228) = E_Cia402State#Cia402Fault);
-    ASSERT_TRUE(F_Cia402State(WORD#16#0001) = E_Cia402State#Cia402NotReady, 'no valid pattern');
-    ASSERT_TRUE(F_Cia402State(WORD#16#0063) = E_Cia402State#Cia402NotReady, 'bit 6 with switched on is not a state');
+    ASSERT_TRUE(F_Cia402State(WORD#16#0000) = Cia402NotReady);
+    ASSERT_TRUE(F_Cia402State(WORD#16#0040) = Cia402SwitchOnDisabled);
+    ASSERT_TRUE(F_Cia402State(WORD#16#FE70) = Cia402SwitchOnDisabled, 'bit 5 and high bits do not matter');
+    ASSERT_TRUE(F_Cia402State(WORD#16#0021) = Cia402ReadyToSwitchOn);
+    ASSERT_TRUE(F_Cia402State(WORD#16#0231) = Cia402ReadyToSwitchOn);
+    ASSERT_TRUE(F_Cia402State(WORD#16#0023) = Cia402SwitchedOn);
+    ASSERT_TRUE(F_Cia402State(WORD#16#0027) = Cia402OperationEnabled);
+    ASSERT_TRUE(F_Cia402State(WORD#16#1637) = Cia402OperationEnabled);
+    ASSERT_TRUE(F_Cia402State(WORD#16#0007) = Cia402QuickStopActive);
+    ASSERT_TRUE(F_Cia402State(WORD#16#000F) = Cia402FaultReactionActive);
+    ASSERT_TRUE(F_Cia402State(WORD#16#002F) = Cia402FaultReactionActive);
+    ASSERT_TRUE(F_Cia402State(WORD#16#0008) = Cia402Fault);
+    ASSERT_TRUE(F_Cia402State(WORD#16#0228) = Cia402Fault);
+    ASSERT_TRUE(F_Cia402State(WORD#16#0001) = Cia402NotReady, 'no valid pattern');
+    ASSERT_TRUE(F_Cia402State(WORD#16#0063) = Cia402NotReady, 'bit 6 with switched on is not a state');
 END_TEST
 
 TEST 'F_TorqueToPermille scales, clamps, and gives 0 for NaN, infinity and bad scaling'
@@ -104,7 +104,7 @@ TEST 'enable sequence: shutdown -> switch on -> enable operation, torque only wh
     L();
     L();
     L();
-    ASSERT_TRUE(L.Fake.State = E_Cia402State#Cia402SwitchOnDisabled, 'the drive finished its initialisation');
+    ASSERT_TRUE(L.Fake.State = Cia402SwitchOnDisabled, 'the drive finished its initialisation');
     ASSERT_EQ(L.Plc.Out.Controlword, WORD#16#0000, 'disabled: disable voltage');
     ASSERT_EQ(L.Plc.Out.TargetTorque, 0);
     L.Enable := TRUE;
@@ -123,7 +123,7 @@ TEST 'enable sequence: shutdown -> switch on -> enable operation, torque only wh
     END_FOR;
     ASSERT_TRUE(Seen06 AND Seen07 AND Seen0F);
     ASSERT_FALSE(TorqueEarly, 'no torque before Operation enabled');
-    ASSERT_TRUE(L.Fake.State = E_Cia402State#Cia402OperationEnabled);
+    ASSERT_TRUE(L.Fake.State = Cia402OperationEnabled);
     ASSERT_TRUE(L.Plc.Enabled);
     ASSERT_EQ(L.Plc.Out.ModesOfOperation, SINT#10);
     ASSERT_EQ(L.Plc.Out.TargetTorque, 275, '10 N*m of 36.358 N*m');
@@ -135,7 +135,7 @@ TEST 'enable sequence: shutdown -> switch on -> enable operation, torque only wh
     ASSERT_EQ(L.Plc.Out.Controlword, WORD#16#0000);
     ASSERT_EQ(L.Plc.Out.TargetTorque, 0, 'torque removed in the cycle Enable falls');
     L();
-    ASSERT_TRUE(L.Fake.State = E_Cia402State#Cia402SwitchOnDisabled);
+    ASSERT_TRUE(L.Fake.State = Cia402SwitchOnDisabled);
 END_TEST
 
 TEST 'enable waits while the drive is not ready to switch on'
@@ -165,9 +165,9 @@ TEST 'quick stop: 0x0002 at once, no torque in the same cycle; option 2 ends in 
     ASSERT_EQ(L.Plc.Out.Controlword, WORD#16#0002);
     ASSERT_EQ(L.Plc.Out.TargetTorque, 0);
     ASSERT_FALSE(L.Plc.TorqueAllowed);
-    ASSERT_TRUE(L.Fake.State = E_Cia402State#Cia402QuickStopActive);
+    ASSERT_TRUE(L.Fake.State = Cia402QuickStopActive);
     FOR I := 1 TO 5 DO L(); END_FOR;
-    ASSERT_TRUE(L.Fake.State = E_Cia402State#Cia402SwitchOnDisabled);
+    ASSERT_TRUE(L.Fake.State = Cia402SwitchOnDisabled);
     ASSERT_EQ(L.Plc.Out.Controlword, WORD#16#0002, 'quick stop held while requested');
     ASSERT_FALSE(L.Plc.Error, 'no enable timeout during a quick stop');
     (* release: the sequence runs again *)
@@ -183,7 +183,7 @@ TEST 'quick stop option 6: released by disable voltage, then enabled again'
     FOR I := 1 TO 10 DO L(); END_FOR;
     L.QuickStop := TRUE;
     FOR I := 1 TO 10 DO L(); END_FOR;
-    ASSERT_TRUE(L.Fake.State = E_Cia402State#Cia402QuickStopActive, 'option 6 holds');
+    ASSERT_TRUE(L.Fake.State = Cia402QuickStopActive, 'option 6 holds');
     L.QuickStop := FALSE;
     L();
     ASSERT_EQ(L.Plc.Out.Controlword, WORD#16#0000, 'leave Quick stop active with disable voltage');
@@ -201,13 +201,13 @@ TEST 'fault: no torque, fault reset makes the 0 -> 1 edge of bit 7, then the dri
     L();
     L();
     L();
-    ASSERT_TRUE(L.Fake.State = E_Cia402State#Cia402Fault);
+    ASSERT_TRUE(L.Fake.State = Cia402Fault);
     ASSERT_TRUE(L.Plc.Fault);
     ASSERT_FALSE(L.Plc.Enabled);
     ASSERT_EQ(L.Plc.Out.TargetTorque, 0);
     ASSERT_EQ(L.Plc.Out.Controlword AND WORD#16#0080, WORD#0, 'no reset without FaultReset');
     FOR I := 1 TO 20 DO L(); END_FOR;
-    ASSERT_TRUE(L.Fake.State = E_Cia402State#Cia402Fault, 'a fault stays until reset');
+    ASSERT_TRUE(L.Fake.State = Cia402Fault, 'a fault stays until reset');
     ASSERT_EQ(L.Fake.ResetEdges, 0);
     L.Fake.InjectFault := FALSE;
     L.FaultReset := TRUE;
@@ -256,11 +256,11 @@ TEST 'enable timeout when the drive does not follow; cleared when Enable falls'
     ASSERT_FALSE(L.Plc.Error, 'within EnableTimeout = 1 s');
     FOR I := 1 TO 10 DO L(); END_FOR;
     ASSERT_TRUE(L.Plc.Error);
-    ASSERT_TRUE(L.Plc.ErrorID = E_MotionError#ErrDriveEnableTimeout);
+    ASSERT_TRUE(L.Plc.ErrorID = ErrDriveEnableTimeout);
     L.Enable := FALSE;
     L();
     ASSERT_FALSE(L.Plc.Error);
-    ASSERT_TRUE(L.Plc.ErrorID = E_MotionError#MotionOk);
+    ASSERT_TRUE(L.Plc.ErrorID = MotionOk);
 END_TEST
 
 TEST 'touch probe: function 0x0015 while armed, latch reported only while armed'

@@ -23,7 +23,7 @@ VAR
     R      : FB_FakeRobot;
     Power  : FB_GroupPower;
     Home   : FB_GroupHome;
-    Move   : FB_MovePickPlace;
+    MoveCmd : FB_MovePickPlace;
     Jog    : FB_Jog;
     Stop   : FB_GroupStop;
     Reset  : FB_GroupReset;
@@ -50,7 +50,7 @@ VAR
 END_VAR
 IF NOT Init THEN
     Init := TRUE;
-    G.Config := F_GroupConfigThesis();
+    G.Config := F_GroupConfigThesis(0.001);
     P1 := F_Vec3(0.15, 0.0, 0.75);
     P2 := F_Vec3(-0.15, 0.0, 0.75);
 END_IF;
@@ -83,7 +83,7 @@ FOR I := 1 TO Cyc DO
     END_IF;
     Power(AxesGroup := G, Enable := PowerOn);
     Home(AxesGroup := G, Execute := HomeEx, ForceSearch := ForceSearch);
-    Move(AxesGroup := G, Execute := MoveEx, P1 := P1, P2 := P2, Height := Height, MotionTime := MotionTime,
+    MoveCmd(AxesGroup := G, Execute := MoveEx, P1 := P1, P2 := P2, Height := Height, MotionTime := MotionTime,
          Dwell := Dwell, Cycles := Cycles);
     Jog(AxesGroup := G, Execute := JogEx, Mode := JogMode, Axis := JogAxis, Velocity := JogVel);
     Stop(AxesGroup := G, Execute := StopEx, StopTime := StopTime);
@@ -104,7 +104,7 @@ FOR I := 1 TO Cyc DO
         AND (K.Out1.Controlword = WORD#16#0002) AND (K.Out2.Controlword = WORD#16#0002)
         AND (K.Out3.Controlword = WORD#16#0002)
         AND (G.Torque[1] = 0.0) AND (G.Torque[2] = 0.0) AND (G.Torque[3] = 0.0)
-        AND (G.State = E_GroupState#GroupErrorStop) AND K.TorqueOff;
+        AND (G.State = GroupErrorStop) AND K.TorqueOff;
     IF (M = 1) AND (I > 20) AND Home.Done THEN
         EXIT;
     ELSIF (M = 2) AND (I > 4) AND (Reset.Done OR Reset.Error) THEN
@@ -112,7 +112,7 @@ FOR I := 1 TO Cyc DO
     END_IF;
 END_FOR;
 IF M = 1 THEN
-    ReadyOk := Home.Done AND G.Ready AND (G.State = E_GroupState#GroupStandby);
+    ReadyOk := Home.Done AND G.Ready AND (G.State = GroupStandby);
     HomeEx := FALSE;
 ELSIF M = 2 THEN
     ResetOk := Reset.Done;
@@ -141,8 +141,8 @@ TEST 'start-up (fig. 4-6): power on -> CiA 402 enable -> joint hold; nothing mov
     VAR Rig : FB_Rig; Saw06, Saw07 : BOOL; END_VAR
     Rig.R.Theta[1] := 0.3;
     Rig(N := 5);
-    ASSERT_TRUE(Rig.G.State = E_GroupState#GroupDisabled);
-    ASSERT_TRUE(Rig.G.Phase = E_RobotPhase#PhasePowerUp);
+    ASSERT_TRUE(Rig.G.State = GroupDisabled);
+    ASSERT_TRUE(Rig.G.Phase = PhasePowerUp);
     ASSERT_EQ(Rig.K.Out1.Controlword, WORD#0);
     ASSERT_EQ(Rig.MaxTorqueOut, 0);
     Rig.PowerOn := TRUE;
@@ -150,20 +150,20 @@ TEST 'start-up (fig. 4-6): power on -> CiA 402 enable -> joint hold; nothing mov
         Rig(N := 1);
         IF Rig.K.Out2.Controlword = WORD#16#0006 THEN Saw06 := TRUE; END_IF;
         IF Rig.K.Out2.Controlword = WORD#16#0007 THEN Saw07 := TRUE; END_IF;
-        IF Rig.G.State = E_GroupState#GroupDisabled THEN
-            ASSERT_TRUE(Rig.G.Phase = E_RobotPhase#PhaseEnabling);
+        IF Rig.G.State = GroupDisabled THEN
+            ASSERT_TRUE(Rig.G.Phase = PhaseEnabling);
             ASSERT_TRUE(Rig.Power.Busy);
         END_IF;
     END_FOR;
     ASSERT_TRUE(Saw06 AND Saw07, 'shutdown and switch on were sent');
-    ASSERT_TRUE(Rig.G.State = E_GroupState#GroupStandby);
-    ASSERT_TRUE(Rig.G.Phase = E_RobotPhase#PhaseJointHold);
-    ASSERT_TRUE(Rig.G.Ctrl = E_CtrlMode#CtrlJointPid);
+    ASSERT_TRUE(Rig.G.State = GroupStandby);
+    ASSERT_TRUE(Rig.G.Phase = PhaseJointHold);
+    ASSERT_TRUE(Rig.G.Ctrl = CtrlJointPid);
     ASSERT_TRUE(Rig.Power.Status);
     ASSERT_TRUE(Rig.G.PowerOn);
     ASSERT_FALSE(Rig.G.Homed OR Rig.G.Ready);
-    ASSERT_TRUE(Rig.R.D1.State = E_Cia402State#Cia402OperationEnabled);
-    ASSERT_TRUE(Rig.R.D3.State = E_Cia402State#Cia402OperationEnabled);
+    ASSERT_TRUE(Rig.R.D1.State = Cia402OperationEnabled);
+    ASSERT_TRUE(Rig.R.D3.State = Cia402OperationEnabled);
     ASSERT_EQ(Rig.K.Out3.Controlword, WORD#16#000F);
     ASSERT_NEAR(Rig.R.Theta[1], 0.3, 1.0E-9, 'held where it was');
     ASSERT_NEAR(Rig.G.Q[1], 0.0, 1.0E-5, 'before homing the angles are relative to the enable');
@@ -177,9 +177,9 @@ TEST 'homing with the default configuration: switch, index, offset, origin, comp
     MinTheta := 10.0;
     FOR J := 1 TO 20000 DO
         Rig(N := 1);
-        IF Rig.G.Phase = E_RobotPhase#PhaseHomingSearch THEN SawSearch := TRUE; END_IF;
-        IF Rig.G.Phase = E_RobotPhase#PhaseHomingIndex THEN SawIndex := TRUE; END_IF;
-        IF Rig.G.Phase = E_RobotPhase#PhaseToOrigin THEN SawOrigin := TRUE; END_IF;
+        IF Rig.G.Phase = PhaseHomingSearch THEN SawSearch := TRUE; END_IF;
+        IF Rig.G.Phase = PhaseHomingIndex THEN SawIndex := TRUE; END_IF;
+        IF Rig.G.Phase = PhaseToOrigin THEN SawOrigin := TRUE; END_IF;
         MinTheta := MIN(MinTheta, Rig.R.Theta[2]);
         IF Rig.Home.Done THEN EXIT; END_IF;
         ASSERT_TRUE(Rig.Home.Busy, 'Busy until Done');
@@ -189,9 +189,9 @@ TEST 'homing with the default configuration: switch, index, offset, origin, comp
     ASSERT_LT(MinTheta, -0.65, 'the arm reached its negative (lower) limit switch');
     ASSERT_GT(MinTheta, -0.70, 'and stopped right after it');
     ASSERT_TRUE(Rig.G.Homed AND Rig.G.Ready);
-    ASSERT_TRUE(Rig.G.State = E_GroupState#GroupStandby);
-    ASSERT_TRUE(Rig.G.Phase = E_RobotPhase#PhaseReady);
-    ASSERT_TRUE(Rig.G.Ctrl = E_CtrlMode#CtrlComputedTorque);
+    ASSERT_TRUE(Rig.G.State = GroupStandby);
+    ASSERT_TRUE(Rig.G.Phase = PhaseReady);
+    ASSERT_TRUE(Rig.G.Ctrl = CtrlComputedTorque);
     (* the offset: the PLC's angles are now the true ones (quantisation 3 urad) *)
     ASSERT_NEAR(Rig.G.Q[1], Rig.R.Theta[1], 1.0E-5);
     ASSERT_NEAR(Rig.G.Q[2], Rig.R.Theta[2], 1.0E-5);
@@ -207,7 +207,7 @@ TEST 'homing with the default configuration: switch, index, offset, origin, comp
     (* stays put under computed torque *)
     Rig(N := 500);
     ASSERT_NEAR(Rig.G.Pos.Z, 0.7, 1.0E-4);
-    ASSERT_TRUE(Rig.G.State = E_GroupState#GroupStandby);
+    ASSERT_TRUE(Rig.G.State = GroupStandby);
 END_TEST
 
 TEST 'homing with the index from 0x60FD bit 2 (no touch probe) gives the same reference within one cycle of travel'
@@ -238,8 +238,8 @@ TEST 'homing fails without a switch within SearchRange: GroupErrorStop, ErrHomin
         IF F.Home.Error THEN EXIT; END_IF;
     END_FOR;
     ASSERT_TRUE(F.Home.Error);
-    ASSERT_EQ(F.Home.ErrorID, E_MotionError#ErrHomingFailed);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupErrorStop);
+    ASSERT_EQ(F.Home.ErrorID, ErrHomingFailed);
+    ASSERT_TRUE(F.G.State = GroupErrorStop);
     ASSERT_FALSE(F.G.Homed);
     ASSERT_EQ(F.K.Out1.TargetTorque, 0);
 END_TEST
@@ -249,14 +249,14 @@ TEST 'Cartesian jog moves the platform along z only, ramps, stops when Execute f
     VAR Z0 : LREAL; END_VAR
     F(DoReady := TRUE);
     ASSERT_TRUE(F.ReadyOk);
-    F.JogMode := E_JogMode#JogCartesian;
+    F.JogMode := JogCartesian;
     F.JogAxis := 3;
     F.JogVel := 0.1;
     F.JogEx := TRUE;
     Z0 := F.G.CmdPos.Z;
     F(N := 1);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupMoving);
-    ASSERT_TRUE(F.G.Phase = E_RobotPhase#PhaseManual);
+    ASSERT_TRUE(F.G.State = GroupMoving);
+    ASSERT_TRUE(F.G.Phase = PhaseManual);
     F(N := 500);
     (* ramp 0.1 s at 1 m/s^2, then 0.1 m/s *)
     ASSERT_NEAR(F.G.CmdPos.Z - Z0, 0.1 * 0.5 - 0.005, 2.0E-4);
@@ -266,7 +266,7 @@ TEST 'Cartesian jog moves the platform along z only, ramps, stops when Execute f
     F(N := 1);
     ASSERT_TRUE(F.Jog.Busy, 'ramping down');
     F(N := 150);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStandby);
+    ASSERT_TRUE(F.G.State = GroupStandby);
     Z0 := F.G.CmdPos.Z;
     F(N := 10);
     ASSERT_EQ(F.G.CmdPos.Z, Z0, 'at rest');
@@ -278,14 +278,14 @@ TEST 'Cartesian jog moves the platform along z only, ramps, stops when Execute f
     ASSERT_TRUE(F.Jog.Busy, 'holding, not an error');
     ASSERT_LE(F.G.CmdPos.Z, 0.9);
     ASSERT_GT(F.G.CmdPos.Z, 0.899);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupMoving);
+    ASSERT_TRUE(F.G.State = GroupMoving);
 END_TEST
 
 TEST 'joint jog under computed torque follows the joint; the counter of drive 3 wraps on the way'
     VAR Q30 : LREAL; END_VAR
     F(DoReady := TRUE);
     ASSERT_TRUE(F.ReadyOk);
-    F.JogMode := E_JogMode#JogJoint;
+    F.JogMode := JogJoint;
     F.JogAxis := 3;
     F.JogVel := 0.2;
     Q30 := F.G.Q[3];
@@ -293,7 +293,7 @@ TEST 'joint jog under computed torque follows the joint; the counter of drive 3 
     F(N := 600);
     F.JogEx := FALSE;
     F(N := 300);
-    ASSERT_TRUE(F.Jog.Done OR (F.G.State = E_GroupState#GroupStandby));
+    ASSERT_TRUE(F.Jog.Done OR (F.G.State = GroupStandby));
     ASSERT_GT(F.G.Q[3] - Q30, 0.09);
     ASSERT_LT(F.R.D3.Tx.PositionActual, 0, 'the DINT counter wrapped');
     ASSERT_NEAR(F.G.Q[3], F.R.Theta[3], 1.0E-5, 'the angle is continuous across the wrap');
@@ -304,7 +304,7 @@ END_TEST
 TEST 'joint jog before homing, and never further into an active limit switch'
     F.PowerOn := TRUE;
     F(N := 20);
-    F.JogMode := E_JogMode#JogJoint;
+    F.JogMode := JogJoint;
     F.JogAxis := 1;
     F.JogVel := -0.3;
     F.JogEx := TRUE;
@@ -312,7 +312,7 @@ TEST 'joint jog before homing, and never further into an active limit switch'
     ASSERT_TRUE(F.Jog.AtLimit, 'held at the switch');
     ASSERT_LE(F.R.Theta[1], -0.65);
     ASSERT_GT(F.R.Theta[1], -0.66);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupMoving, 'no error: the switch was expected');
+    ASSERT_TRUE(F.G.State = GroupMoving, 'no error: the switch was expected');
     F.JogEx := FALSE;
     F(N := 5);
     F.JogVel := 0.3;
@@ -330,9 +330,9 @@ TEST 'pick-and-place: plan request, approach, strokes on the ellipse with dwell,
     F.AutoPlan := FALSE;
     F.MoveEx := TRUE;
     F(N := 1);
-    ASSERT_TRUE(F.Move.Busy);
+    ASSERT_TRUE(F.MoveCmd.Busy);
     F(N := 5);
-    ASSERT_TRUE(F.G.Phase = E_RobotPhase#PhasePlanning);
+    ASSERT_TRUE(F.G.Phase = PhasePlanning);
     ASSERT_NEQ(F.K.PlanRequest.Id, 0);
     ASSERT_NEAR(F.K.PlanRequest.P2.X, -0.15, 1.0E-15);
     ASSERT_FALSE(F.K.PlanRequest.FixedAf, 'time-optimal');
@@ -343,19 +343,19 @@ TEST 'pick-and-place: plan request, approach, strokes on the ellipse with dwell,
     Prev := F.G.CmdPos;
     FOR J := 1 TO 5000 DO
         F(N := 1);
-        IF F.G.Phase = E_RobotPhase#PhaseAuto THEN SawAuto := TRUE; END_IF;
-        IF F.G.Phase = E_RobotPhase#PhasePlanning THEN SawPlan := TRUE; END_IF;
+        IF F.G.Phase = PhaseAuto THEN SawAuto := TRUE; END_IF;
+        IF F.G.Phase = PhasePlanning THEN SawPlan := TRUE; END_IF;
         Dx := F_Vec3Norm(F_Vec3Sub(F.G.CmdPos, Prev));
         MaxStep := MAX(MaxStep, Dx);
         Prev := F.G.CmdPos;
         IF F.G.CyclesDone >= 1 THEN
             MinZ := MIN(MinZ, F.G.CmdPos.Z);
         END_IF;
-        IF F.Move.Done THEN EXIT; END_IF;
+        IF F.MoveCmd.Done THEN EXIT; END_IF;
     END_FOR;
-    ASSERT_TRUE(F.Move.Done);
+    ASSERT_TRUE(F.MoveCmd.Done);
     ASSERT_TRUE(SawAuto);
-    ASSERT_EQ(F.Move.CyclesDone, 2);
+    ASSERT_EQ(F.MoveCmd.CyclesDone, 2);
     ASSERT_NEAR(F.G.PlanAf, 0.62, 1.0E-12, 'the plan in use');
     ASSERT_NEAR(F.G.CmdPos.X, 0.15, 1.0E-9, 'ends at P1');
     ASSERT_NEAR(F.G.CmdPos.Z, 0.75, 1.0E-9);
@@ -368,7 +368,7 @@ TEST 'pick-and-place: plan request, approach, strokes on the ellipse with dwell,
     ASSERT_NEAR(F.G.Pos.X, 0.15, 1.0E-3, 'the platform followed');
     F.MoveEx := FALSE;
     F(N := 2);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStandby);
+    ASSERT_TRUE(F.G.State = GroupStandby);
     ASSERT_TRUE(F.G.Ready);
 END_TEST
 
@@ -378,10 +378,10 @@ TEST 'a given motion time shorter than the time-optimal one is refused (ErrPerio
     F.MotionTime := 0.2;   (* the planner says 0.3 s *)
     F.MoveEx := TRUE;
     F(N := 5);
-    ASSERT_TRUE(F.Move.Error);
-    ASSERT_EQ(F.Move.ErrorID, E_MotionError#ErrPeriodTooShort);
+    ASSERT_TRUE(F.MoveCmd.Error);
+    ASSERT_EQ(F.MoveCmd.ErrorID, ErrPeriodTooShort);
     ASSERT_TRUE(F.K.PlanRequest.FixedAf);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStandby);
+    ASSERT_TRUE(F.G.State = GroupStandby);
     ASSERT_NEAR(F.G.CmdPos.Z, 0.7, 1.0E-12, 'did not move');
     F.MoveEx := FALSE;
     F(N := 3);
@@ -389,14 +389,14 @@ TEST 'a given motion time shorter than the time-optimal one is refused (ErrPerio
     F.MotionTime := 0.0;
     F.MoveEx := TRUE;
     F(N := 5);
-    ASSERT_EQ(F.Move.ErrorID, E_MotionError#ErrPlanFailed);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStandby);
+    ASSERT_EQ(F.MoveCmd.ErrorID, ErrPlanFailed);
+    ASSERT_TRUE(F.G.State = GroupStandby);
     F.MoveEx := FALSE;
     F(N := 3);
     F.AutoPlan := FALSE;
     F.MoveEx := TRUE;
     F(N := 5100);
-    ASSERT_EQ(F.Move.ErrorID, E_MotionError#ErrPlanTimeout);
+    ASSERT_EQ(F.MoveCmd.ErrorID, ErrPlanTimeout);
     ASSERT_NEAR(F.G.CmdPos.Z, 0.7, 1.0E-12);
 END_TEST
 
@@ -422,8 +422,8 @@ TEST 'FB_GroupStop during a stroke: CommandAborted, braking ON the ellipse, Done
     FOR J := 1 TO 400 DO
         F(N := 1);
         IF J = 1 THEN
-            ASSERT_TRUE(F.Move.CommandAborted, 'the move was aborted by the stop');
-            ASSERT_TRUE(F.G.State = E_GroupState#GroupStopping);
+            ASSERT_TRUE(F.MoveCmd.CommandAborted, 'the move was aborted by the stop');
+            ASSERT_TRUE(F.G.State = GroupStopping);
             ASSERT_FALSE(F.Stop.Error);
             ASSERT_FALSE(F.Stop.Done);
             ASSERT_TRUE(F.Stop.Busy);
@@ -449,50 +449,50 @@ TEST 'FB_GroupStop during a stroke: CommandAborted, braking ON the ellipse, Done
     ASSERT_TRUE(Stopped);
     ASSERT_LE(N, 205, 'at rest within StopTime');
     ASSERT_LT(V, 1.0E-12, 'at rest');
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStopping, 'held while Execute');
+    ASSERT_TRUE(F.G.State = GroupStopping, 'held while Execute');
     ASSERT_GT(F.G.CmdPos.Z, 0.7);
     F.StopEx := FALSE;
     F(N := 2);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStandby);
+    ASSERT_TRUE(F.G.State = GroupStandby);
     ASSERT_TRUE(F.G.Ready);
     F.MoveEx := FALSE;
     F(N := 2);
-    ASSERT_FALSE(F.Move.CommandAborted);
+    ASSERT_FALSE(F.MoveCmd.CommandAborted);
 END_TEST
 
 TEST 'commands in the wrong state are refused with the ErrorID and the running motion goes on'
     VAR Z1 : LREAL; END_VAR
     F(DoReady := TRUE);
     ASSERT_TRUE(F.ReadyOk);
-    F.JogMode := E_JogMode#JogCartesian;
+    F.JogMode := JogCartesian;
     F.JogAxis := 3;
     F.JogVel := 0.05;
     F.JogEx := TRUE;
     F(N := 200);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupMoving);
+    ASSERT_TRUE(F.G.State = GroupMoving);
     F.HomeEx := TRUE;
     F.MoveEx := TRUE;
     F.ResetEx := TRUE;
     F(N := 1);
-    ASSERT_EQ(F.Home.ErrorID, E_MotionError#ErrGroupBusy);
-    ASSERT_EQ(F.Move.ErrorID, E_MotionError#ErrGroupBusy);
-    ASSERT_EQ(F.Reset.ErrorID, E_MotionError#ErrWrongState);
+    ASSERT_EQ(F.Home.ErrorID, ErrGroupBusy);
+    ASSERT_EQ(F.MoveCmd.ErrorID, ErrGroupBusy);
+    ASSERT_EQ(F.Reset.ErrorID, ErrWrongState);
     Z1 := F.G.CmdPos.Z;
     F(N := 100);
     ASSERT_TRUE(F.Jog.Busy AND F.Jog.Active, 'the jog goes on');
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupMoving);
+    ASSERT_TRUE(F.G.State = GroupMoving);
     ASSERT_NEAR(F.G.CmdPos.Z - Z1, 0.005, 1.0E-6, '0.05 m/s for 0.1 s');
 END_TEST
 
 TEST 'power off while jogging: CommandAborted, drives disabled, GroupDisabled'
     F(DoReady := TRUE);
-    F.JogMode := E_JogMode#JogJoint;
+    F.JogMode := JogJoint;
     F.JogAxis := 2;
     F.JogEx := TRUE;
     F(N := 50);
     F.PowerOn := FALSE;
     F(N := 1);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupDisabled);
+    ASSERT_TRUE(F.G.State = GroupDisabled);
     ASSERT_EQ(F.K.Out2.Controlword, WORD#0);
     ASSERT_EQ(F.K.Out2.TargetTorque, 0);
     F(N := 1);
@@ -510,22 +510,22 @@ TEST 'e-stop from every state: quick stop and torque 0 in the same cycle, GroupE
     F.EStopOk := FALSE;
     F(N := 1);
     ASSERT_TRUE(F.EStopReaction, 'from GroupDisabled');
-    ASSERT_EQ(F.G.ErrorID, E_MotionError#ErrEStop);
-    ASSERT_TRUE(F.G.Phase = E_RobotPhase#PhaseEStop);
+    ASSERT_EQ(F.G.ErrorID, ErrEStop);
+    ASSERT_TRUE(F.G.Phase = PhaseEStop);
     F(DoRelease := TRUE);
     ASSERT_TRUE(F.ResetOk);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupDisabled, 'reset without power: GroupDisabled');
+    ASSERT_TRUE(F.G.State = GroupDisabled, 'reset without power: GroupDisabled');
     (* during the enable sequence *)
     F.PowerOn := TRUE;
     F(N := 2);
-    ASSERT_TRUE(F.G.Phase = E_RobotPhase#PhaseEnabling);
+    ASSERT_TRUE(F.G.Phase = PhaseEnabling);
     F.EStopOk := FALSE;
     F(N := 1);
     ASSERT_TRUE(F.EStopReaction, 'from the enable sequence');
     F(DoRelease := TRUE);
     ASSERT_TRUE(F.ResetOk);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStandby);
-    ASSERT_TRUE(F.G.Phase = E_RobotPhase#PhaseJointHold);
+    ASSERT_TRUE(F.G.State = GroupStandby);
+    ASSERT_TRUE(F.G.Phase = PhaseJointHold);
     (* GroupStandby, joint hold *)
     F(N := 10);
     F.EStopOk := FALSE;
@@ -536,13 +536,13 @@ TEST 'e-stop from every state: quick stop and torque 0 in the same cycle, GroupE
     (* GroupHoming, reference search *)
     F.HomeEx := TRUE;
     F(N := 50);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupHoming);
+    ASSERT_TRUE(F.G.State = GroupHoming);
     F.EStopOk := FALSE;
     F(N := 1);
     ASSERT_TRUE(F.EStopReaction, 'from the reference search');
     F(N := 1);
     ASSERT_TRUE(F.Home.Error);
-    ASSERT_EQ(F.Home.ErrorID, E_MotionError#ErrEStop);
+    ASSERT_EQ(F.Home.ErrorID, ErrEStop);
     ASSERT_FALSE(F.G.Homed, 'an interrupted search leaves the group not homed');
     F(DoRelease := TRUE);
     ASSERT_TRUE(F.ResetOk);
@@ -550,10 +550,10 @@ TEST 'e-stop from every state: quick stop and torque 0 in the same cycle, GroupE
     F.HomeEx := TRUE;
     FOR J := 1 TO 10000 DO
         F(N := 1);
-        IF F.G.Phase = E_RobotPhase#PhaseToOrigin THEN EXIT; END_IF;
+        IF F.G.Phase = PhaseToOrigin THEN EXIT; END_IF;
     END_FOR;
     F(N := 20);
-    ASSERT_TRUE(F.G.Phase = E_RobotPhase#PhaseToOrigin);
+    ASSERT_TRUE(F.G.Phase = PhaseToOrigin);
     F.EStopOk := FALSE;
     F(N := 1);
     ASSERT_TRUE(F.EStopReaction, 'from the move to the origin');
@@ -570,7 +570,7 @@ TEST 'e-stop from every state: quick stop and torque 0 in the same cycle, GroupE
     F(DoReady := TRUE);
     ASSERT_TRUE(F.ReadyOk);
     (* GroupMoving, jog *)
-    F.JogMode := E_JogMode#JogCartesian;
+    F.JogMode := JogCartesian;
     F.JogAxis := 1;
     F.JogEx := TRUE;
     F(N := 100);
@@ -584,7 +584,7 @@ TEST 'e-stop from every state: quick stop and torque 0 in the same cycle, GroupE
     F.AutoPlan := FALSE;
     F.MoveEx := TRUE;
     F(N := 10);
-    ASSERT_TRUE(F.G.Phase = E_RobotPhase#PhasePlanning);
+    ASSERT_TRUE(F.G.Phase = PhasePlanning);
     F.EStopOk := FALSE;
     F(N := 1);
     ASSERT_TRUE(F.EStopReaction, 'while planning');
@@ -595,12 +595,12 @@ TEST 'e-stop from every state: quick stop and torque 0 in the same cycle, GroupE
     (* GroupMoving, automatic cycle *)
     F.MoveEx := TRUE;
     F(N := 600);
-    ASSERT_TRUE(F.G.Phase = E_RobotPhase#PhaseAuto);
+    ASSERT_TRUE(F.G.Phase = PhaseAuto);
     F.EStopOk := FALSE;
     F(N := 1);
     ASSERT_TRUE(F.EStopReaction, 'from the automatic cycle');
     F(N := 1);
-    ASSERT_EQ(F.Move.ErrorID, E_MotionError#ErrEStop);
+    ASSERT_EQ(F.MoveCmd.ErrorID, ErrEStop);
     F(DoRelease := TRUE);
     F(DoReady := TRUE);
     ASSERT_TRUE(F.ReadyOk);
@@ -609,7 +609,7 @@ TEST 'e-stop from every state: quick stop and torque 0 in the same cycle, GroupE
     F(N := 600);
     F.StopEx := TRUE;
     F(N := 50);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStopping);
+    ASSERT_TRUE(F.G.State = GroupStopping);
     F.EStopOk := FALSE;
     F(N := 1);
     ASSERT_TRUE(F.EStopReaction, 'from GroupStopping');
@@ -617,7 +617,7 @@ TEST 'e-stop from every state: quick stop and torque 0 in the same cycle, GroupE
     (* GroupErrorStop after a fault *)
     F.R.D1.InjectFault := TRUE;
     F(N := 3);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupErrorStop);
+    ASSERT_TRUE(F.G.State = GroupErrorStop);
     F.EStopOk := FALSE;
     F(N := 1);
     ASSERT_EQ(F.K.Out2.Controlword, WORD#16#0002);
@@ -632,32 +632,32 @@ TEST 'drive fault: GroupErrorStop with the axis and 0x603F, the others quick-sto
     F.R.D2.InjectFault := TRUE;
     F(N := 1);
     F(N := 1);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupErrorStop);
+    ASSERT_TRUE(F.G.State = GroupErrorStop);
     ASSERT_TRUE(F.EStopReaction = FALSE, 'drive 2 is in Fault: its controlword is not a quick stop');
-    ASSERT_EQ(F.G.ErrorID, E_MotionError#ErrDriveFault);
+    ASSERT_EQ(F.G.ErrorID, ErrDriveFault);
     ASSERT_EQ(F.G.ErrorAxis, 2);
     ASSERT_EQ(F.G.DriveError, WORD#16#2310);
     F(N := 1);
     ASSERT_TRUE(F.Power.Error);
-    ASSERT_EQ(F.Power.ErrorID, E_MotionError#ErrDriveFault);
+    ASSERT_EQ(F.Power.ErrorID, ErrDriveFault);
     ASSERT_EQ(F.K.Out1.Controlword, WORD#16#0002);
     ASSERT_EQ(F.K.Out1.TargetTorque, 0);
-    ASSERT_TRUE(F.G.Phase = E_RobotPhase#PhaseFault);
+    ASSERT_TRUE(F.G.Phase = PhaseFault);
     F(N := 10);
-    ASSERT_TRUE(F.R.D2.State = E_Cia402State#Cia402Fault);
+    ASSERT_TRUE(F.R.D2.State = Cia402Fault);
     (* commands other than the reset are refused *)
     F.HomeEx := TRUE;
     F(N := 1);
-    ASSERT_EQ(F.Home.ErrorID, E_MotionError#ErrGroupErrorStop);
+    ASSERT_EQ(F.Home.ErrorID, ErrGroupErrorStop);
     F.HomeEx := FALSE;
     F.R.D2.InjectFault := FALSE;
     F(DoRelease := TRUE);
     ASSERT_TRUE(F.ResetOk);
     ASSERT_GE(F.R.D2.ResetEdges, 1);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStandby);
+    ASSERT_TRUE(F.G.State = GroupStandby);
     ASSERT_TRUE(F.G.Homed AND NOT F.G.Ready);
-    ASSERT_EQ(F.G.ErrorID, E_MotionError#MotionOk);
-    ASSERT_TRUE(F.R.D2.State = E_Cia402State#Cia402OperationEnabled);
+    ASSERT_EQ(F.G.ErrorID, MotionOk);
+    ASSERT_TRUE(F.R.D2.State = Cia402OperationEnabled);
     (* back to Ready: return to the origin without a new search *)
     F(DoReady := TRUE);
     ASSERT_TRUE(F.ReadyOk);
@@ -669,12 +669,12 @@ TEST 'an encoder fault loses the reference; a persistent fault makes the reset f
     F.R.D3.Persistent := TRUE;
     F.R.D3.InjectFault := TRUE;
     F(N := 3);
-    ASSERT_EQ(F.G.ErrorID, E_MotionError#ErrDriveFault);
+    ASSERT_EQ(F.G.ErrorID, ErrDriveFault);
     ASSERT_FALSE(F.G.Homed);
     F(DoRelease := TRUE);
     ASSERT_FALSE(F.ResetOk);
-    ASSERT_EQ(F.Reset.ErrorID, E_MotionError#ErrResetFailed);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupErrorStop);
+    ASSERT_EQ(F.Reset.ErrorID, ErrResetFailed);
+    ASSERT_TRUE(F.G.State = GroupErrorStop);
     ASSERT_EQ(F.K.Out3.TargetTorque, 0);
 END_TEST
 
@@ -683,18 +683,18 @@ TEST 'supervision: following error, limit switch, controller refusal with a NaN 
     F(DoReady := TRUE);
     (* the mechanism stops following: following error under computed torque *)
     F.R.Follow := FALSE;
-    F.JogMode := E_JogMode#JogCartesian;
+    F.JogMode := JogCartesian;
     F.JogAxis := 1;
     F.JogVel := 0.2;
     F.JogEx := TRUE;
     FOR J := 1 TO 1000 DO
         F(N := 1);
-        IF F.G.State = E_GroupState#GroupErrorStop THEN EXIT; END_IF;
+        IF F.G.State = GroupErrorStop THEN EXIT; END_IF;
     END_FOR;
-    ASSERT_EQ(F.G.ErrorID, E_MotionError#ErrFollowingError);
+    ASSERT_EQ(F.G.ErrorID, ErrFollowingError);
     ASSERT_EQ(F.K.Out1.TargetTorque, 0);
     F(N := 1);
-    ASSERT_EQ(F.Jog.ErrorID, E_MotionError#ErrFollowingError);
+    ASSERT_EQ(F.Jog.ErrorID, ErrFollowingError);
     F.R.Follow := TRUE;
     F(DoRelease := TRUE);
     ASSERT_TRUE(F.ResetOk);
@@ -702,9 +702,9 @@ TEST 'supervision: following error, limit switch, controller refusal with a NaN 
     F(N := 10);
     F.R.Theta[2] := 1.7;
     F(N := 1);
-    ASSERT_TRUE(F.G.State = E_GroupState#GroupStandby, 'seen in the next exchange');
+    ASSERT_TRUE(F.G.State = GroupStandby, 'seen in the next exchange');
     F(N := 1);
-    ASSERT_EQ(F.G.ErrorID, E_MotionError#ErrLimitSwitch);
+    ASSERT_EQ(F.G.ErrorID, ErrLimitSwitch);
     ASSERT_EQ(F.G.ErrorAxis, 2);
     ASSERT_TRUE(F.EStopReaction);
     F.R.Theta[2] := 0.3;
@@ -714,7 +714,7 @@ TEST 'supervision: following error, limit switch, controller refusal with a NaN 
     F(N := 10);
     F.G.Config.Gains.VelKp := Zero / Zero;
     F(N := 1);
-    ASSERT_EQ(F.G.ErrorID, E_MotionError#ErrControllerFault);
+    ASSERT_EQ(F.G.ErrorID, ErrControllerFault);
     ASSERT_EQ(F.K.Out1.TargetTorque, 0);
     ASSERT_EQ(F.K.Out2.TargetTorque, 0);
     ASSERT_EQ(F.K.Out3.TargetTorque, 0);

@@ -107,14 +107,14 @@ TEST 'FB_PickPlaceCycle: a stop during a dwell is at once at rest; Cycles = 0 ru
 END_TEST
 
 TEST 'FB_JointHoming: search down to the switch, back to the index, RefCount from the probe'
-    VAR H : FB_JointHoming; Q, K : LREAL; I : INT; Counts : DINT; Latched : BOOL; Neg : BOOL; MinQ : LREAL; END_VAR
+    VAR H : FB_JointHoming; Q, K : LREAL; I : INT; Counts : DINT; Latched : BOOL; NegSw : BOOL; MinQ : LREAL; END_VAR
     K := 6.283185307179586 / 2097152.0;
     Q := 0.1;
     MinQ := 1.0;
     FOR I := 1 TO 20000 DO
-        Neg := Q <= -0.65;
+        NegSw := Q <= -0.65;
         Counts := LREAL_TO_DINT(Q / K);
-        H(Start := TRUE, Q := Q, Counts := Counts, NegLimit := Neg, ProbeLatched := Latched, ProbeCount := LREAL_TO_DINT(-0.45 / K),
+        H(Start := TRUE, Q := Q, Counts := Counts, NegLimit := NegSw, ProbeLatched := Latched, ProbeCount := LREAL_TO_DINT(-0.45 / K),
           SearchVelocity := 0.2, IndexVelocity := 0.1, Acc := 2.0, SearchRange := 3.0, IndexRange := 0.6);
         Q := Q + H.Vel * 0.001;
         MinQ := MIN(MinQ, Q);
@@ -142,7 +142,7 @@ TEST 'FB_JointHoming: no switch within SearchRange / no index within IndexRange 
         IF H.Error THEN EXIT; END_IF;
     END_FOR;
     ASSERT_TRUE(H.Error);
-    ASSERT_EQ(H.ErrorID, E_MotionError#ErrHomingFailed);
+    ASSERT_EQ(H.ErrorID, ErrHomingFailed);
     ASSERT_NEAR(Q, -0.5, 1.0E-3);
     (* on the switch from the start, but no index: reversal then failure after IndexRange *)
     H(Start := FALSE);

@@ -24,7 +24,7 @@ END_VAR
 VAR
     G : ST_AxesGroup;
 END_VAR
-G.Config := F_GroupConfigThesis();
+G.Config := F_GroupConfigThesis(0.001);
 G.State := State;
 G.Homed := Homed;
 G.Ready := Ready;
@@ -66,7 +66,7 @@ END_FUNCTION_BLOCK
 
 TEST 'FB_GroupHome: edge posts, Busy -> Active -> Done held while Execute, one cycle after it falls'
     VAR G : ST_AxesGroup; H : FB_GroupHome; K : FB_ScriptKernel; I : INT; END_VAR
-    G := F_TestGroup(E_GroupState#GroupStandby, FALSE, FALSE);
+    G := F_TestGroup(GroupStandby, FALSE, FALSE);
     H(AxesGroup := G, Execute := FALSE);
     ASSERT_FALSE(H.Busy OR H.Done OR H.Error OR H.CommandAborted, 'idle');
     ASSERT_EQ(G.CmdSeq, 0);
@@ -74,7 +74,7 @@ TEST 'FB_GroupHome: edge posts, Busy -> Active -> Done held while Execute, one c
     ASSERT_TRUE(H.Busy);
     ASSERT_FALSE(H.Active, 'not taken yet');
     ASSERT_EQ(G.CmdSeq, 1, 'posted');
-    ASSERT_TRUE(G.Cmd.Kind = E_GroupCmd#CmdHome);
+    ASSERT_TRUE(G.Cmd.Kind = CmdHome);
     ASSERT_TRUE(G.Cmd.ForceSearch, 'inputs latched into the command');
     K(G := G);
     FOR I := 1 TO 5 DO
@@ -98,7 +98,7 @@ END_TEST
 
 TEST 'FB_GroupHome: a falling Execute does not cancel; Done then shows for exactly one call'
     VAR G : ST_AxesGroup; H : FB_GroupHome; K : FB_ScriptKernel; END_VAR
-    G := F_TestGroup(E_GroupState#GroupStandby, TRUE, TRUE);
+    G := F_TestGroup(GroupStandby, TRUE, TRUE);
     H(AxesGroup := G, Execute := TRUE);
     K(G := G);
     H(AxesGroup := G, Execute := FALSE);
@@ -114,11 +114,11 @@ END_TEST
 
 TEST 'FB_GroupHome: refused outside GroupStandby with the state ErrorID, nothing posted, held one cycle'
     VAR G, G0 : ST_AxesGroup; H : FB_GroupHome; I : INT; END_VAR
-    G := F_TestGroup(E_GroupState#GroupDisabled, FALSE, FALSE);
+    G := F_TestGroup(GroupDisabled, FALSE, FALSE);
     G0 := G;
     H(AxesGroup := G, Execute := TRUE);
     ASSERT_TRUE(H.Error);
-    ASSERT_TRUE(H.ErrorID = E_MotionError#ErrNotPowered);
+    ASSERT_TRUE(H.ErrorID = ErrNotPowered);
     ASSERT_FALSE(H.Busy OR H.Done OR H.CommandAborted);
     ASSERT_EQ(G.CmdSeq, G0.CmdSeq, 'nothing posted');
     ASSERT_TRUE(G.State = G0.State);
@@ -128,34 +128,34 @@ TEST 'FB_GroupHome: refused outside GroupStandby with the state ErrorID, nothing
     END_FOR;
     H(AxesGroup := G, Execute := FALSE);
     ASSERT_TRUE(H.Error);
-    ASSERT_TRUE(H.ErrorID = E_MotionError#ErrNotPowered);
+    ASSERT_TRUE(H.ErrorID = ErrNotPowered);
     H(AxesGroup := G, Execute := FALSE);
     ASSERT_FALSE(H.Error);
-    ASSERT_TRUE(H.ErrorID = E_MotionError#MotionOk, 'ErrorID cleared with Error');
-    G.State := E_GroupState#GroupErrorStop;
+    ASSERT_TRUE(H.ErrorID = MotionOk, 'ErrorID cleared with Error');
+    G.State := GroupErrorStop;
     H(AxesGroup := G, Execute := TRUE);
-    ASSERT_TRUE(H.ErrorID = E_MotionError#ErrGroupErrorStop);
+    ASSERT_TRUE(H.ErrorID = ErrGroupErrorStop);
     H(AxesGroup := G, Execute := FALSE);
     H(AxesGroup := G, Execute := FALSE);
-    G.State := E_GroupState#GroupMoving;
+    G.State := GroupMoving;
     H(AxesGroup := G, Execute := TRUE);
-    ASSERT_TRUE(H.ErrorID = E_MotionError#ErrGroupBusy);
+    ASSERT_TRUE(H.ErrorID = ErrGroupBusy);
     ASSERT_EQ(G.CmdSeq, G0.CmdSeq, 'still nothing posted');
     H(AxesGroup := G, Execute := FALSE);
     H(AxesGroup := G, Execute := FALSE);
-    G.State := E_GroupState#GroupHoming;
+    G.State := GroupHoming;
     H(AxesGroup := G, Execute := TRUE);
-    ASSERT_TRUE(H.ErrorID = E_MotionError#ErrGroupBusy, 'no second homing while homing');
+    ASSERT_TRUE(H.ErrorID = ErrGroupBusy, 'no second homing while homing');
 END_TEST
 
 TEST 'kernel refusal and failure end a command with Error and the ErrorID of the kernel'
     VAR G : ST_AxesGroup; H : FB_GroupHome; K : FB_ScriptKernel; END_VAR
-    G := F_TestGroup(E_GroupState#GroupStandby, FALSE, FALSE);
+    G := F_TestGroup(GroupStandby, FALSE, FALSE);
     H(AxesGroup := G, Execute := TRUE);
-    K(G := G, Accept := FALSE, Why := E_MotionError#ErrGroupErrorStop);
+    K(G := G, Accept := FALSE, Why := ErrGroupErrorStop);
     H(AxesGroup := G, Execute := TRUE);
     ASSERT_TRUE(H.Error);
-    ASSERT_TRUE(H.ErrorID = E_MotionError#ErrGroupErrorStop);
+    ASSERT_TRUE(H.ErrorID = ErrGroupErrorStop);
     ASSERT_FALSE(H.Busy);
     H(AxesGroup := G, Execute := FALSE);
     H(AxesGroup := G, Execute := FALSE);
@@ -164,25 +164,25 @@ TEST 'kernel refusal and failure end a command with Error and the ErrorID of the
     K(G := G, Accept := TRUE);
     H(AxesGroup := G, Execute := TRUE);
     ASSERT_TRUE(H.Active);
-    K(G := G, FailNow := TRUE, Why := E_MotionError#ErrHomingFailed);
+    K(G := G, FailNow := TRUE, Why := ErrHomingFailed);
     H(AxesGroup := G, Execute := TRUE);
     ASSERT_TRUE(H.Error);
-    ASSERT_TRUE(H.ErrorID = E_MotionError#ErrHomingFailed);
+    ASSERT_TRUE(H.ErrorID = ErrHomingFailed);
     ASSERT_TRUE(F_Exclusive(H.Busy, H.Done, H.Error, H.CommandAborted));
 END_TEST
 
 TEST 'FB_GroupStop aborts FB_MovePickPlace: CommandAborted (held one cycle), stop Done, StopHold follows Execute'
     VAR G : ST_AxesGroup; Mv : FB_MovePickPlace; St : FB_GroupStop; K : FB_ScriptKernel;
         P1, P2 : ST_Vec3; I : INT; END_VAR
-    G := F_TestGroup(E_GroupState#GroupStandby, TRUE, TRUE);
+    G := F_TestGroup(GroupStandby, TRUE, TRUE);
     P1 := F_Vec3(0.15, 0.0, 0.75);
     P2 := F_Vec3(-0.15, 0.0, 0.75);
     Mv(AxesGroup := G, Execute := TRUE, P1 := P1, P2 := P2, Height := 0.025, Dwell := 0.05);
     ASSERT_TRUE(Mv.Busy);
-    ASSERT_TRUE(G.Cmd.Kind = E_GroupCmd#CmdMovePickPlace);
+    ASSERT_TRUE(G.Cmd.Kind = CmdMovePickPlace);
     ASSERT_NEAR(G.Cmd.P2.X, -0.15, 1.0E-15);
     K(G := G);
-    G.State := E_GroupState#GroupMoving;
+    G.State := GroupMoving;
     Mv(AxesGroup := G, Execute := TRUE);
     ASSERT_TRUE(Mv.Active);
     St(AxesGroup := G, Execute := TRUE, StopTime := 0.3);
@@ -217,8 +217,8 @@ END_TEST
 
 TEST 'two commands posted in one cycle: the first is CommandAborted once the kernel takes the second'
     VAR G : ST_AxesGroup; J : FB_Jog; St : FB_GroupStop; K : FB_ScriptKernel; END_VAR
-    G := F_TestGroup(E_GroupState#GroupStandby, TRUE, TRUE);
-    J(AxesGroup := G, Execute := TRUE, Mode := E_JogMode#JogJoint, Axis := 2, Velocity := 0.1);
+    G := F_TestGroup(GroupStandby, TRUE, TRUE);
+    J(AxesGroup := G, Execute := TRUE, Mode := JogJoint, Axis := 2, Velocity := 0.1);
     St(AxesGroup := G, Execute := TRUE);
     ASSERT_TRUE(J.Busy AND St.Busy);
     ASSERT_EQ(G.CmdSeq, 2);
@@ -231,21 +231,21 @@ END_TEST
 
 TEST 'outputs stay exclusive through a scripted life cycle of every Execute block'
     VAR G : ST_AxesGroup; H : FB_GroupHome; J : FB_Jog; Mv : FB_MovePickPlace; St : FB_GroupStop;
-        Rs : FB_GroupReset; K : FB_ScriptKernel; I : INT; Ex : BOOL; Ok : BOOL; END_VAR
-    G := F_TestGroup(E_GroupState#GroupStandby, TRUE, TRUE);
+        ResetFb : FB_GroupReset; K : FB_ScriptKernel; I : INT; Ex : BOOL; Ok : BOOL; END_VAR
+    G := F_TestGroup(GroupStandby, TRUE, TRUE);
     Ok := TRUE;
     FOR I := 0 TO 199 DO
         (* a command every 10 cycles, Execute pulses of 3 cycles, answers in between *)
         Ex := (I MOD 10) < 3;
         CASE (I / 10) MOD 5 OF
             0: H(AxesGroup := G, Execute := Ex);
-            1: J(AxesGroup := G, Execute := Ex, Mode := E_JogMode#JogCartesian, Axis := 3, Velocity := -0.01);
+            1: J(AxesGroup := G, Execute := Ex, Mode := JogCartesian, Axis := 3, Velocity := -0.01);
             2: Mv(AxesGroup := G, Execute := Ex, P1 := F_Vec3(0.1, 0.0, 0.75), P2 := F_Vec3(-0.1, 0.0, 0.75), Height := 0.02);
             3: St(AxesGroup := G, Execute := Ex);
-            4: Rs(AxesGroup := G, Execute := Ex);
+            4: ResetFb(AxesGroup := G, Execute := Ex);
         END_CASE;
         IF (I MOD 10) = 5 THEN
-            K(G := G, Finish := (I / 10) MOD 2 = 0, FailNow := (I / 10) MOD 2 = 1, Why := E_MotionError#ErrEStop);
+            K(G := G, Finish := (I / 10) MOD 2 = 0, FailNow := (I / 10) MOD 2 = 1, Why := ErrEStop);
         ELSE
             K(G := G);
         END_IF;
@@ -253,7 +253,7 @@ TEST 'outputs stay exclusive through a scripted life cycle of every Execute bloc
                  AND F_Exclusive(J.Busy, J.Done, J.Error, J.CommandAborted)
                  AND F_Exclusive(Mv.Busy, Mv.Done, Mv.Error, Mv.CommandAborted)
                  AND F_Exclusive(St.Busy, St.Done, St.Error, St.CommandAborted)
-                 AND F_Exclusive(Rs.Busy, Rs.Done, Rs.Error, FALSE)
+                 AND F_Exclusive(ResetFb.Busy, ResetFb.Done, ResetFb.Error, FALSE)
                  AND NOT (H.Active AND NOT H.Busy) AND NOT (Mv.Active AND NOT Mv.Busy);
     END_FOR;
     ASSERT_TRUE(Ok);
@@ -263,25 +263,25 @@ END_TEST
 
 TEST 'FB_GroupReset: only from GroupErrorStop, not while the e-stop is pressed'
     VAR G : ST_AxesGroup; R : FB_GroupReset; K : FB_ScriptKernel; END_VAR
-    G := F_TestGroup(E_GroupState#GroupStandby, TRUE, TRUE);
+    G := F_TestGroup(GroupStandby, TRUE, TRUE);
     R(AxesGroup := G, Execute := TRUE);
     ASSERT_TRUE(R.Error);
-    ASSERT_TRUE(R.ErrorID = E_MotionError#ErrWrongState);
+    ASSERT_TRUE(R.ErrorID = ErrWrongState);
     ASSERT_EQ(G.CmdSeq, 0);
     R(AxesGroup := G, Execute := FALSE);
     R(AxesGroup := G, Execute := FALSE);
-    G.State := E_GroupState#GroupErrorStop;
+    G.State := GroupErrorStop;
     G.EStop := TRUE;
     R(AxesGroup := G, Execute := TRUE);
     ASSERT_TRUE(R.Error);
-    ASSERT_TRUE(R.ErrorID = E_MotionError#ErrEStopActive);
+    ASSERT_TRUE(R.ErrorID = ErrEStopActive);
     ASSERT_EQ(G.CmdSeq, 0);
     R(AxesGroup := G, Execute := FALSE);
     R(AxesGroup := G, Execute := FALSE);
     G.EStop := FALSE;
     R(AxesGroup := G, Execute := TRUE);
     ASSERT_TRUE(R.Busy);
-    ASSERT_TRUE(G.Cmd.Kind = E_GroupCmd#CmdReset);
+    ASSERT_TRUE(G.Cmd.Kind = CmdReset);
     K(G := G);
     K(G := G, Finish := TRUE);
     R(AxesGroup := G, Execute := TRUE);
@@ -290,23 +290,23 @@ END_TEST
 
 TEST 'FB_GroupPower: Enable is a level, Status mirrors the group, Error on drive problems'
     VAR G : ST_AxesGroup; P : FB_GroupPower; END_VAR
-    G := F_TestGroup(E_GroupState#GroupDisabled, FALSE, FALSE);
+    G := F_TestGroup(GroupDisabled, FALSE, FALSE);
     P(AxesGroup := G, Enable := TRUE);
     ASSERT_TRUE(G.PowerRequest);
     ASSERT_TRUE(P.Busy AND P.Valid);
     ASSERT_FALSE(P.Status);
-    G.State := E_GroupState#GroupStandby;
+    G.State := GroupStandby;
     G.PowerOn := TRUE;
     P(AxesGroup := G, Enable := TRUE);
     ASSERT_TRUE(P.Status);
     ASSERT_FALSE(P.Busy OR P.Error);
-    G.State := E_GroupState#GroupErrorStop;
+    G.State := GroupErrorStop;
     G.PowerOn := FALSE;
-    G.ErrorID := E_MotionError#ErrDriveFault;
+    G.ErrorID := ErrDriveFault;
     P(AxesGroup := G, Enable := TRUE);
     ASSERT_TRUE(P.Error);
-    ASSERT_TRUE(P.ErrorID = E_MotionError#ErrDriveFault);
-    G.ErrorID := E_MotionError#ErrFollowingError;
+    ASSERT_TRUE(P.ErrorID = ErrDriveFault);
+    G.ErrorID := ErrFollowingError;
     P(AxesGroup := G, Enable := TRUE);
     ASSERT_FALSE(P.Error, 'not a power problem');
     P(AxesGroup := G, Enable := FALSE);
@@ -318,42 +318,42 @@ TEST 'FB_Jog: validation and JogHold'
     VAR G, G0 : ST_AxesGroup; J : FB_Jog; K : FB_ScriptKernel; Zero, Nan : LREAL; END_VAR
     Zero := 0.0;
     Nan := Zero / Zero;
-    G := F_TestGroup(E_GroupState#GroupStandby, FALSE, FALSE);
+    G := F_TestGroup(GroupStandby, FALSE, FALSE);
     G0 := G;
-    J(AxesGroup := G, Execute := TRUE, Mode := E_JogMode#JogJoint, Axis := 0, Velocity := 0.1);
-    ASSERT_TRUE(J.ErrorID = E_MotionError#ErrInvalidAxis);
+    J(AxesGroup := G, Execute := TRUE, Mode := JogJoint, Axis := 0, Velocity := 0.1);
+    ASSERT_TRUE(J.ErrorID = ErrInvalidAxis);
     J(AxesGroup := G, Execute := FALSE);
     J(AxesGroup := G, Execute := FALSE);
-    J(AxesGroup := G, Execute := TRUE, Mode := E_JogMode#JogJoint, Axis := 4, Velocity := 0.1);
-    ASSERT_TRUE(J.ErrorID = E_MotionError#ErrInvalidAxis);
+    J(AxesGroup := G, Execute := TRUE, Mode := JogJoint, Axis := 4, Velocity := 0.1);
+    ASSERT_TRUE(J.ErrorID = ErrInvalidAxis);
     J(AxesGroup := G, Execute := FALSE);
     J(AxesGroup := G, Execute := FALSE);
-    J(AxesGroup := G, Execute := TRUE, Mode := E_JogMode#JogJoint, Axis := 1, Velocity := Nan);
-    ASSERT_TRUE(J.ErrorID = E_MotionError#ErrNotFinite);
+    J(AxesGroup := G, Execute := TRUE, Mode := JogJoint, Axis := 1, Velocity := Nan);
+    ASSERT_TRUE(J.ErrorID = ErrNotFinite);
     J(AxesGroup := G, Execute := FALSE);
     J(AxesGroup := G, Execute := FALSE);
-    J(AxesGroup := G, Execute := TRUE, Mode := E_JogMode#JogJoint, Axis := 1, Velocity := 0.0);
-    ASSERT_TRUE(J.ErrorID = E_MotionError#ErrVelocityOutOfRange);
+    J(AxesGroup := G, Execute := TRUE, Mode := JogJoint, Axis := 1, Velocity := 0.0);
+    ASSERT_TRUE(J.ErrorID = ErrVelocityOutOfRange);
     J(AxesGroup := G, Execute := FALSE);
     J(AxesGroup := G, Execute := FALSE);
-    J(AxesGroup := G, Execute := TRUE, Mode := E_JogMode#JogJoint, Axis := 1, Velocity := -0.51);
-    ASSERT_TRUE(J.ErrorID = E_MotionError#ErrVelocityOutOfRange, 'above JogJointVelMax');
+    J(AxesGroup := G, Execute := TRUE, Mode := JogJoint, Axis := 1, Velocity := -0.51);
+    ASSERT_TRUE(J.ErrorID = ErrVelocityOutOfRange, 'above JogJointVelMax');
     J(AxesGroup := G, Execute := FALSE);
     J(AxesGroup := G, Execute := FALSE);
-    J(AxesGroup := G, Execute := TRUE, Mode := E_JogMode#JogCartesian, Axis := 1, Velocity := 0.1);
-    ASSERT_TRUE(J.ErrorID = E_MotionError#ErrNotHomed, 'Cartesian jog needs a homed group');
+    J(AxesGroup := G, Execute := TRUE, Mode := JogCartesian, Axis := 1, Velocity := 0.1);
+    ASSERT_TRUE(J.ErrorID = ErrNotHomed, 'Cartesian jog needs a homed group');
     J(AxesGroup := G, Execute := FALSE);
     J(AxesGroup := G, Execute := FALSE);
     G.Homed := TRUE;
-    J(AxesGroup := G, Execute := TRUE, Mode := E_JogMode#JogCartesian, Axis := 1, Velocity := 0.1);
-    ASSERT_TRUE(J.ErrorID = E_MotionError#ErrNotReady, 'and Ready');
+    J(AxesGroup := G, Execute := TRUE, Mode := JogCartesian, Axis := 1, Velocity := 0.1);
+    ASSERT_TRUE(J.ErrorID = ErrNotReady, 'and Ready');
     J(AxesGroup := G, Execute := FALSE);
     J(AxesGroup := G, Execute := FALSE);
     ASSERT_EQ(G.CmdSeq, G0.CmdSeq, 'no refused jog was posted');
     ASSERT_FALSE(G.JogHold);
     (* a joint jog before homing is allowed *)
     G.Homed := FALSE;
-    J(AxesGroup := G, Execute := TRUE, Mode := E_JogMode#JogJoint, Axis := 3, Velocity := -0.2);
+    J(AxesGroup := G, Execute := TRUE, Mode := JogJoint, Axis := 3, Velocity := -0.2);
     ASSERT_TRUE(J.Busy);
     ASSERT_TRUE(G.JogHold);
     ASSERT_EQ(G.Cmd.JogAxis, 3);
@@ -370,28 +370,28 @@ END_TEST
 TEST 'FB_GroupStop: refused in GroupDisabled and GroupErrorStop, and with a bad StopTime'
     VAR G : ST_AxesGroup; S : FB_GroupStop; Zero : LREAL; END_VAR
     Zero := 0.0;
-    G := F_TestGroup(E_GroupState#GroupDisabled, FALSE, FALSE);
+    G := F_TestGroup(GroupDisabled, FALSE, FALSE);
     S(AxesGroup := G, Execute := TRUE);
-    ASSERT_TRUE(S.ErrorID = E_MotionError#ErrNotPowered);
+    ASSERT_TRUE(S.ErrorID = ErrNotPowered);
     S(AxesGroup := G, Execute := FALSE);
     S(AxesGroup := G, Execute := FALSE);
-    G.State := E_GroupState#GroupErrorStop;
+    G.State := GroupErrorStop;
     S(AxesGroup := G, Execute := TRUE);
-    ASSERT_TRUE(S.ErrorID = E_MotionError#ErrGroupErrorStop);
+    ASSERT_TRUE(S.ErrorID = ErrGroupErrorStop);
     S(AxesGroup := G, Execute := FALSE);
     S(AxesGroup := G, Execute := FALSE);
-    G.State := E_GroupState#GroupMoving;
+    G.State := GroupMoving;
     S(AxesGroup := G, Execute := TRUE, StopTime := Zero / Zero);
-    ASSERT_TRUE(S.ErrorID = E_MotionError#ErrInvalidParameter);
+    ASSERT_TRUE(S.ErrorID = ErrInvalidParameter);
     S(AxesGroup := G, Execute := FALSE);
     S(AxesGroup := G, Execute := FALSE);
     S(AxesGroup := G, Execute := TRUE, StopTime := 2.5);
-    ASSERT_TRUE(S.ErrorID = E_MotionError#ErrInvalidParameter, 'above StopTimeMax');
+    ASSERT_TRUE(S.ErrorID = ErrInvalidParameter, 'above StopTimeMax');
     ASSERT_EQ(G.CmdSeq, 0);
     ASSERT_FALSE(G.StopHold);
     S(AxesGroup := G, Execute := FALSE);
     S(AxesGroup := G, Execute := FALSE);
-    G.State := E_GroupState#GroupStopping;
+    G.State := GroupStopping;
     S(AxesGroup := G, Execute := TRUE, StopTime := 0.0);
     ASSERT_TRUE(S.Busy, 'a stop while stopping is accepted');
 END_TEST
@@ -400,29 +400,29 @@ TEST 'FB_MovePickPlace: state checks (busy, not homed, not ready), group unchang
     VAR G, G0 : ST_AxesGroup; Mv : FB_MovePickPlace; P1, P2 : ST_Vec3; END_VAR
     P1 := F_Vec3(0.15, 0.0, 0.75);
     P2 := F_Vec3(-0.15, 0.0, 0.75);
-    G := F_TestGroup(E_GroupState#GroupMoving, TRUE, TRUE);
+    G := F_TestGroup(GroupMoving, TRUE, TRUE);
     G0 := G;
     Mv(AxesGroup := G, Execute := TRUE, P1 := P1, P2 := P2, Height := 0.025);
-    ASSERT_TRUE(Mv.ErrorID = E_MotionError#ErrGroupBusy);
+    ASSERT_TRUE(Mv.ErrorID = ErrGroupBusy);
     Mv(AxesGroup := G, Execute := FALSE);
     Mv(AxesGroup := G, Execute := FALSE);
-    G.State := E_GroupState#GroupStandby;
+    G.State := GroupStandby;
     G.Homed := FALSE;
     G.Ready := FALSE;
     Mv(AxesGroup := G, Execute := TRUE, P1 := P1, P2 := P2, Height := 0.025);
-    ASSERT_TRUE(Mv.ErrorID = E_MotionError#ErrNotHomed);
+    ASSERT_TRUE(Mv.ErrorID = ErrNotHomed);
     Mv(AxesGroup := G, Execute := FALSE);
     Mv(AxesGroup := G, Execute := FALSE);
     G.Homed := TRUE;
     Mv(AxesGroup := G, Execute := TRUE, P1 := P1, P2 := P2, Height := 0.025);
-    ASSERT_TRUE(Mv.ErrorID = E_MotionError#ErrNotReady);
+    ASSERT_TRUE(Mv.ErrorID = ErrNotReady);
     ASSERT_EQ(G.CmdSeq, G0.CmdSeq);
     ASSERT_EQ(G.TakenSeq, G0.TakenSeq);
 END_TEST
 
 TEST 'a second FB_GroupStop takes over StopHold; the aborted first one does not release it'
     VAR G : ST_AxesGroup; S1, S2 : FB_GroupStop; K : FB_ScriptKernel; END_VAR
-    G := F_TestGroup(E_GroupState#GroupMoving, TRUE, TRUE);
+    G := F_TestGroup(GroupMoving, TRUE, TRUE);
     S1(AxesGroup := G, Execute := TRUE);
     K(G := G);
     S2(AxesGroup := G, Execute := TRUE);

@@ -77,7 +77,7 @@ TEST 'first cycle: the configuration is set, the outputs are the safe all-zero i
     ASSERT_TRUE(G_ConfigSet);
     ASSERT_NEAR(G_Config.Geo.ActiveArm, 0.347, 1.0E-15);
     ASSERT_NEAR(Motion.Group.Config.Origin.Z, 0.7, 1.0E-15);
-    ASSERT_TRUE(G_HostStatus.State = E_GroupState#GroupDisabled);
+    ASSERT_TRUE(G_HostStatus.State = GroupDisabled);
     ASSERT_EQ(G_Drive1Controlword, WORD#0);
     ASSERT_EQ(G_Drive2TargetTorque, 0);
     ASSERT_EQ(G_Drive3Modes, SINT#10);
@@ -91,7 +91,7 @@ TEST 'host: power and homing through G_HostCmd, e-stop through %IX96.0 stops the
         Bus(CmdQ := Motion.Group.CmdQ, Q := Motion.Group.Q);
     END_FOR;
     ASSERT_TRUE(G_HostStatus.PowerOn);
-    ASSERT_TRUE(G_HostStatus.DriveState2 = E_Cia402State#Cia402OperationEnabled);
+    ASSERT_TRUE(G_HostStatus.DriveState2 = Cia402OperationEnabled);
     ASSERT_EQ(G_Drive1Controlword, WORD#16#000F);
     G_HostCmd.Home := TRUE;
     FOR J := 1 TO 20000 DO
@@ -100,7 +100,7 @@ TEST 'host: power and homing through G_HostCmd, e-stop through %IX96.0 stops the
         IF G_HostStatus.Ready THEN EXIT; END_IF;
     END_FOR;
     ASSERT_TRUE(G_HostStatus.Ready);
-    ASSERT_TRUE(G_HostStatus.Phase = E_RobotPhase#PhaseReady);
+    ASSERT_TRUE(G_HostStatus.Phase = PhaseReady);
     ASSERT_NEAR(G_HostStatus.Pos.Z, 0.7, 1.0E-4);
     G_HostCmd.Home := FALSE;
     Motion();
@@ -112,14 +112,14 @@ TEST 'host: power and homing through G_HostCmd, e-stop through %IX96.0 stops the
     ASSERT_EQ(G_Drive3TargetTorque, 0);
     ASSERT_EQ(G_Drive1Controlword, WORD#16#0002);
     ASSERT_EQ(G_Drive3Controlword, WORD#16#0002);
-    ASSERT_TRUE(G_HostStatus.State = E_GroupState#GroupErrorStop);
+    ASSERT_TRUE(G_HostStatus.State = GroupErrorStop);
     ASSERT_TRUE(G_HostStatus.EStop);
-    ASSERT_TRUE(G_HostStatus.ErrorID = E_MotionError#ErrEStop);
+    ASSERT_TRUE(G_HostStatus.ErrorID = ErrEStop);
     (* a reset while pressed is refused and reported *)
     G_HostCmd.Reset := TRUE;
     Motion();
     Motion();
-    ASSERT_TRUE(G_HostStatus.CmdErrorID = E_MotionError#ErrEStopActive);
+    ASSERT_TRUE(G_HostStatus.CmdErrorID = ErrEStopActive);
 END_TEST
 
 TEST 'automatic cycle with the time-optimal plan from PRG_Planning (10 ms task)'
@@ -127,7 +127,7 @@ TEST 'automatic cycle with the time-optimal plan from PRG_Planning (10 ms task)'
     G_HostCmd.Power := TRUE;
     G_HostCmd.Home := TRUE;
     Motion();
-    ASSERT_TRUE(G_HostStatus.CmdErrorID = E_MotionError#ErrNotPowered, 'homing before the drives are enabled is refused');
+    ASSERT_TRUE(G_HostStatus.CmdErrorID = ErrNotPowered, 'homing before the drives are enabled is refused');
     G_HostCmd.Home := FALSE;
     FOR J := 1 TO 30 DO
         Motion();
@@ -154,12 +154,12 @@ TEST 'automatic cycle with the time-optimal plan from PRG_Planning (10 ms task)'
         IF (J MOD 10) = 0 THEN
             Planning();
         END_IF;
-        IF G_HostStatus.Phase = E_RobotPhase#PhasePlanning THEN
+        IF G_HostStatus.Phase = PhasePlanning THEN
             Ticks := Ticks + 1;
         END_IF;
-        IF Motion.Move.Done THEN EXIT; END_IF;
+        IF Motion.MoveCmd.Done THEN EXIT; END_IF;
     END_FOR;
-    ASSERT_TRUE(Motion.Move.Done, 'one round trip');
+    ASSERT_TRUE(Motion.MoveCmd.Done, 'one round trip');
     ASSERT_EQ(G_PlanResult.Id, G_PlanRequest.Id, 'the plan answered the request');
     ASSERT_TRUE(G_PlanResult.Valid);
     ASSERT_GT(Ticks, 20, 'planning took several 10 ms cycles (bounded work per cycle)');
@@ -181,7 +181,7 @@ TEST 'jog dead-man: once the host sends a heartbeat, a stale one stops the jog'
         Motion();
         Bus(CmdQ := Motion.Group.CmdQ, Q := Motion.Group.Q);
     END_FOR;
-    G_HostCmd.JogMode := E_JogMode#JogJoint;
+    G_HostCmd.JogMode := JogJoint;
     G_HostCmd.JogAxis := 1;
     G_HostCmd.JogVelocity := 0.1;
     G_HostCmd.Jog := TRUE;
@@ -195,7 +195,7 @@ TEST 'jog dead-man: once the host sends a heartbeat, a stale one stops the jog'
             Planning();
         END_IF;
     END_FOR;
-    ASSERT_TRUE(G_HostStatus.State = E_GroupState#GroupMoving, 'jogging within the heartbeat timeout');
+    ASSERT_TRUE(G_HostStatus.State = GroupMoving, 'jogging within the heartbeat timeout');
     ASSERT_TRUE(G_HostAlive);
     FOR J := 1 TO 1200 DO
         Motion();
@@ -205,5 +205,5 @@ TEST 'jog dead-man: once the host sends a heartbeat, a stale one stops the jog'
         END_IF;
     END_FOR;
     ASSERT_FALSE(G_HostAlive);
-    ASSERT_TRUE(G_HostStatus.State = E_GroupState#GroupStandby, 'the jog ramped down and ended');
+    ASSERT_TRUE(G_HostStatus.State = GroupStandby, 'the jog ramped down and ended');
 END_TEST

@@ -3,95 +3,91 @@
    workspace, near singular, NaN, limits -> ErrorID, group unchanged) and the
    final safety stage FB_TorqueSafety. *)
 
-FUNCTION F_Cfg : ST_GroupConfig
-F_Cfg := F_GroupConfigThesis();
-END_FUNCTION
-
 TEST 'F_CheckTaskPoint: each rule gives its ErrorID'
     VAR C : ST_GroupConfig; Zero : LREAL; END_VAR
     Zero := 0.0;
-    C := F_Cfg();
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 0.7)) = E_MotionError#MotionOk, 'the origin');
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.2, 0.2, 0.75)) = E_MotionError#MotionOk, 'thesis path 1 end');
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.5)) = E_MotionError#ErrTargetUnreachable);
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(1.0, 0.0, 0.7)) = E_MotionError#ErrTargetUnreachable);
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 0.55)) = E_MotionError#ErrOutsideWorkspace, 'above ZMin');
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 0.95)) = E_MotionError#ErrOutsideWorkspace, 'below ZMax');
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.25, 0.2, 0.75)) = E_MotionError#ErrOutsideWorkspace, 'radius 0.32 m');
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(Zero / Zero, 0.0, 0.7)) = E_MotionError#ErrNotFinite);
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 1.0 / Zero, 0.7)) = E_MotionError#ErrNotFinite);
+    C := F_GroupConfigThesis(0.001);
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 0.7)) = MotionOk, 'the origin');
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.2, 0.2, 0.75)) = MotionOk, 'thesis path 1 end');
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.5)) = ErrTargetUnreachable);
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(1.0, 0.0, 0.7)) = ErrTargetUnreachable);
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 0.55)) = ErrOutsideWorkspace, 'above ZMin');
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 0.95)) = ErrOutsideWorkspace, 'below ZMax');
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.25, 0.2, 0.75)) = ErrOutsideWorkspace, 'radius 0.32 m');
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(Zero / Zero, 0.0, 0.7)) = ErrNotFinite);
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 1.0 / Zero, 0.7)) = ErrNotFinite);
     (* (0, 0, 1.13) is reachable, parallel measure 0.13: refused as near singular once the box allows it *)
     C.ZMax := 1.2;
     C.JointMax := 1.6;
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.13)) = E_MotionError#ErrNearSingular);
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.0)) = E_MotionError#MotionOk, 'measure 0.46');
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.13)) = ErrNearSingular);
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.0)) = MotionOk, 'measure 0.46');
     C.MinParallel := 0.5;
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.0)) = E_MotionError#ErrNearSingular, 'threshold from the configuration');
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.0)) = ErrNearSingular, 'threshold from the configuration');
     (* the joint range: at (0, 0, 1.1) theta = 1.2856 rad *)
     C.MinParallel := 0.1;
     C.JointMax := 1.2;
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.1)) = E_MotionError#ErrOutsideWorkspace);
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.1)) = ErrOutsideWorkspace);
     C.JointMax := 1.3;
-    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.1)) = E_MotionError#MotionOk);
+    ASSERT_TRUE(F_CheckTaskPoint(C, F_Vec3(0.0, 0.0, 1.1)) = MotionOk);
 END_TEST
 
 TEST 'F_CheckEllipse finds a path that leaves the box between valid end points'
     VAR C : ST_GroupConfig; END_VAR
-    C := F_Cfg();
-    ASSERT_TRUE(F_CheckEllipse(C, F_Vec3(0.2, 0.0, 0.62), F_Vec3(-0.2, 0.0, 0.62), 0.01, 16) = E_MotionError#MotionOk);
-    ASSERT_TRUE(F_CheckEllipse(C, F_Vec3(0.2, 0.0, 0.62), F_Vec3(-0.2, 0.0, 0.62), 0.03, 16) = E_MotionError#ErrOutsideWorkspace,
+    C := F_GroupConfigThesis(0.001);
+    ASSERT_TRUE(F_CheckEllipse(C, F_Vec3(0.2, 0.0, 0.62), F_Vec3(-0.2, 0.0, 0.62), 0.01, 16) = MotionOk);
+    ASSERT_TRUE(F_CheckEllipse(C, F_Vec3(0.2, 0.0, 0.62), F_Vec3(-0.2, 0.0, 0.62), 0.03, 16) = ErrOutsideWorkspace,
                 'the lift goes towards the base: z 0.59 < ZMin');
-    ASSERT_TRUE(F_CheckEllipse(C, F_Vec3(0.2, 0.0, 0.75), F_Vec3(0.2, 0.0, 0.75), 0.0, 16) = E_MotionError#ErrNotFinite,
+    ASSERT_TRUE(F_CheckEllipse(C, F_Vec3(0.2, 0.0, 0.75), F_Vec3(0.2, 0.0, 0.75), 0.0, 16) = ErrNotFinite,
                 'degenerate path');
 END_TEST
 
 TEST 'F_CheckPickPlace: limits of height, period, dwell, cycles, distance; the approach'
     VAR C : ST_GroupConfig; P0, P1, P2 : ST_Vec3; Zero : LREAL; END_VAR
     Zero := 0.0;
-    C := F_Cfg();
+    C := F_GroupConfigThesis(0.001);
     P0 := F_Vec3(0.0, 0.0, 0.7);
     P1 := F_Vec3(0.15, 0.0, 0.75);
     P2 := F_Vec3(-0.15, 0.0, 0.75);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.0, 0.05, 6) = E_MotionError#MotionOk, 'the thesis motion');
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.3, 0.05, 0) = E_MotionError#MotionOk, 'given period');
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.2, 0.0, 0.0, 1) = E_MotionError#ErrHeightOutOfRange);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.001, 0.0, 0.0, 1) = E_MotionError#ErrHeightOutOfRange);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.05, 0.0, 1) = E_MotionError#ErrPeriodOutOfRange);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 20.0, 0.0, 1) = E_MotionError#ErrPeriodOutOfRange);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, -0.3, 0.0, 1) = E_MotionError#ErrPeriodOutOfRange);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.0, -0.01, 1) = E_MotionError#ErrDwellOutOfRange);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.0, 11.0, 1) = E_MotionError#ErrDwellOutOfRange);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.0, 0.0, -1) = E_MotionError#ErrInvalidParameter);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P1, 0.025, 0.0, 0.0, 1) = E_MotionError#ErrPointsTooClose);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, Zero / Zero, 0.0, 0.0, 1) = E_MotionError#ErrNotFinite);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, F_Vec3(Zero / Zero, 0.0, 0.75), 0.025, 0.0, 0.0, 1) = E_MotionError#ErrNotFinite);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, F_Vec3(0.0, 0.0, 1.5), 0.025, 0.0, 0.0, 1) = E_MotionError#ErrTargetUnreachable);
-    ASSERT_TRUE(F_CheckPickPlace(C, P0, F_Vec3(0.0, 0.35, 0.75), P2, 0.025, 0.0, 0.0, 1) = E_MotionError#ErrOutsideWorkspace);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.0, 0.05, 6) = MotionOk, 'the thesis motion');
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.3, 0.05, 0) = MotionOk, 'given period');
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.2, 0.0, 0.0, 1) = ErrHeightOutOfRange);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.001, 0.0, 0.0, 1) = ErrHeightOutOfRange);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.05, 0.0, 1) = ErrPeriodOutOfRange);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 20.0, 0.0, 1) = ErrPeriodOutOfRange);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, -0.3, 0.0, 1) = ErrPeriodOutOfRange);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.0, -0.01, 1) = ErrDwellOutOfRange);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.0, 11.0, 1) = ErrDwellOutOfRange);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, 0.025, 0.0, 0.0, -1) = ErrInvalidParameter);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P1, 0.025, 0.0, 0.0, 1) = ErrPointsTooClose);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, P2, Zero / Zero, 0.0, 0.0, 1) = ErrNotFinite);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, F_Vec3(Zero / Zero, 0.0, 0.75), 0.025, 0.0, 0.0, 1) = ErrNotFinite);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, P1, F_Vec3(0.0, 0.0, 1.5), 0.025, 0.0, 0.0, 1) = ErrTargetUnreachable);
+    ASSERT_TRUE(F_CheckPickPlace(C, P0, F_Vec3(0.0, 0.35, 0.75), P2, 0.025, 0.0, 0.0, 1) = ErrOutsideWorkspace);
     (* an approach that starts outside the box *)
-    ASSERT_TRUE(F_CheckPickPlace(C, F_Vec3(0.0, 0.0, 0.55), P1, P2, 0.025, 0.0, 0.0, 1) = E_MotionError#ErrOutsideWorkspace);
+    ASSERT_TRUE(F_CheckPickPlace(C, F_Vec3(0.0, 0.0, 0.55), P1, P2, 0.025, 0.0, 0.0, 1) = ErrOutsideWorkspace);
 END_TEST
 
 TEST 'FB_MovePickPlace refuses bad targets with the ErrorID and leaves the group as it was'
     VAR G, G0 : ST_AxesGroup; Mv : FB_MovePickPlace; Zero : LREAL; END_VAR
     Zero := 0.0;
-    G.Config := F_Cfg();
-    G.State := E_GroupState#GroupStandby;
+    G.Config := F_GroupConfigThesis(0.001);
+    G.State := GroupStandby;
     G.Homed := TRUE;
     G.Ready := TRUE;
     G.CmdPos := F_Vec3(0.0, 0.0, 0.7);
     G0 := G;
     Mv(AxesGroup := G, Execute := TRUE, P1 := F_Vec3(0.15, 0.0, 0.75), P2 := F_Vec3(0.0, 0.0, 1.5), Height := 0.025);
     ASSERT_TRUE(Mv.Error);
-    ASSERT_TRUE(Mv.ErrorID = E_MotionError#ErrTargetUnreachable);
+    ASSERT_TRUE(Mv.ErrorID = ErrTargetUnreachable);
     Mv(AxesGroup := G, Execute := FALSE);
     Mv(AxesGroup := G, Execute := FALSE);
     Mv(AxesGroup := G, Execute := TRUE, P1 := F_Vec3(Zero / Zero, 0.0, 0.75), P2 := F_Vec3(0.0, 0.0, 0.75), Height := 0.025);
-    ASSERT_TRUE(Mv.ErrorID = E_MotionError#ErrNotFinite);
+    ASSERT_TRUE(Mv.ErrorID = ErrNotFinite);
     Mv(AxesGroup := G, Execute := FALSE);
     Mv(AxesGroup := G, Execute := FALSE);
     Mv(AxesGroup := G, Execute := TRUE, P1 := F_Vec3(0.15, 0.0, 0.75), P2 := F_Vec3(-0.15, 0.0, 0.75), Height := 0.025,
        MotionTime := 0.01);
-    ASSERT_TRUE(Mv.ErrorID = E_MotionError#ErrPeriodOutOfRange);
+    ASSERT_TRUE(Mv.ErrorID = ErrPeriodOutOfRange);
     Mv(AxesGroup := G, Execute := FALSE);
     Mv(AxesGroup := G, Execute := FALSE);
     ASSERT_EQ(G.CmdSeq, G0.CmdSeq, 'nothing posted');
@@ -103,7 +99,7 @@ TEST 'FB_MovePickPlace refuses bad targets with the ErrorID and leaves the group
     G.Config.JointMax := 1.6;
     Mv(AxesGroup := G, Execute := TRUE, P1 := F_Vec3(0.0, 0.0, 0.8), P2 := F_Vec3(0.0, 0.0, 1.13), Height := 0.02,
        MotionTime := 0.0);
-    ASSERT_EQ(Mv.ErrorID, E_MotionError#ErrNearSingular);
+    ASSERT_EQ(Mv.ErrorID, ErrNearSingular);
     Mv(AxesGroup := G, Execute := FALSE);
     Mv(AxesGroup := G, Execute := FALSE);
     Mv(AxesGroup := G, Execute := TRUE, P1 := F_Vec3(0.15, 0.0, 0.75), P2 := F_Vec3(-0.15, 0.0, 0.75), Height := 0.025);

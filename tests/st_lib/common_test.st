@@ -82,7 +82,7 @@ TEST '3x3 inverse, solve, determinant and products'
   A.M[3, 1] := 0.0;  A.M[3, 2] := 1.0;  A.M[3, 3] := 4.0;
   ASSERT_NEAR(F_Mat3Det(A), 24.0, 1.0E-13);
   Inv := F_Mat3Inverse(A, 1.0E-12);
-  ASSERT_TRUE(Inv.Error = E_KinError#Ok);
+  ASSERT_TRUE(Inv.Error = KinOk);
   ASSERT_NEAR(Inv.Det, 24.0, 1.0E-13);
   ASSERT_NEAR(Inv.Inv.M[1, 1], 10.0 / 24.0, 1.0E-15);
   ASSERT_NEAR(Inv.Inv.M[1, 2], 4.0 / 24.0, 1.0E-15);
@@ -98,7 +98,7 @@ TEST '3x3 inverse, solve, determinant and products'
     END_FOR;
   END_FOR;
   S := F_Mat3Solve(A, F_Vec3(1.0, 2.0, 3.0), 1.0E-12);
-  ASSERT_TRUE(S.Error = E_KinError#Ok);
+  ASSERT_TRUE(S.Error = KinOk);
   V := F_Mat3MulVec(A, S.V);
   ASSERT_NEAR(V.X, 1.0, 1.0E-14);
   ASSERT_NEAR(V.Y, 2.0, 1.0E-14);
@@ -127,15 +127,15 @@ TEST '3x3 inverse and solve report a singular matrix'
   A.M[2, 1] := 4.0;  A.M[2, 2] := 5.0;  A.M[2, 3] := 6.0;
   A.M[3, 1] := 5.0;  A.M[3, 2] := 7.0;  A.M[3, 3] := 9.0;
   Inv := F_Mat3Inverse(A, 1.0E-12);
-  ASSERT_TRUE(Inv.Error = E_KinError#Singular);
+  ASSERT_TRUE(Inv.Error = KinSingular);
   ASSERT_NEAR(Inv.Inv.M[1, 1], 0.0, 0.0, 'zero inverse on error');
   S := F_Mat3Solve(A, F_Vec3(1.0, 2.0, 3.0), 1.0E-12);
-  ASSERT_TRUE(S.Error = E_KinError#Singular);
+  ASSERT_TRUE(S.Error = KinSingular);
 END_TEST
 
 TEST 'thesis parameter sets'
   VAR G : ST_DeltaGeometry; M : ST_DeltaMass; END_VAR
-  G := F_DeltaGeometryThesis();
+  G := F_DeltaGeometryThesis(1.0);
   ASSERT_NEAR(G.BaseRadius, 0.200, 0.0);
   ASSERT_NEAR(G.ActiveArm, 0.347, 0.0);
   ASSERT_NEAR(G.PassiveArm, 0.806, 0.0);
@@ -145,17 +145,17 @@ TEST 'thesis parameter sets'
   G := F_DeltaGeometryMake(0.2, 0.347, 0.806, 0.05, 0.0, 2.0943951023931957, 4.1887902047863905);
   ASSERT_NEAR(G.CosAzimuth[3], -0.5, 1.0E-15);
   ASSERT_NEAR(G.SinAzimuth[2], 0.8660254037844386, 1.0E-15);
-  M := F_DeltaMassRobot();
+  M := F_DeltaMassRobot(9.81);
   ASSERT_NEAR(M.MotorInertia, 2.0733E-4, 0.0);
   ASSERT_NEAR(M.GearRatio, 16.0, 0.0);
   ASSERT_NEAR(M.PlatformMass, 1.1766, 0.0);
   ASSERT_NEAR(M.ViscousFriction, 2.3, 0.0);
   ASSERT_NEAR(M.CoulombFriction, 1.3, 0.0);
-  M := F_DeltaMassSimController();
+  M := F_DeltaMassSimController(9.81);
   ASSERT_NEAR(M.MotorInertia, 1.8E-4, 0.0);
   ASSERT_NEAR(M.PlatformMass, 1.0, 0.0);
   ASSERT_NEAR(M.ViscousFriction, 0.0, 0.0);
-  M := F_DeltaMassSimPlant();
+  M := F_DeltaMassSimPlant(9.81);
   ASSERT_NEAR(M.PlatformMass, 1.8310481, 0.0);
   ASSERT_NEAR(M.RodMass, 0.42144, 0.0);
   ASSERT_NEAR(M.Gravity, 9.81, 0.0);

@@ -10,8 +10,8 @@ SETUP
   VAR Geo : ST_DeltaGeometry; Ctl : ST_DeltaMass; X : ST_Vec3; Xd : ST_Vec3; Xdd : ST_Vec3;
       Q : T_Joint3; Qd : T_Joint3; Kin : ST_DeltaJacobian; Ik : ST_IkResult; Sol : ST_Vec3Result;
       Zero : LREAL; Nan : LREAL; END_VAR
-  Geo := F_DeltaGeometryThesis();
-  Ctl := F_DeltaMassSimController();
+  Geo := F_DeltaGeometryThesis(1.0);
+  Ctl := F_DeltaMassSimController(9.81);
   Nan := Zero / Zero;
   (* a state on a pick-and-place move: off-axis pose, moving and accelerating *)
   X := F_Vec3(0.08, -0.03, 0.74);
@@ -26,7 +26,7 @@ END_SETUP
 
 TEST 'with zero error the torque is the model inverse dynamics'
   VAR Ctc : FB_ComputedTorque; Model : ST_DeltaDynResult; I : INT; Robot : ST_DeltaMass; END_VAR
-  ASSERT_TRUE(Ik.Error = E_KinError#Ok AND Sol.Error = E_KinError#Ok);
+  ASSERT_TRUE(Ik.Error = KinOk AND Sol.Error = KinOk);
   Ctc(Enable := TRUE, Geo := Geo, Mass := Ctl, PosDes := X, VelDes := Xd, AccDes := Xdd, Q := Q, Qd := Qd);
   ASSERT_TRUE(Ctc.Valid AND Ctc.Busy);
   ASSERT_FALSE(Ctc.Error OR Ctc.Saturated);
@@ -41,10 +41,10 @@ TEST 'with zero error the torque is the model inverse dynamics'
   ASSERT_NEAR(Ctc.Vel.X, Xd.X, 1.0E-12, 'measured velocity J*qdot');
   ASSERT_NEAR(Ctc.Vel.Z, Xd.Z, 1.0E-12);
   (* the model used is the controller's: the plant set gives other torques *)
-  Model := F_DeltaDynTask(Geo, F_DeltaMassSimPlant(), X, Xd, Xdd);
+  Model := F_DeltaDynTask(Geo, F_DeltaMassSimPlant(9.81), X, Xd, Xdd);
   ASSERT_GT(ABS(Ctc.Torque[1] - Model.Total[1]), 0.1, 'not the plant model');
   (* with friction in the model (robot set) the friction part is included *)
-  Robot := F_DeltaMassRobot();
+  Robot := F_DeltaMassRobot(9.81);
   Ctc(Mass := Robot);
   Model := F_DeltaDynTask(Geo, Robot, X, Xd, Xdd);
   FOR I := 1 TO 3 DO
@@ -120,7 +120,7 @@ TEST 'NaN in q: Error and a finite safe torque (gravity hold of the last valid c
   Bad[2] := Nan;
   Ctc(Q := Bad);
   ASSERT_TRUE(Ctc.Error);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#NotFiniteInput);
+  ASSERT_TRUE(Ctc.ErrorID = CtrlNotFiniteInput);
   ASSERT_FALSE(Ctc.Valid OR Ctc.Busy);
   FOR I := 1 TO 3 DO
     ASSERT_TRUE(Ctc.Torque[I] = Ctc.Torque[I], 'finite');
@@ -153,10 +153,10 @@ TEST 'NaN in q: Error and a finite safe torque (gravity hold of the last valid c
   Bad := Qd;
   Bad[3] := 1.0 / Zero;
   Ctc(Enable := TRUE, Q := Q, Qd := Bad);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#NotFiniteInput);
+  ASSERT_TRUE(Ctc.ErrorID = CtrlNotFiniteInput);
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, Qd := Qd, AccDes := F_Vec3(0.0, Nan, 0.0));
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#NotFiniteInput);
+  ASSERT_TRUE(Ctc.ErrorID = CtrlNotFiniteInput);
   ASSERT_TRUE(Ctc.Torque[2] = Ctc.Torque[2]);
 END_TEST
 
@@ -173,7 +173,7 @@ TEST 'near-singular pose: refusal'
   Qs[1] := 1.7; Qs[2] := 1.7; Qs[3] := 1.7;
   Ctc(Q := Qs);
   ASSERT_TRUE(Ctc.Error);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#NearSingular);
+  ASSERT_TRUE(Ctc.ErrorID = CtrlNearSingular);
   ASSERT_LT(Ctc.SerialMeasure, 0.01, 'serial measure near 0');
   FOR I := 1 TO 3 DO
     ASSERT_TRUE(Ctc.Torque[I] = Ctc.Torque[I]);
@@ -182,42 +182,42 @@ TEST 'near-singular pose: refusal'
   (* each threshold on its own *)
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, MinParallelMeasure := 0.0, MinSerialMeasure := 0.1);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#NearSingular, 'serial threshold');
+  ASSERT_TRUE(Ctc.ErrorID = CtrlNearSingular, 'serial threshold');
   Qs[1] := 1.65; Qs[2] := 1.65; Qs[3] := 1.65;   (* parallel measure 0.059, serial 0.073 *)
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, Q := Qs, MinParallelMeasure := 0.1, MinSerialMeasure := 0.0);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#NearSingular, 'parallel threshold');
+  ASSERT_TRUE(Ctc.ErrorID = CtrlNearSingular, 'parallel threshold');
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, MinParallelMeasure := 0.05, MinSerialMeasure := 0.05);
   ASSERT_TRUE(Ctc.Valid, 'accepted with lower thresholds');
   (* an ordinary working pose is refused when the caller asks for more margin than it has *)
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, Q := Q, MinParallelMeasure := 0.9, MinSerialMeasure := 0.0);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#NearSingular);
+  ASSERT_TRUE(Ctc.ErrorID = CtrlNearSingular);
   (* joint angles with no forward-kinematics solution (short rods: the three spheres do not meet) *)
   Qs[1] := -1.0; Qs[2] := 1.0; Qs[3] := 1.0;
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, Geo := F_DeltaGeometryMake(0.2, 0.347, 0.2, 0.05, 0.0, 2.0943951023931955, 4.1887902047863905),
       Q := Qs, MinParallelMeasure := 0.1, MinSerialMeasure := 0.1);
   ASSERT_TRUE(Ctc.Error);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#KinematicsFailed);
+  ASSERT_TRUE(Ctc.ErrorID = CtrlKinematicsFailed);
   ASSERT_EQ(Ctc.Torque[1], 0.0, 'nothing valid to hold');
 END_TEST
 
 TEST 'invalid parameters are refused'
   VAR Ctc : FB_ComputedTorque; Empty : ST_DeltaMass; END_VAR
   Ctc(Enable := TRUE, Geo := Geo, Mass := Empty, PosDes := X, VelDes := Xd, AccDes := Xdd, Q := Q, Qd := Qd);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#InvalidParameter, 'an unset mass set');
+  ASSERT_TRUE(Ctc.ErrorID = CtrlInvalidParameter, 'an unset mass set');
   ASSERT_EQ(Ctc.Torque[1], 0.0);
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, Mass := Ctl, Kp := -1.0);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#InvalidParameter, 'negative gain');
+  ASSERT_TRUE(Ctc.ErrorID = CtrlInvalidParameter, 'negative gain');
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, Kp := 8000.0, Kv := Nan);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#InvalidParameter, 'NaN gain');
+  ASSERT_TRUE(Ctc.ErrorID = CtrlInvalidParameter, 'NaN gain');
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, Kv := 80.0, TorqueMax := 0.0);
-  ASSERT_TRUE(Ctc.ErrorID = E_CtrlError#InvalidParameter, 'zero torque limit');
+  ASSERT_TRUE(Ctc.ErrorID = CtrlInvalidParameter, 'zero torque limit');
   Ctc(Enable := FALSE);
   Ctc(Enable := TRUE, TorqueMax := 54.537);
   ASSERT_TRUE(Ctc.Valid);

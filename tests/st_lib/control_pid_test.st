@@ -18,10 +18,10 @@ TEST 'positional and incremental forms agree on the same input sequence'
     Ff := 0.3 * SIN(3.0 * T);
     Pos(Enable := TRUE, Setpoint := Sp, Actual := Y, Feedforward := Ff, Kp := 2.0, Ki := 15.0, Kd := 0.05,
         DerivFilterTime := 0.004, TrackingTime := 0.0, CycleTime := 0.001, OutMin := -100.0, OutMax := 100.0,
-        Form := E_PidForm#Positional, TrackValue := 1.25);
+        Form := PidPositional, TrackValue := 1.25);
     Inc(Enable := TRUE, Setpoint := Sp, Actual := Y, Feedforward := Ff, Kp := 2.0, Ki := 15.0, Kd := 0.05,
         DerivFilterTime := 0.004, TrackingTime := 0.0, CycleTime := 0.001, OutMin := -100.0, OutMax := 100.0,
-        Form := E_PidForm#Incremental, TrackValue := 1.25);
+        Form := PidIncremental, TrackValue := 1.25);
     ASSERT_TRUE(Pos.Valid AND Inc.Valid);
     ASSERT_FALSE(Pos.Saturated OR Inc.Saturated, 'the limits are not reached');
     MaxDiff := MAX(MaxDiff, ABS(Pos.Output - Inc.Output));
@@ -41,9 +41,9 @@ TEST 'positional form is eq. 2-7 and incremental form is eq. 2-9 (Tf = 0, consta
     Y := 0.3 * SIN(INT_TO_LREAL(K) * 0.05) + 0.001 * INT_TO_LREAL(K);
     E := 0.5 - Y;
     Pos(Enable := TRUE, Setpoint := 0.5, Actual := Y, Kp := Kp, Ki := Ki, Kd := Kd, CycleTime := Ts,
-        OutMin := -1.0E3, OutMax := 1.0E3, Form := E_PidForm#Positional);
+        OutMin := -1.0E3, OutMax := 1.0E3, Form := PidPositional);
     Inc(Enable := TRUE, Setpoint := 0.5, Actual := Y, Kp := Kp, Ki := Ki, Kd := Kd, CycleTime := Ts,
-        OutMin := -1.0E3, OutMax := 1.0E3, Form := E_PidForm#Incremental);
+        OutMin := -1.0E3, OutMax := 1.0E3, Form := PidIncremental);
     IF K = 0 THEN
       E0 := E;
       ASSERT_NEAR(Pos.Output, 0.0, 1.0E-15, 'bumpless start at TrackValue = 0');
@@ -70,7 +70,7 @@ TEST 'output limit in both forms'
   FOR K := 1 TO 40 DO
     Pos(Enable := TRUE, Setpoint := 10.0, Actual := 0.0, Kp := 5.0, Ki := 50.0, OutMin := -8.0, OutMax := 12.0);
     Inc(Enable := TRUE, Setpoint := 10.0, Actual := 0.0, Kp := 5.0, Ki := 50.0, OutMin := -8.0, OutMax := 12.0,
-        Form := E_PidForm#Incremental);
+        Form := PidIncremental);
   END_FOR;
   ASSERT_EQ(Pos.Output, 12.0, 'upper limit');
   ASSERT_TRUE(Pos.Saturated);
@@ -91,59 +91,59 @@ TEST 'output limit in both forms'
 END_TEST
 
 TEST 'anti-windup: the integrator stops while saturated (conditional integration)'
-  VAR Pid : FB_Pid; Naive : LREAL; K : INT; ISat : LREAL; LeftAfter : INT; END_VAR
+  VAR PidFb : FB_Pid; Naive : LREAL; K : INT; ISat : LREAL; LeftAfter : INT; END_VAR
   (* 2 s of a large error: a plain integrator would reach Ki*2*1 = 40 *)
   LeftAfter := -1;
   FOR K := 0 TO 2000 DO
-    Pid(Enable := TRUE, Setpoint := 1.0, Actual := 0.0, Kp := 2.0, Ki := 20.0, CycleTime := 0.001,
+    PidFb(Enable := TRUE, Setpoint := 1.0, Actual := 0.0, Kp := 2.0, Ki := 20.0, CycleTime := 0.001,
         OutMin := -5.0, OutMax := 5.0, TrackingTime := 0.0);
-    IF K = 1000 THEN ISat := Pid.ITerm; END_IF;  (* saturated from K = 250 on *)
+    IF K = 1000 THEN ISat := PidFb.ITerm; END_IF;  (* saturated from K = 250 on *)
   END_FOR;
   Naive := 20.0 * 2.0 * 1.0;
-  ASSERT_TRUE(Pid.Saturated);
-  ASSERT_EQ(Pid.ITerm, ISat, 'integrator frozen while the error drives into the limit');
-  ASSERT_LT(Pid.ITerm, 5.0, 'far below the naive integral');
+  ASSERT_TRUE(PidFb.Saturated);
+  ASSERT_EQ(PidFb.ITerm, ISat, 'integrator frozen while the error drives into the limit');
+  ASSERT_LT(PidFb.ITerm, 5.0, 'far below the naive integral');
   ASSERT_GT(Naive, 30.0);
   (* small reversal: the output leaves the limit at once *)
   FOR K := 1 TO 20 DO
-    Pid(Setpoint := -0.05);
-    IF (LeftAfter < 0) AND (Pid.Output < 5.0) THEN LeftAfter := K; END_IF;
+    PidFb(Setpoint := -0.05);
+    IF (LeftAfter < 0) AND (PidFb.Output < 5.0) THEN LeftAfter := K; END_IF;
   END_FOR;
   ASSERT_EQ(LeftAfter, 1, 'no windup delay');
-  ASSERT_FALSE(Pid.Saturated);
+  ASSERT_FALSE(PidFb.Saturated);
 END_TEST
 
 TEST 'anti-windup: back-calculation settles at the documented equilibrium'
-  VAR Pid : FB_Pid; K : INT; Kp : LREAL; Ki : LREAL; Tt : LREAL; E : LREAL; Unlim : LREAL; LeftAfter : INT; END_VAR
+  VAR PidFb : FB_Pid; K : INT; Kp : LREAL; Ki : LREAL; Tt : LREAL; E : LREAL; Unlim : LREAL; LeftAfter : INT; END_VAR
   Kp := 2.0; Ki := 20.0; Tt := 0.05; E := 1.0;
   LeftAfter := -1;
   FOR K := 0 TO 3000 DO
-    Pid(Enable := TRUE, Setpoint := E, Actual := 0.0, Kp := Kp, Ki := Ki, CycleTime := 0.001,
+    PidFb(Enable := TRUE, Setpoint := E, Actual := 0.0, Kp := Kp, Ki := Ki, CycleTime := 0.001,
         OutMin := -5.0, OutMax := 5.0, TrackingTime := Tt);
   END_FOR;
-  ASSERT_TRUE(Pid.Saturated);
+  ASSERT_TRUE(PidFb.Saturated);
   (* steady state of I_k = I_(k-1) + Ki*T*e + (T/Tt)*(limit - (P + I_(k-1) + Ki*T*e)):
      P + I_(k-1) + Ki*T*e = limit + Ki*Tt*e, i.e. P + I = limit + Ki*e*(Tt - T) *)
-  Unlim := Pid.PTerm + Pid.ITerm + Pid.DTerm;
+  Unlim := PidFb.PTerm + PidFb.ITerm + PidFb.DTerm;
   ASSERT_NEAR(Unlim, 5.0 + Ki * E * (Tt - 0.001), 1.0E-9, 'back-calculation equilibrium');
   FOR K := 1 TO 5 DO
-    Pid(Setpoint := -0.6);
-    IF (LeftAfter < 0) AND (Pid.Output < 5.0) THEN LeftAfter := K; END_IF;
+    PidFb(Setpoint := -0.6);
+    IF (LeftAfter < 0) AND (PidFb.Output < 5.0) THEN LeftAfter := K; END_IF;
   END_FOR;
   ASSERT_EQ(LeftAfter, 1, 'leaves the limit at once');
 END_TEST
 
 TEST 'incremental form does not wind up'
-  VAR Pid : FB_Pid; K : INT; LeftAfter : INT; END_VAR
+  VAR PidFb : FB_Pid; K : INT; LeftAfter : INT; END_VAR
   LeftAfter := -1;
   FOR K := 0 TO 2000 DO
-    Pid(Enable := TRUE, Setpoint := 1.0, Actual := 0.0, Kp := 2.0, Ki := 20.0, CycleTime := 0.001,
-        OutMin := -5.0, OutMax := 5.0, Form := E_PidForm#Incremental);
+    PidFb(Enable := TRUE, Setpoint := 1.0, Actual := 0.0, Kp := 2.0, Ki := 20.0, CycleTime := 0.001,
+        OutMin := -5.0, OutMax := 5.0, Form := PidIncremental);
   END_FOR;
-  ASSERT_EQ(Pid.Output, 5.0);
+  ASSERT_EQ(PidFb.Output, 5.0);
   FOR K := 1 TO 5 DO
-    Pid(Setpoint := -0.05);
-    IF (LeftAfter < 0) AND (Pid.Output < 5.0) THEN LeftAfter := K; END_IF;
+    PidFb(Setpoint := -0.05);
+    IF (LeftAfter < 0) AND (PidFb.Output < 5.0) THEN LeftAfter := K; END_IF;
   END_FOR;
   ASSERT_EQ(LeftAfter, 1);
 END_TEST
@@ -153,7 +153,7 @@ TEST 'derivative on the measurement: no kick on a setpoint step'
   FOR K := 1 TO 10 DO
     Pos(Enable := TRUE, Setpoint := 0.0, Actual := 0.2, Kp := 1.5, Kd := 2.0, CycleTime := 0.001);
     Inc(Enable := TRUE, Setpoint := 0.0, Actual := 0.2, Kp := 1.5, Kd := 2.0, CycleTime := 0.001,
-        Form := E_PidForm#Incremental);
+        Form := PidIncremental);
   END_FOR;
   Before := Pos.Output;
   BeforeInc := Inc.Output;
@@ -169,25 +169,25 @@ TEST 'derivative on the measurement: no kick on a setpoint step'
 END_TEST
 
 TEST 'first-order derivative filter'
-  VAR Pid : FB_Pid; Raw : FB_Pid; K : INT; Y : LREAL; Tf : LREAL; Ts : LREAL; Kd : LREAL; V : LREAL;
+  VAR PidFb : FB_Pid; Raw : FB_Pid; K : INT; Y : LREAL; Tf : LREAL; Ts : LREAL; Kd : LREAL; V : LREAL;
       Alpha : LREAL; Expected : LREAL; END_VAR
   Tf := 0.01; Ts := 0.001; Kd := 0.5; V := 2.0;
   Alpha := Tf / (Tf + Ts);
   FOR K := 0 TO 100 DO
     Y := V * Ts * INT_TO_LREAL(K);   (* ramp: dy/dt = V from the first cycle on *)
-    Pid(Enable := TRUE, Setpoint := 0.0, Actual := Y, Kd := Kd, DerivFilterTime := Tf, CycleTime := Ts);
+    PidFb(Enable := TRUE, Setpoint := 0.0, Actual := Y, Kd := Kd, DerivFilterTime := Tf, CycleTime := Ts);
     Raw(Enable := TRUE, Setpoint := 0.0, Actual := Y, Kd := Kd, DerivFilterTime := 0.0, CycleTime := Ts);
     IF K >= 1 THEN
       ASSERT_NEAR(Raw.DTerm, -Kd * V, 1.0E-9, 'unfiltered: Kd times the slope at once');
       (* D_k = Alpha*D_(k-1) - Kd/(Tf+T)*V*T  =>  D_k = -Kd*V*(1 - Alpha^k) *)
       Expected := -Kd * V * (1.0 - EXPT(Alpha, INT_TO_LREAL(K)));
-      ASSERT_NEAR(Pid.DTerm, Expected, 1.0E-9, 'filtered response');
+      ASSERT_NEAR(PidFb.DTerm, Expected, 1.0E-9, 'filtered response');
     END_IF;
     IF K = 1 THEN
-      ASSERT_NEAR(Pid.DTerm / Raw.DTerm, Ts / (Tf + Ts), 1.0E-9, 'first sample attenuated by T/(Tf+T)');
+      ASSERT_NEAR(PidFb.DTerm / Raw.DTerm, Ts / (Tf + Ts), 1.0E-9, 'first sample attenuated by T/(Tf+T)');
     END_IF;
   END_FOR;
-  ASSERT_NEAR(Pid.DTerm, -Kd * V, 1.0E-3 * Kd * V, 'converges to the derivative');
+  ASSERT_NEAR(PidFb.DTerm, -Kd * V, 1.0E-3 * Kd * V, 'converges to the derivative');
 END_TEST
 
 TEST 'bumpless enable'
@@ -195,7 +195,7 @@ TEST 'bumpless enable'
   Pos(Enable := TRUE, Setpoint := 1.0, Actual := 0.2, Kp := 10.0, Ki := 5.0, Kd := 0.3, CycleTime := 0.001,
       OutMin := -50.0, OutMax := 50.0, TrackValue := 7.5);
   Inc(Enable := TRUE, Setpoint := 1.0, Actual := 0.2, Kp := 10.0, Ki := 5.0, Kd := 0.3, CycleTime := 0.001,
-      OutMin := -50.0, OutMax := 50.0, TrackValue := 7.5, Form := E_PidForm#Incremental);
+      OutMin := -50.0, OutMax := 50.0, TrackValue := 7.5, Form := PidIncremental);
   ASSERT_EQ(Pos.Output, 7.5, 'first output = tracked value, not Kp*e = 8');
   ASSERT_EQ(Inc.Output, 7.5);
   ASSERT_TRUE(Pos.Valid AND Pos.Busy);
@@ -222,57 +222,57 @@ TEST 'bumpless enable'
 END_TEST
 
 TEST 'non-finite input gives the safe output, latched until Enable falls'
-  VAR Pid : FB_Pid; Zero : LREAL; Nan : LREAL; Inf : LREAL; END_VAR
+  VAR PidFb : FB_Pid; Zero : LREAL; Nan : LREAL; Inf : LREAL; END_VAR
   Nan := Zero / Zero;
   Inf := 1.0 / Zero;
-  Pid(Enable := TRUE, Setpoint := 1.0, Actual := 0.0, Kp := 2.0, Ki := 1.0, OutMin := -5.0, OutMax := 5.0,
+  PidFb(Enable := TRUE, Setpoint := 1.0, Actual := 0.0, Kp := 2.0, Ki := 1.0, OutMin := -5.0, OutMax := 5.0,
       SafeValue := 0.5);
-  Pid();
-  ASSERT_TRUE(Pid.Valid);
-  Pid(Actual := Nan);
-  ASSERT_TRUE(Pid.Error);
-  ASSERT_TRUE(Pid.ErrorID = E_CtrlError#NotFiniteInput);
-  ASSERT_FALSE(Pid.Valid OR Pid.Busy);
-  ASSERT_EQ(Pid.Output, 0.5, 'safe value');
-  ASSERT_TRUE(Pid.Output = Pid.Output, 'not NaN');
-  Pid(Actual := 0.0);
-  ASSERT_TRUE(Pid.Error, 'latched');
-  ASSERT_EQ(Pid.Output, 0.5);
-  Pid(Enable := FALSE);
-  ASSERT_FALSE(Pid.Error);
-  Pid(Enable := TRUE, TrackValue := 1.0);
-  ASSERT_TRUE(Pid.Valid);
-  ASSERT_EQ(Pid.Output, 1.0, 'bumpless restart');
+  PidFb();
+  ASSERT_TRUE(PidFb.Valid);
+  PidFb(Actual := Nan);
+  ASSERT_TRUE(PidFb.Error);
+  ASSERT_TRUE(PidFb.ErrorID = CtrlNotFiniteInput);
+  ASSERT_FALSE(PidFb.Valid OR PidFb.Busy);
+  ASSERT_EQ(PidFb.Output, 0.5, 'safe value');
+  ASSERT_TRUE(PidFb.Output = PidFb.Output, 'not NaN');
+  PidFb(Actual := 0.0);
+  ASSERT_TRUE(PidFb.Error, 'latched');
+  ASSERT_EQ(PidFb.Output, 0.5);
+  PidFb(Enable := FALSE);
+  ASSERT_FALSE(PidFb.Error);
+  PidFb(Enable := TRUE, TrackValue := 1.0);
+  ASSERT_TRUE(PidFb.Valid);
+  ASSERT_EQ(PidFb.Output, 1.0, 'bumpless restart');
   (* infinite setpoint, NaN safe value: output 0 *)
-  Pid(Setpoint := Inf, SafeValue := Nan);
-  ASSERT_TRUE(Pid.Error);
-  ASSERT_EQ(Pid.Output, 0.0);
+  PidFb(Setpoint := Inf, SafeValue := Nan);
+  ASSERT_TRUE(PidFb.Error);
+  ASSERT_EQ(PidFb.Output, 0.0);
   (* a safe value beyond the limits is limited *)
-  Pid(Enable := FALSE);
-  Pid(Enable := TRUE, Setpoint := 0.0, Feedforward := Nan, SafeValue := 9.0);
-  ASSERT_TRUE(Pid.ErrorID = E_CtrlError#NotFiniteInput);
-  ASSERT_EQ(Pid.Output, 5.0);
+  PidFb(Enable := FALSE);
+  PidFb(Enable := TRUE, Setpoint := 0.0, Feedforward := Nan, SafeValue := 9.0);
+  ASSERT_TRUE(PidFb.ErrorID = CtrlNotFiniteInput);
+  ASSERT_EQ(PidFb.Output, 5.0);
   (* invalid parameters *)
-  Pid(Enable := FALSE);
-  Pid(Enable := TRUE, Feedforward := 0.0, CycleTime := 0.0, SafeValue := 0.0);
-  ASSERT_TRUE(Pid.ErrorID = E_CtrlError#InvalidParameter);
-  Pid(Enable := FALSE);
-  Pid(Enable := TRUE, CycleTime := 0.001, Kd := Nan);
-  ASSERT_TRUE(Pid.ErrorID = E_CtrlError#InvalidParameter);
-  Pid(Enable := FALSE);
-  Pid(Enable := TRUE, Kd := 0.0, OutMin := 6.0);
-  ASSERT_TRUE(Pid.ErrorID = E_CtrlError#InvalidParameter, 'OutMin > OutMax');
-  ASSERT_EQ(Pid.Output, 0.0);
+  PidFb(Enable := FALSE);
+  PidFb(Enable := TRUE, Feedforward := 0.0, CycleTime := 0.0, SafeValue := 0.0);
+  ASSERT_TRUE(PidFb.ErrorID = CtrlInvalidParameter);
+  PidFb(Enable := FALSE);
+  PidFb(Enable := TRUE, CycleTime := 0.001, Kd := Nan);
+  ASSERT_TRUE(PidFb.ErrorID = CtrlInvalidParameter);
+  PidFb(Enable := FALSE);
+  PidFb(Enable := TRUE, Kd := 0.0, OutMin := 6.0);
+  ASSERT_TRUE(PidFb.ErrorID = CtrlInvalidParameter, 'OutMin > OutMax');
+  ASSERT_EQ(PidFb.Output, 0.0);
 END_TEST
 
 TEST 'huge gains: a non-finite result never reaches the output'
-  VAR Pid : FB_Pid; END_VAR
-  Pid(Enable := TRUE, Setpoint := 1.0E6, Actual := -1.0E6, Kp := 1.0E12, Ki := 1.0E12, CycleTime := 1.0E3,
+  VAR PidFb : FB_Pid; END_VAR
+  PidFb(Enable := TRUE, Setpoint := 1.0E6, Actual := -1.0E6, Kp := 1.0E12, Ki := 1.0E12, CycleTime := 1.0E3,
       OutMin := -1.0E12, OutMax := 1.0E12, SafeValue := 2.0);
-  Pid();
-  Pid();
-  ASSERT_TRUE(Pid.Output = Pid.Output);
-  ASSERT_LE(ABS(Pid.Output), 1.0E12);
+  PidFb();
+  PidFb();
+  ASSERT_TRUE(PidFb.Output = PidFb.Output);
+  ASSERT_LE(ABS(PidFb.Output), 1.0E12);
 END_TEST
 
 TEST 'joint cascade: position P around velocity PID'
@@ -294,14 +294,14 @@ TEST 'joint cascade: position P around velocity PID'
   ASSERT_EQ(Ax.Torque, 20.0, 'torque limited');
   Ax(Pos := Nan, SafeTorque := -2.5);
   ASSERT_TRUE(Ax.Error);
-  ASSERT_TRUE(Ax.ErrorID = E_CtrlError#NotFiniteInput);
+  ASSERT_TRUE(Ax.ErrorID = CtrlNotFiniteInput);
   ASSERT_EQ(Ax.Torque, -2.5);
   Ax(Enable := FALSE);
   ASSERT_EQ(Ax.Torque, 0.0);
   ASSERT_FALSE(Ax.Error);
   G.VelMax := 0.0;
   Ax(Enable := TRUE, Pos := 0.0, Gains := G, SafeTorque := 1.0);
-  ASSERT_TRUE(Ax.ErrorID = E_CtrlError#InvalidParameter);
+  ASSERT_TRUE(Ax.ErrorID = CtrlInvalidParameter);
   ASSERT_EQ(Ax.Torque, 1.0);
 END_TEST
 
@@ -338,7 +338,7 @@ TEST 'three-axis wrapper: named instances, an error on one axis'
   Q[2] := Zero / Zero;
   C3(Q := Q);
   ASSERT_TRUE(C3.Error);
-  ASSERT_TRUE(C3.ErrorID = E_CtrlError#NotFiniteInput);
+  ASSERT_TRUE(C3.ErrorID = CtrlNotFiniteInput);
   ASSERT_FALSE(C3.Valid);
   ASSERT_EQ(C3.Torque[2], -2.0, 'axis 2 safe torque');
   ASSERT_TRUE(C3.Axis1.Valid AND C3.Axis3.Valid, 'the other axes keep holding');

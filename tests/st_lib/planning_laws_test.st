@@ -32,7 +32,7 @@ END_FUNCTION
 
 TEST 'table 2-1: trapezoid (triangular velocity) v_max 2, a_max 4, jerk unbounded'
   VAR Pk : ARRAY[1..6] OF LREAL; P, Q : ST_ProfilePoint; H : LREAL := 1.0E-7; END_VAR
-  Pk := F_TestLawPeaks(E_MotionLaw#LawTrapezoid, 10000);
+  Pk := F_TestLawPeaks(LawTrapezoid, 10000);
   ASSERT_NEAR(Pk[1], 2.0, 1.0E-12, 'v_max');
   ASSERT_NEAR(Pk[2], 4.0, 1.0E-12, 'a_max');
   P := F_ProfileTrapezoid(1.0);
@@ -49,7 +49,7 @@ END_TEST
 
 TEST 'table 2-1: cubic v_max 2, a_max 8, jerk 32 / -32'
   VAR Pk : ARRAY[1..6] OF LREAL; P : ST_ProfilePoint; END_VAR
-  Pk := F_TestLawPeaks(E_MotionLaw#LawCubic, 10000);
+  Pk := F_TestLawPeaks(LawCubic, 10000);
   ASSERT_NEAR(Pk[1], 2.0, 1.0E-12, 'v_max');
   ASSERT_NEAR(Pk[2], 8.0, 1.0E-12, 'a_max');
   ASSERT_NEAR(Pk[3], 32.0, 1.0E-12, '|jerk| max');
@@ -66,7 +66,7 @@ END_TEST
 
 TEST 'table 2-1: S-curve CV = CA = 20 %: v_max 1.667, a_max 5.56, jerk 55.6 then 0'
   VAR Pk : ARRAY[1..6] OF LREAL; P : ST_ProfilePoint; END_VAR
-  Pk := F_TestLawPeaks(E_MotionLaw#LawSCurve, 10000);
+  Pk := F_TestLawPeaks(LawSCurve, 10000);
   ASSERT_NEAR(Pk[1], 5.0 / 3.0, 1.0E-12, 'v_max (table prints 1.65)');
   ASSERT_NEAR(Pk[2], 50.0 / 9.0, 1.0E-12, 'a_max (table prints 5.55)');
   ASSERT_NEAR(Pk[3], 500.0 / 9.0, 1.0E-9, '|jerk| max');
@@ -91,11 +91,11 @@ TEST 'laws: derivatives agree with central differences of S, V, A'
   H := 1.0E-6;
   FOR L := 0 TO 3 DO
     CASE L OF
-      0: Law := E_MotionLaw#LawTrapezoid;
-      1: Law := E_MotionLaw#LawCubic;
-      2: Law := E_MotionLaw#LawSCurve;
+      0: Law := LawTrapezoid;
+      1: Law := LawCubic;
+      2: Law := LawSCurve;
     ELSE
-      Law := E_MotionLaw#LawModifiedSine;
+      Law := LawModifiedSine;
     END_CASE;
     FOR K := 1 TO 97 DO
       U := INT_TO_LREAL(K) / 98.0 + 0.0013;  (* avoids the segment boundaries *)
@@ -104,7 +104,7 @@ TEST 'laws: derivatives agree with central differences of S, V, A'
       Pp := F_MotionLaw(Law, U + H, 0.25, 0.5);
       ASSERT_NEAR((Pp.S - Pm.S) / (2.0 * H), P0.V, 1.0E-7, 'V = dS/du');
       ASSERT_NEAR((Pp.V - Pm.V) / (2.0 * H), P0.A, 1.0E-6, 'A = dV/du');
-      IF Law <> E_MotionLaw#LawTrapezoid THEN
+      IF Law <> LawTrapezoid THEN
         ASSERT_NEAR((Pp.A - Pm.A) / (2.0 * H), P0.J, 1.0E-4, 'J = dA/du');
       END_IF;
     END_FOR;

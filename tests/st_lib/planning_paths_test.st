@@ -5,11 +5,11 @@
    =========================================================================== *)
 
 TEST 'ellipse: passes through P1 and P2, vertical departure and arrival, apex delta towards the base'
-  VAR Path : ST_EllipsePath; P : ST_PathPoint; Tp : ST_TrajPoint; K : INT; S, Lift, MaxLift, LineZ : LREAL;
+  VAR Path : ST_EllipsePath; P : ST_PathPoint; TrajPt : ST_TrajPoint; K : INT; S, Lift, MaxLift, LineZ : LREAL;
       P1, P2 : ST_Vec3; END_VAR
   P1 := F_Vec3(0.2, 0.2, 0.75);  P2 := F_Vec3(-0.2, -0.2, 0.72);
   Path := F_EllipsePathMake(P1, P2, 0.025);
-  ASSERT_TRUE(Path.Error = E_PlanError#PlanOk);
+  ASSERT_TRUE(Path.Error = PlanOk);
   P := F_EllipsePoint(Path, 0.0);
   ASSERT_NEAR(P.Pos.X, P1.X, 1.0E-15);  ASSERT_NEAR(P.Pos.Y, P1.Y, 1.0E-15);  ASSERT_NEAR(P.Pos.Z, P1.Z, 1.0E-15);
   ASSERT_NEAR(P.D1.X, 0.0, 1.0E-15, 'vertical departure');  ASSERT_NEAR(P.D1.Y, 0.0, 1.0E-15);
@@ -19,10 +19,10 @@ TEST 'ellipse: passes through P1 and P2, vertical departure and arrival, apex de
   ASSERT_NEAR(P.D1.X, 0.0, 1.0E-15, 'vertical arrival');  ASSERT_NEAR(P.D1.Y, 0.0, 1.0E-15);
   ASSERT_GT(P.D1.Z, 0.0, 'arrives moving down');
   (* timed: xd = yd = 0 at both ends for every law with V = 0 there and in between *)
-  Tp := F_EllipseAtTime(Path, E_MotionLaw#LawModifiedSine, 0.125, 0.62, 0.3, 1.0E-4);
-  ASSERT_LT(ABS(Tp.Vel.X) + ABS(Tp.Vel.Y), 1.0E-6 * ABS(Tp.Vel.Z) + 1.0E-12, 'departure vertical in time');
-  Tp := F_EllipseAtTime(Path, E_MotionLaw#LawModifiedSine, 0.125, 0.62, 0.3, 0.3);
-  ASSERT_NEAR(Tp.Vel.X, 0.0, 1.0E-15);  ASSERT_NEAR(Tp.Vel.Y, 0.0, 1.0E-15);  ASSERT_NEAR(Tp.Vel.Z, 0.0, 1.0E-15);
+  TrajPt := F_EllipseAtTime(Path, LawModifiedSine, 0.125, 0.62, 0.3, 1.0E-4);
+  ASSERT_LT(ABS(TrajPt.Vel.X) + ABS(TrajPt.Vel.Y), 1.0E-6 * ABS(TrajPt.Vel.Z) + 1.0E-12, 'departure vertical in time');
+  TrajPt := F_EllipseAtTime(Path, LawModifiedSine, 0.125, 0.62, 0.3, 0.3);
+  ASSERT_NEAR(TrajPt.Vel.X, 0.0, 1.0E-15);  ASSERT_NEAR(TrajPt.Vel.Y, 0.0, 1.0E-15);  ASSERT_NEAR(TrajPt.Vel.Z, 0.0, 1.0E-15);
   (* the lift above the P1-P2 line (towards the base: smaller z) peaks at delta at s = 1/2 *)
   MaxLift := 0.0;
   FOR K := 0 TO 1000 DO
@@ -55,20 +55,20 @@ TEST 'ellipse: derivatives agree with central differences; bad input rejected'
   END_FOR;
   Nan := SQRT(LREAL#-1.0);
   Path := F_EllipsePathMake(F_Vec3(Nan, 0.0, 0.7), F_Vec3(0.1, 0.0, 0.7), 0.025);
-  ASSERT_TRUE(Path.Error = E_PlanError#BadInput, 'NaN');
+  ASSERT_TRUE(Path.Error = PlanBadInput, 'NaN');
   Path := F_EllipsePathMake(F_Vec3(0.0, 0.0, 0.7), F_Vec3(0.1, 0.0, 0.7), -0.01);
-  ASSERT_TRUE(Path.Error = E_PlanError#BadInput, 'negative height');
+  ASSERT_TRUE(Path.Error = PlanBadInput, 'negative height');
   Path := F_EllipsePathMake(F_Vec3(0.1, 0.0, 0.7), F_Vec3(0.1, 0.0, 0.7), 0.0);
-  ASSERT_TRUE(Path.Error = E_PlanError#BadInput, 'no motion');
+  ASSERT_TRUE(Path.Error = PlanBadInput, 'no motion');
   Path := F_EllipsePathMake(F_Vec3(0.1, 0.0, 0.7), F_Vec3(0.1, 0.0, 0.7), 0.02);
-  ASSERT_TRUE(Path.Error = E_PlanError#PlanOk, 'pure lift is a motion');
+  ASSERT_TRUE(Path.Error = PlanOk, 'pure lift is a motion');
 END_TEST
 
 TEST 'rectangle (section 5.3): up, arcs of radius h/2, across, down; C1 and arc-length parametrised'
-  VAR Path : ST_RectPath; P, Q : ST_PathPoint; K : INT; L, H, Dmax, Nrm : LREAL; P1, P2 : ST_Vec3; Tp : ST_TrajPoint; END_VAR
+  VAR Path : ST_RectPath; P, Q : ST_PathPoint; K : INT; L, H, Dmax, Nrm : LREAL; P1, P2 : ST_Vec3; TrajPt : ST_TrajPoint; END_VAR
   P1 := F_Vec3(0.15, 0.0, 0.75);  P2 := F_Vec3(-0.15, 0.0, 0.75);
   Path := F_RectPathMake(P1, P2, 0.025);
-  ASSERT_TRUE(Path.Error = E_PlanError#PlanOk);
+  ASSERT_TRUE(Path.Error = PlanOk);
   ASSERT_NEAR(Path.Length, 0.3 + 3.14159265358979323846 * 0.025 / 2.0, 1.0E-15, 'length D + pi*h/2');
   P := F_RectPathPoint(Path, 0.0);
   ASSERT_NEAR(P.Pos.X, 0.15, 1.0E-15);  ASSERT_NEAR(P.Pos.Z, 0.75, 1.0E-15);
@@ -94,20 +94,20 @@ TEST 'rectangle (section 5.3): up, arcs of radius h/2, across, down; C1 and arc-
   END_FOR;
   ASSERT_LT(Dmax, 80.0 * H * 1.0001, 'tangent continuous');
   (* timed with the S-curve: at rest at both ends *)
-  Tp := F_RectAtTime(Path, E_MotionLaw#LawSCurve, 0.0, 0.0, 0.3, 0.3);
-  ASSERT_NEAR(F_Vec3Norm(Tp.Vel), 0.0, 1.0E-15);
-  ASSERT_NEAR(Tp.Pos.X, -0.15, 1.0E-12);
+  TrajPt := F_RectAtTime(Path, LawSCurve, 0.0, 0.0, 0.3, 0.3);
+  ASSERT_NEAR(F_Vec3Norm(TrajPt.Vel), 0.0, 1.0E-15);
+  ASSERT_NEAR(TrajPt.Pos.X, -0.15, 1.0E-12);
   Path := F_RectPathMake(P1, F_Vec3(0.14, 0.0, 0.75), 0.025);
-  ASSERT_TRUE(Path.Error = E_PlanError#BadInput, 'no room for the arcs');
+  ASSERT_TRUE(Path.Error = PlanBadInput, 'no room for the arcs');
 END_TEST
 
 TEST 'FB_PickPlaceTrajectory: PLCopen handshake, sampled motion matches the path function'
-  VAR Fb : FB_PickPlaceTrajectory; Ell : ST_EllipsePath; Tp : ST_TrajPoint; K : INT; Moves : INT; END_VAR
+  VAR Fb : FB_PickPlaceTrajectory; Ell : ST_EllipsePath; TrajPt : ST_TrajPoint; K : INT; Moves : INT; END_VAR
   Ell := F_EllipsePathMake(F_Vec3(0.15, 0.0, 0.75), F_Vec3(-0.15, 0.0, 0.75), 0.025);
   Fb(Execute := FALSE);
   ASSERT_FALSE(Fb.Busy);
   Fb(Execute := TRUE, P1 := F_Vec3(0.15, 0.0, 0.75), P2 := F_Vec3(-0.15, 0.0, 0.75), Height := 0.025,
-     PathKind := E_PickPlacePath#PathEllipse, Law := E_MotionLaw#LawModifiedSine, A := 0.125, Af := 0.5,
+     PathKind := PathEllipse, Law := LawModifiedSine, A := 0.125, Af := 0.5,
      Duration := 0.3, CycleTime := 0.001);
   ASSERT_TRUE(Fb.Busy);  ASSERT_FALSE(Fb.Done);  ASSERT_FALSE(Fb.Error);
   ASSERT_NEAR(Fb.Pos.X, 0.15, 1.0E-15, 'starts at P1');
@@ -117,10 +117,10 @@ TEST 'FB_PickPlaceTrajectory: PLCopen handshake, sampled motion matches the path
   FOR K := 1 TO 150 DO
     Fb(Execute := K < 50);  (* a falling Execute does not stop the motion *)
   END_FOR;
-  Tp := F_EllipseAtTime(Ell, E_MotionLaw#LawModifiedSine, 0.125, 0.5, 0.3, 0.15);
-  ASSERT_NEAR(Fb.Pos.X, Tp.Pos.X, 1.0E-12, 'X(t) at t = 0.15 s');
-  ASSERT_NEAR(Fb.Vel.X, Tp.Vel.X, 1.0E-12, 'Xd(t)');
-  ASSERT_NEAR(Fb.Acc.Z, Tp.Acc.Z, 1.0E-9, 'Xdd(t)');
+  TrajPt := F_EllipseAtTime(Ell, LawModifiedSine, 0.125, 0.5, 0.3, 0.15);
+  ASSERT_NEAR(Fb.Pos.X, TrajPt.Pos.X, 1.0E-12, 'X(t) at t = 0.15 s');
+  ASSERT_NEAR(Fb.Vel.X, TrajPt.Vel.X, 1.0E-12, 'Xd(t)');
+  ASSERT_NEAR(Fb.Acc.Z, TrajPt.Acc.Z, 1.0E-9, 'Xdd(t)');
   ASSERT_TRUE(Fb.Busy);
   Moves := 150;
   WHILE Fb.Busy AND (Moves < 1000) DO
@@ -148,14 +148,14 @@ TEST 'FB_PickPlaceTrajectory: PLCopen handshake, sampled motion matches the path
   (* bad input: Error with ErrorID, zero velocity, Busy/Done/Error exclusive *)
   Fb(Execute := TRUE, Duration := -1.0);
   ASSERT_TRUE(Fb.Error);  ASSERT_FALSE(Fb.Busy);  ASSERT_FALSE(Fb.Done);
-  ASSERT_TRUE(Fb.ErrorID = E_PlanError#BadInput);
+  ASSERT_TRUE(Fb.ErrorID = PlanBadInput);
   ASSERT_NEAR(F_Vec3Norm(Fb.Vel), 0.0, 0.0);
   Fb(Execute := FALSE);
   ASSERT_TRUE(Fb.Error);
   Fb(Execute := FALSE);
   ASSERT_FALSE(Fb.Error);
   (* the rectangle with the S-curve *)
-  Fb(Execute := TRUE, Duration := 0.3, PathKind := E_PickPlacePath#PathRectangle, Law := E_MotionLaw#LawSCurve);
+  Fb(Execute := TRUE, Duration := 0.3, PathKind := PathRectangle, Law := LawSCurve);
   ASSERT_TRUE(Fb.Busy);
   FOR K := 1 TO 300 DO
     Fb(Execute := TRUE);

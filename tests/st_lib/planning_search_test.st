@@ -6,11 +6,6 @@
    T 2.5 %.
    =========================================================================== *)
 
-(* F_TestNodes - the planner's path-table size (PlanTypes.st: ST_PlanPathTable.Val is ARRAY[0..32, ...]) *)
-FUNCTION F_TestNodes : INT
-VAR CONSTANT GC_PlanNodes : INT := 32; END_VAR
-F_TestNodes := GC_PlanNodes;
-END_FUNCTION
 
 (* FB_TestPlan - runs the search to the end in one call *)
 FUNCTION_BLOCK FB_TestPlan
@@ -31,8 +26,8 @@ VAR
 END_VAR
 Fb(Execute := FALSE);
 Fb(Execute := TRUE, P1 := F_Vec3(X1, Y1, 0.75), P2 := F_Vec3(X2, Y2, 0.75), Height := 0.025, A := A,
-   FixedAf := Fixed, Af := 0.5, UseFriction := Friction, Geo := F_DeltaGeometryThesis(),
-   Mass := F_DeltaMassRobot(), Limits := F_PlanLimitsThesis(), StepsPerCall := 0);
+   FixedAf := Fixed, Af := 0.5, UseFriction := Friction, Geo := F_DeltaGeometryThesis(1.0),
+   Mass := F_DeltaMassRobot(9.81), Limits := F_PlanLimitsThesis(1.0E-3), StepsPerCall := 0);
 Ok := Fb.Done AND NOT Fb.Busy AND NOT Fb.Error;
 Af := Fb.OptimalAf;
 T := Fb.MotionTime;
@@ -47,7 +42,7 @@ TEST 'table 3-3 (path 1, no friction) and table 3-4 (path 2, no friction)'
   ASSERT_TRUE(P.Ok);
   ASSERT_NEAR(P.Af, 0.6201, 0.005, 'path 1, a = 0.125: Af');
   ASSERT_NEAR(P.T / 0.315, 1.0, 0.025, 'path 1, a = 0.125: T');
-  ASSERT_TRUE((P.Bind = E_PlanBinding#BindTorqueMax) OR (P.Bind = E_PlanBinding#BindTorqueMin), 'torque binds');
+  ASSERT_TRUE((P.Bind = BindTorqueMax) OR (P.Bind = BindTorqueMin), 'torque binds');
   ASSERT_LE(P.Evals, 12, 'a handful of evaluations');
   P(A := 0.25);
   ASSERT_TRUE(P.Ok);
@@ -112,14 +107,15 @@ TEST 'without friction the return stroke is the time reversal: Af_back = 1 - Af_
 END_TEST
 
 TEST 'the path table interpolates the dynamics coefficients'
-  VAR Tab : ST_PlanPathTable; Path : ST_EllipsePath; C : ST_PlanPathCoef; J, K, I : INT; S, Err, Scale : LREAL;
+  VAR Tab : ST_PlanPathTable; Path : ST_EllipsePath; C : ST_PlanPathCoef; J, K, I : INT; S, Err, RefScale : LREAL;
+    Nodes : INT := 32;  (* the planner's path-table size (PlanTypes.st: ST_PlanPathTable.Val is ARRAY[0..32, ...]) *)
       Geo : ST_DeltaGeometry; Mass : ST_DeltaMass; END_VAR
-  Geo := F_DeltaGeometryThesis();  Mass := F_DeltaMassRobot();
+  Geo := F_DeltaGeometryThesis(1.0);  Mass := F_DeltaMassRobot(9.81);
   Path := F_EllipsePathMake(F_Vec3(0.2, 0.2, 0.75), F_Vec3(-0.2, -0.2, 0.75), 0.025);
-  FOR J := 0 TO F_TestNodes() DO
-    ASSERT_TRUE(F_PlanTableSetNode(Tab, J, F_PlanPathCoefAt(Geo, Mass, Path, INT_TO_LREAL(J) / INT_TO_LREAL(F_TestNodes()))));
+  FOR J := 0 TO Nodes DO
+    ASSERT_TRUE(F_PlanTableSetNode(Tab, J, F_PlanPathCoefAt(Geo, Mass, Path, INT_TO_LREAL(J) / INT_TO_LREAL(Nodes))));
   END_FOR;
-  F_PlanTableFinish(Tab);
+  ASSERT_TRUE(F_PlanTableFinish(Tab));
   FOR K := 0 TO 200 DO
     S := INT_TO_LREAL(K) / 200.0;
     C := F_PlanPathCoefAt(Geo, Mass, Path, S);
@@ -139,12 +135,12 @@ END_TEST
 TEST 'background use: one step per call gives the same result, Progress rises to 1'
   VAR Fb, Base : FB_TimeOptimalPickPlace; Calls : INT; Last : LREAL; Mono : BOOL := TRUE; END_VAR
   Base(Execute := TRUE, P1 := F_Vec3(0.2, 0.2, 0.75), P2 := F_Vec3(-0.2, -0.2, 0.75), Height := 0.025,
-      A := 0.125, UseFriction := TRUE, Geo := F_DeltaGeometryThesis(), Mass := F_DeltaMassRobot(),
-      Limits := F_PlanLimitsThesis(), StepsPerCall := 0);
+      A := 0.125, UseFriction := TRUE, Geo := F_DeltaGeometryThesis(1.0), Mass := F_DeltaMassRobot(9.81),
+      Limits := F_PlanLimitsThesis(1.0E-3), StepsPerCall := 0);
   ASSERT_TRUE(Base.Done);
   Fb(Execute := TRUE, P1 := F_Vec3(0.2, 0.2, 0.75), P2 := F_Vec3(-0.2, -0.2, 0.75), Height := 0.025,
-     A := 0.125, UseFriction := TRUE, Geo := F_DeltaGeometryThesis(), Mass := F_DeltaMassRobot(),
-     Limits := F_PlanLimitsThesis(), StepsPerCall := 1);
+     A := 0.125, UseFriction := TRUE, Geo := F_DeltaGeometryThesis(1.0), Mass := F_DeltaMassRobot(9.81),
+     Limits := F_PlanLimitsThesis(1.0E-3), StepsPerCall := 1);
   Calls := 1;
   Last := Fb.Progress;
   ASSERT_TRUE(Fb.Busy);
@@ -169,11 +165,11 @@ END_TEST
 
 TEST 'errors: bad input, unreachable path, too heavy to hold'
   VAR Fb : FB_TimeOptimalPickPlace; Lim : ST_PlanLimits; Mass : ST_DeltaMass; END_VAR
-  Lim := F_PlanLimitsThesis();
+  Lim := F_PlanLimitsThesis(1.0E-3);
   Fb(Execute := TRUE, P1 := F_Vec3(0.2, 0.2, 0.75), P2 := F_Vec3(-0.2, -0.2, 0.75), Height := 0.025,
-     A := 0.0, Geo := F_DeltaGeometryThesis(), Mass := F_DeltaMassRobot(), Limits := Lim);
+     A := 0.0, Geo := F_DeltaGeometryThesis(1.0), Mass := F_DeltaMassRobot(9.81), Limits := Lim);
   ASSERT_TRUE(Fb.Error);  ASSERT_FALSE(Fb.Busy);  ASSERT_FALSE(Fb.Done);
-  ASSERT_TRUE(Fb.ErrorID = E_PlanError#BadInput, 'a = 0');
+  ASSERT_TRUE(Fb.ErrorID = PlanBadInput, 'a = 0');
   ASSERT_EQ(Fb.MotionTime, 0.0);
   Fb(Execute := TRUE);
   ASSERT_TRUE(Fb.Error, 'held while Execute is TRUE');
@@ -183,40 +179,40 @@ TEST 'errors: bad input, unreachable path, too heavy to hold'
   ASSERT_FALSE(Fb.Error);
   Fb(Execute := TRUE, A := 0.125, P2 := F_Vec3(-0.2, -0.2, 1.5));
   ASSERT_TRUE(Fb.Error);
-  ASSERT_TRUE(Fb.ErrorID = E_PlanError#PathUnreachable, 'outside the workspace');
+  ASSERT_TRUE(Fb.ErrorID = PlanUnreachable, 'outside the workspace');
   Fb(Execute := FALSE);
   (* above the base: the arm equations are solved only in the other assembly mode *)
   Fb(Execute := TRUE, P1 := F_Vec3(0.0, 0.0, -0.9), P2 := F_Vec3(0.05, 0.0, -0.9));
-  ASSERT_TRUE(Fb.ErrorID = E_PlanError#PathUnreachable, 'other assembly mode');
+  ASSERT_TRUE(Fb.ErrorID = PlanUnreachable, 'other assembly mode');
   Fb(Execute := FALSE);
   Fb(Execute := FALSE);
   Fb.P1 := F_Vec3(0.2, 0.2, 0.75);
   Lim.TorqueMax := 5.0;
   Fb(Execute := TRUE, P2 := F_Vec3(-0.2, -0.2, 0.75), Limits := Lim);
   ASSERT_TRUE(Fb.Error);
-  ASSERT_TRUE(Fb.ErrorID = E_PlanError#Infeasible, 'gravity alone exceeds 5 N*m');
+  ASSERT_TRUE(Fb.ErrorID = PlanInfeasible, 'gravity alone exceeds 5 N*m');
   ASSERT_EQ(Fb.PeakTorque[1], 0.0, 'no torque output on error');
   Fb(Execute := FALSE);
-  Lim := F_PlanLimitsThesis();
+  Lim := F_PlanLimitsThesis(1.0E-3);
   Lim.VelMax := SQRT(LREAL#-1.0);
   Fb(Execute := TRUE, Limits := Lim);
-  ASSERT_TRUE(Fb.ErrorID = E_PlanError#BadInput, 'NaN limit');
+  ASSERT_TRUE(Fb.ErrorID = PlanBadInput, 'NaN limit');
   Fb(Execute := FALSE);
   Fb(Execute := FALSE);
-  Mass := F_DeltaMassRobot();
+  Mass := F_DeltaMassRobot(9.81);
   Mass.PlatformMass := Lim.VelMax;  (* NaN *)
-  Fb(Execute := TRUE, Limits := F_PlanLimitsThesis(), Mass := Mass);
+  Fb(Execute := TRUE, Limits := F_PlanLimitsThesis(1.0E-3), Mass := Mass);
   ASSERT_TRUE(Fb.Error);
-  ASSERT_TRUE(Fb.ErrorID = E_PlanError#BadInput, 'NaN mass');
+  ASSERT_TRUE(Fb.ErrorID = PlanBadInput, 'NaN mass');
   ASSERT_EQ(Fb.PeakTorque[2], 0.0, 'no NaN reaches the torque output');
   Fb(Execute := FALSE);
   Fb(Execute := FALSE);
-  Fb(Execute := TRUE, Mass := F_DeltaMassRobot(), Limits := Lim);
+  Fb(Execute := TRUE, Mass := F_DeltaMassRobot(9.81), Limits := Lim);
   Fb(Execute := FALSE);
-  Lim := F_PlanLimitsThesis();
+  Lim := F_PlanLimitsThesis(1.0E-3);
   Lim.VelMax := 2.0;  (* a low speed limit binds instead of the torque *)
   Fb(Execute := FALSE);
   Fb(Execute := TRUE, Limits := Lim, UseFriction := FALSE);
   ASSERT_TRUE(Fb.Done);
-  ASSERT_TRUE(Fb.Binding = E_PlanBinding#BindVelocity, 'velocity binds');
+  ASSERT_TRUE(Fb.Binding = BindVelocity, 'velocity binds');
 END_TEST

@@ -132,12 +132,12 @@ TEST_F(BadCommands, AreRejectedWithTheirErrorIdCountedAndTheRobotStaysAtRest) {
   };
   const Case cases[] = {
       {0.15, 0.025, 0.0, "Reset", "Reset", "ErrWrongState"},  // reset outside GroupErrorStop
-      {0.9, 0.025, 0.0, "Auto", "Move", "ErrTargetUnreachable"},
-      {nan, 0.025, 0.0, "Auto", "Move", "ErrNotFinite"},
-      {0.15, 0.5, 0.0, "Auto", "Move", "ErrHeightOutOfRange"},
-      {0.15, 0.025, 20.0, "Auto", "Move", "ErrPeriodOutOfRange"},
-      {0.15, 0.025, -1.0, "Auto", "Move", "ErrPeriodOutOfRange"},
-      {0.15, 0.025, 0.11, "Auto", "Move", "ErrPeriodTooShort"},
+      {0.9, 0.025, 0.0, "Auto", "MoveCmd", "ErrTargetUnreachable"},
+      {nan, 0.025, 0.0, "Auto", "MoveCmd", "ErrNotFinite"},
+      {0.15, 0.5, 0.0, "Auto", "MoveCmd", "ErrHeightOutOfRange"},
+      {0.15, 0.025, 20.0, "Auto", "MoveCmd", "ErrPeriodOutOfRange"},
+      {0.15, 0.025, -1.0, "Auto", "MoveCmd", "ErrPeriodOutOfRange"},
+      {0.15, 0.025, 0.11, "Auto", "MoveCmd", "ErrPeriodTooShort"},
   };
   int n = 0;
   for (const Case& c : cases) {

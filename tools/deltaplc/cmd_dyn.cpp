@@ -81,7 +81,7 @@ int dyn_run(const std::vector<std::string>& argv) {
     return v ? parse_triple(*v, std::string("dyn: ") + name + " " + what) : Triple{0.0, 0.0, 0.0};
   };
 
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   deltaplc_st::ST_DeltaDynResult r;
   Outcome o;
   o.command = "dyn";

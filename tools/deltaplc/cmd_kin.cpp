@@ -41,7 +41,7 @@ void kin_help(std::FILE* out) {
 
 int kin_ik(const ArgList& args) {
   const Triple X = positional_triple(args.positional(), "kin ik: position X,Y,Z (m)");
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   const deltaplc_st::ST_IkResult ik = deltaplc_st::F_DeltaIk(geo, X[0], X[1], X[2]);
 
   Outcome o;
@@ -60,7 +60,7 @@ int kin_ik(const ArgList& args) {
 
 int kin_fk(const ArgList& args) {
   const Triple theta = positional_triple(args.positional(), "kin fk: angles T1,T2,T3 (rad)");
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   const deltaplc_st::ST_FkResult fk = deltaplc_st::F_DeltaFk(geo, to_joint(theta));
 
   Outcome o;
@@ -79,7 +79,7 @@ int kin_fk(const ArgList& args) {
 
 int kin_jacobian(const ArgList& args) {
   const Triple X = positional_triple(args.positional(), "kin jacobian: position X,Y,Z (m)");
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   const deltaplc_st::ST_IkResult ik = deltaplc_st::F_DeltaIk(geo, X[0], X[1], X[2]);
 
   Outcome o;
@@ -87,7 +87,7 @@ int kin_jacobian(const ArgList& args) {
   o.inputs.add("position_m", X);
   o.context = "position " + text_triple(X, 6) + " m";
   o.error = ik.Error;
-  if (ik.Error != E_KinError::Ok) return emit(o, args.flag("--json"));
+  if (ik.Error != E_KinError::KinOk) return emit(o, args.flag("--json"));
 
   const deltaplc_st::ST_DeltaJacobian jac = deltaplc_st::F_DeltaJacobian(geo, ik.Theta, to_vec(X));
   o.error = jac.Error;

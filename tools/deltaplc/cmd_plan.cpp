@@ -54,21 +54,21 @@ void plan_help(std::FILE* out) {
 const char* plan_error_name(E_PlanError e) {
   switch (e) {
     case E_PlanError::PlanOk: return "Ok";
-    case E_PlanError::BadInput: return "BadInput";
-    case E_PlanError::PathUnreachable: return "PathUnreachable";
-    case E_PlanError::PathSingular: return "PathSingular";
-    case E_PlanError::Infeasible: return "Infeasible";
-    case E_PlanError::TableFull: return "TableFull";
+    case E_PlanError::PlanBadInput: return "BadInput";
+    case E_PlanError::PlanUnreachable: return "PathUnreachable";
+    case E_PlanError::PlanSingular: return "PathSingular";
+    case E_PlanError::PlanInfeasible: return "Infeasible";
+    case E_PlanError::PlanTableFull: return "TableFull";
   }
   return "Unknown";
 }
 
 const char* plan_error_text(E_PlanError e) {
   switch (e) {
-    case E_PlanError::BadInput: return "a parameter is not finite or out of range, or the path is degenerate";
-    case E_PlanError::PathUnreachable: return "a point of the path is outside the workspace";
-    case E_PlanError::PathSingular: return "a point of the path is at a singular pose";
-    case E_PlanError::Infeasible: return "gravity and friction alone exceed the torque limit";
+    case E_PlanError::PlanBadInput: return "a parameter is not finite or out of range, or the path is degenerate";
+    case E_PlanError::PlanUnreachable: return "a point of the path is outside the workspace";
+    case E_PlanError::PlanSingular: return "a point of the path is at a singular pose";
+    case E_PlanError::PlanInfeasible: return "gravity and friction alone exceed the torque limit";
     default: return "";
   }
 }
@@ -94,7 +94,7 @@ struct Sample {
 
 std::vector<Sample> sample_motion(const deltaplc_st::ST_EllipsePath& path, const deltaplc_st::ST_DeltaMass& mass,
                                   double a, double af, double t_total, double dt) {
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   std::vector<Sample> out;
   const int n = int(std::ceil(t_total / dt - 1e-9));
   for (int k = 0; k <= n; ++k) {
@@ -154,7 +154,7 @@ bool write_torque_png(const std::string& file, const std::vector<Sample>& v, dou
 
 bool write_coef(const std::string& file, const deltaplc_st::ST_EllipsePath& path, const deltaplc_st::ST_DeltaMass& mass,
                 int samples, const deltaplc_st::ST_PlanLimits& lim, E_PlanError& error) {
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   deltaplc_st::ST_DeltaMass coulomb = mass, viscous = mass;  // friction parts of F_DeltaJointFriction
   coulomb.ViscousFriction = 0.0;
   viscous.CoulombFriction = 0.0;
@@ -219,9 +219,9 @@ int plan_run(const std::vector<std::string>& argv) {
   fb.FixedAf = fixed;
   fb.Af = af_in;
   fb.UseFriction = friction;
-  fb.Geo = deltaplc_st::F_DeltaGeometryThesis();
-  fb.Mass = deltaplc_st::F_DeltaMassRobot();
-  fb.Limits = deltaplc_st::F_PlanLimitsThesis();
+  fb.Geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
+  fb.Mass = deltaplc_st::F_DeltaMassRobot(9.81);
+  fb.Limits = deltaplc_st::F_PlanLimitsThesis(1.0e-3);
   fb.StepsPerCall = 0;
   fb.body();
 
@@ -231,12 +231,12 @@ int plan_run(const std::vector<std::string>& argv) {
     return kExitInternal;
   }
   E_PlanError error = fb.Error ? fb.ErrorID : E_PlanError::PlanOk;
-  if (!fb.Error && !fb.Done) error = E_PlanError::BadInput;  // cannot happen with StepsPerCall = 0
+  if (!fb.Error && !fb.Done) error = E_PlanError::PlanBadInput;  // cannot happen with StepsPerCall = 0
 
-  deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot();
+  deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot(9.81);
   if (!friction) mass.ViscousFriction = 0.0, mass.CoulombFriction = 0.0;
   const deltaplc_st::ST_EllipsePath path = deltaplc_st::F_EllipsePathMake(fb.P1, fb.P2, height);
-  const deltaplc_st::ST_PlanLimits lim = deltaplc_st::F_PlanLimitsThesis();
+  const deltaplc_st::ST_PlanLimits lim = deltaplc_st::F_PlanLimitsThesis(1.0e-3);
 
   if (args.option("--export-coef") && path.Error == E_PlanError::PlanOk) {
     E_PlanError coef_error = E_PlanError::PlanOk;

@@ -6,22 +6,22 @@ using deltaplc_st::E_KinError;
 
 std::string error_name(E_KinError e) {
   switch (e) {
-    case E_KinError::Ok: return "Ok";
-    case E_KinError::Unreachable: return "Unreachable";
-    case E_KinError::NotFinite: return "NotFinite";
-    case E_KinError::Singular: return "Singular";
-    case E_KinError::WrongAssemblyMode: return "WrongAssemblyMode";
+    case E_KinError::KinOk: return "Ok";
+    case E_KinError::KinUnreachable: return "Unreachable";
+    case E_KinError::KinNotFinite: return "NotFinite";
+    case E_KinError::KinSingular: return "Singular";
+    case E_KinError::KinWrongAssemblyMode: return "WrongAssemblyMode";
   }
   return "Unknown(" + std::to_string(static_cast<long long>(e)) + ")";
 }
 
 std::string error_text(E_KinError e) {
   switch (e) {
-    case E_KinError::Ok: return "ok";
-    case E_KinError::Unreachable: return "outside the workspace (no real solution)";
-    case E_KinError::NotFinite: return "an input is NaN, infinite or beyond the sanity bound 1e6";
-    case E_KinError::Singular: return "singular pose (a matrix that must be inverted is singular)";
-    case E_KinError::WrongAssemblyMode: return "reachable only with the platform above the elbows (other assembly mode)";
+    case E_KinError::KinOk: return "ok";
+    case E_KinError::KinUnreachable: return "outside the workspace (no real solution)";
+    case E_KinError::KinNotFinite: return "an input is NaN, infinite or beyond the sanity bound 1e6";
+    case E_KinError::KinSingular: return "singular pose (a matrix that must be inverted is singular)";
+    case E_KinError::KinWrongAssemblyMode: return "reachable only with the platform above the elbows (other assembly mode)";
   }
   return "unknown error code";
 }
@@ -49,9 +49,9 @@ Matrix3 from_mat(const deltaplc_st::ST_Mat3& m) {
 }
 
 std::optional<deltaplc_st::ST_DeltaMass> mass_params(const std::string& name) {
-  if (name == "robot") return deltaplc_st::F_DeltaMassRobot();
-  if (name == "sim-controller") return deltaplc_st::F_DeltaMassSimController();
-  if (name == "sim-plant") return deltaplc_st::F_DeltaMassSimPlant();
+  if (name == "robot") return deltaplc_st::F_DeltaMassRobot(9.81);
+  if (name == "sim-controller") return deltaplc_st::F_DeltaMassSimController(9.81);
+  if (name == "sim-plant") return deltaplc_st::F_DeltaMassSimPlant(9.81);
   return std::nullopt;
 }
 
@@ -88,7 +88,7 @@ int emit(const Outcome& o, bool json) {
                  fault.c_str());
     return kExitInternal;
   }
-  const bool ok = o.error == deltaplc_st::E_KinError::Ok;
+  const bool ok = o.error == deltaplc_st::E_KinError::KinOk;
   if (json) {
     JsonObject head;
     head.add("command", o.command).add("ok", ok).add("error", error_name(o.error));

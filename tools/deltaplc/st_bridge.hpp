@@ -43,7 +43,7 @@ namespace deltaplc::cli {
 /// What a subcommand computed, ready to print.
 struct Outcome {
   std::string command;          ///< e.g. "kin ik" (the JSON "command" field)
-  deltaplc_st::E_KinError error = deltaplc_st::E_KinError::Ok;
+  deltaplc_st::E_KinError error = deltaplc_st::E_KinError::KinOk;
   JsonObject inputs;            ///< echoed inputs (always printed)
   JsonObject results;           ///< computed values (printed only when error == Ok)
   std::string text;             ///< the human-readable result (printed only when error == Ok)

@@ -86,7 +86,7 @@ enum class ControllerKind {
 
 struct RunConfig {
   ControllerKind controller = ControllerKind::computed_torque;
-  deltaplc_st::ST_DeltaMass model = deltaplc_st::F_DeltaMassRobot();  ///< CTC's parameter set
+  deltaplc_st::ST_DeltaMass model = deltaplc_st::F_DeltaMassRobot(9.81);  ///< CTC's parameter set
   deltaplc_st::ST_JointCascadeGains gains{};  ///< cascade gains: the tuned defaults
   sim::plant::ParameterSet plant_set = sim::plant::ParameterSet::robot;
   bool friction = true;
