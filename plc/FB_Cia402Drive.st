@@ -83,12 +83,12 @@ VAR_OUTPUT
     Error         : BOOL;            (* enable timeout, - *)
     ErrorID       : E_MotionError;   (* ErrDriveEnableTimeout or MotionOk, - *)
 END_VAR
-VAR CONSTANT
-    ResetPulseCycles : INT := 10;  (* period of the fault reset pulse, cycles *)
-END_VAR
 VAR
     ResetCount  : INT;    (* cycles of the fault reset pulse, - *)
     EnableTime  : LREAL;  (* time since the enable request without success, s *)
+END_VAR
+VAR CONSTANT
+    ResetPulseCycles : INT := 10;  (* period of the fault reset pulse, cycles *)
 END_VAR
 
 Meas := F_Cia402Measure(In, Scaling, RefCount, RefAngle);

@@ -55,8 +55,12 @@ VAR_OUTPUT
     TorqueOff   : BOOL;            (* the safety stage forced 0 in this cycle, - *)
 END_VAR
 VAR
-    Drive1, Drive2, Drive3 : FB_Cia402Drive;  (* the three drives *)
-    Home1, Home2, Home3    : FB_JointHoming;  (* reference search per joint *)
+    Drive1 : FB_Cia402Drive;  (* drive of arm 1 *)
+    Drive2 : FB_Cia402Drive;  (* drive of arm 2 *)
+    Drive3 : FB_Cia402Drive;  (* drive of arm 3 *)
+    Home1  : FB_JointHoming;  (* reference search of joint 1 *)
+    Home2  : FB_JointHoming;  (* reference search of joint 2 *)
+    Home3  : FB_JointHoming;  (* reference search of joint 3 *)
     Cascade  : FB_DeltaCascade3;   (* single-axis PID of the three joints *)
     Ctc      : FB_ComputedTorque;  (* task-space computed torque *)
     Safety   : FB_TorqueSafety;    (* final safety stage *)

@@ -25,9 +25,6 @@ VAR_OUTPUT
     Finished : BOOL;   (* Tau reached Duration, - *)
     Stopped  : BOOL;   (* Ovr = 0 after a stop, - *)
 END_VAR
-VAR CONSTANT
-    Pi : LREAL := 3.14159265358979323846;
-END_VAR
 VAR
     Trig      : R_TRIG;
     Stopping  : BOOL;   (* ramp running, - *)
@@ -35,6 +32,9 @@ VAR
     RampT     : LREAL;  (* time since the stop began, s *)
     RampLen   : LREAL;  (* ramp duration, s *)
     OvrPrev   : LREAL;  (* Ovr of the previous call, - *)
+END_VAR
+VAR CONSTANT
+    Pi : LREAL := 3.14159265358979323846;
 END_VAR
 
 Trig(CLK := Start);

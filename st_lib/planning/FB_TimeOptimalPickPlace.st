@@ -99,18 +99,6 @@ VAR_OUTPUT
     BindingU    : LREAL;          (* where it binds, u = t/T *)
     Evaluations : INT;            (* evaluations of an Af (one sample pass each) *)
 END_VAR
-VAR CONSTANT
-    AfLow   : LREAL := 0.1;       (* search interval of Af (section 3.4.2) *)
-    AfHigh  : LREAL := 0.9;
-    SlopeGuess : LREAL := 0.3;    (* -dg/dz for the second point (0.27 on the thesis paths), - *)
-    ZTol    : LREAL := 1.0E-9;    (* bracket width in z at which the search stops, - *)
-    GTol    : LREAL := 1.0E-6;    (* |LN(TRise/TFall)| at which the search stops (T to ~5e-7), - *)
-    MaxIter : INT := 40;          (* Illinois iterations at most *)
-    MaxPolish : INT := 8;         (* smoothing iterations at most *)
-END_VAR
-VAR CONSTANT
-    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
-END_VAR
 VAR
     Trig    : R_TRIG;
     State   : INT;                (* 0 idle, 1 path table, 2 profile, 3 search Af,
@@ -143,6 +131,18 @@ VAR
     Lim     : ST_PlanLimits;
     Ok      : BOOL;
     Stored  : BOOL;               (* result of the table builders (TRUE: indices in range) *)
+END_VAR
+VAR CONSTANT
+    AfLow   : LREAL := 0.1;       (* search interval of Af (section 3.4.2) *)
+    AfHigh  : LREAL := 0.9;
+    SlopeGuess : LREAL := 0.3;    (* -dg/dz for the second point (0.27 on the thesis paths), - *)
+    ZTol    : LREAL := 1.0E-9;    (* bracket width in z at which the search stops, - *)
+    GTol    : LREAL := 1.0E-6;    (* |LN(TRise/TFall)| at which the search stops (T to ~5e-7), - *)
+    MaxIter : INT := 40;          (* Illinois iterations at most *)
+    MaxPolish : INT := 8;         (* smoothing iterations at most *)
+END_VAR
+VAR CONSTANT
+    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
 END_VAR
 
 Trig(CLK := Execute);

@@ -229,14 +229,14 @@ VAR_INPUT
     A   : LREAL;  (* jerk factor a, - *)
     F   : LREAL;  (* duration of this half: Af (rising) or 1 - Af (falling), - *)
 END_VAR
-VAR CONSTANT
-    Pi : LREAL := 3.14159265358979323846;
-END_VAR
 VAR
     Res : ST_ProfilePoint;
     Ca  : LREAL;  (* eq. 3-46, - *)
     Th  : LREAL;  (* sine argument, rad *)
     Amp : LREAL;  (* Ca/(2F), peak acceleration, - *)
+END_VAR
+VAR CONSTANT
+    Pi : LREAL := 3.14159265358979323846;
 END_VAR
 Ca := F_ModSineCa(A);
 Amp := Ca / (2.0 * F);

@@ -64,13 +64,13 @@ VAR_INPUT
     Path : ST_EllipsePath;  (* from F_EllipsePathMake *)
     S    : LREAL;           (* path parameter, - *)
 END_VAR
-VAR CONSTANT
-    Pi : LREAL := 3.14159265358979323846;
-END_VAR
 VAR
     Res : ST_PathPoint;
     Cs, Sn : LREAL;   (* COS(pi*s), SIN(pi*s), - *)
     Vx, Vz : LREAL;   (* in-plane components, m *)
+END_VAR
+VAR CONSTANT
+    Pi : LREAL := 3.14159265358979323846;
 END_VAR
 Cs := COS(Pi * S);
 Sn := SIN(Pi * S);
@@ -105,13 +105,13 @@ VAR_INPUT
     P2     : ST_Vec3;  (* place point, m *)
     Height : LREAL;    (* lift of the horizontal leg above the higher end, m *)
 END_VAR
-VAR CONSTANT
-    Pi : LREAL := 3.14159265358979323846;
-END_VAR
 VAR
     Res : ST_RectPath;
     Dx, Dy, Dist : LREAL;  (* horizontal displacement and its length, m *)
     R : LREAL;             (* corner radius, m *)
+END_VAR
+VAR CONSTANT
+    Pi : LREAL := 3.14159265358979323846;
 END_VAR
 IF NOT (F_PlanVecFinite(P1) AND F_PlanVecFinite(P2) AND F_IsFiniteBounded(Height, 1.0E6)
         AND (Height > 0.0)) THEN

@@ -85,11 +85,11 @@ VAR_INPUT
     J    : INT;              (* node index, 0..GC_PlanNodes *)
     Coef : ST_PlanPathCoef;  (* from F_PlanPathCoefAt at s = J/GC_PlanNodes *)
 END_VAR
-VAR CONSTANT
-    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
-END_VAR
 VAR
     I : INT;
+END_VAR
+VAR CONSTANT
+    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
 END_VAR
 IF (J < 0) OR (J > GC_PlanNodes) THEN
     F_PlanTableSetNode := FALSE;
@@ -113,13 +113,13 @@ FUNCTION F_PlanTableFinish : BOOL
 VAR_IN_OUT
     Tab : ST_PlanPathTable;  (* table with every node filled *)
 END_VAR
-VAR CONSTANT
-    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
-END_VAR
 VAR
     B, Q, I, P : INT;
     Ym, Y0, Y1, Y2 : LREAL;  (* values at b-1, b, b+1, b+2 *)
     C : ARRAY[0..3] OF LREAL;
+END_VAR
+VAR CONSTANT
+    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
 END_VAR
 FOR B := 1 TO GC_PlanNodes - 2 DO
     FOR Q := 1 TO 15 DO
@@ -156,14 +156,14 @@ VAR_INPUT
     S : LREAL;  (* path parameter, - *)
     Q : INT;    (* quantity index, 1..15 *)
 END_VAR
-VAR CONSTANT
-    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
-END_VAR
 VAR
     Y, Tl : LREAL;
     B : DINT;
     I, P : INT;
     C : ARRAY[0..3] OF LREAL;
+END_VAR
+VAR CONSTANT
+    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
 END_VAR
 Y := S * INT_TO_LREAL(GC_PlanNodes);
 B := TRUNC(Y);
@@ -199,14 +199,14 @@ END_VAR
 VAR_INPUT
     A : LREAL;  (* jerk factor a, - *)
 END_VAR
-VAR CONSTANT
-    GC_PlanSegSamples : INT := 60;  (* table size, see PlanTypes.st *)
-    GC_PlanHalfSamples : INT := 120;  (* table size, see PlanTypes.st *)
-END_VAR
 VAR
     K : INT;
     W : LREAL;
     P : ST_ProfilePoint;
+END_VAR
+VAR CONSTANT
+    GC_PlanSegSamples : INT := 60;  (* table size, see PlanTypes.st *)
+    GC_PlanHalfSamples : INT := 120;  (* table size, see PlanTypes.st *)
 END_VAR
 IF NOT F_ModSineValid(A, 0.5) THEN
     F_PlanProfileBuild := FALSE;
@@ -327,10 +327,6 @@ VAR_INPUT
     XRef  : LREAL;         (* 1/T at which the Coulomb sign is smoothed; <= 0: exact sign (eq. 3-55), 1/s *)
     XPeak : LREAL;         (* > 0: also the peak |tau| per joint at T = 1/XPeak (smooth sign), 1/s *)
 END_VAR
-VAR CONSTANT
-    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
-    GC_PlanHalfSamples : INT := 120;  (* table size, see PlanTypes.st *)
-END_VAR
 VAR
     Res : ST_PlanEval;
     Half, K, B, I : INT;
@@ -342,6 +338,10 @@ VAR
     HalfAxis : INT;
     HalfU : LREAL;
     Sampled : BOOL;  (* result of F_PlanEvalSample (always TRUE) *)
+END_VAR
+VAR CONSTANT
+    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
+    GC_PlanHalfSamples : INT := 120;  (* table size, see PlanTypes.st *)
 END_VAR
 NodesL := INT_TO_LREAL(GC_PlanNodes);
 Res.Af := Af;

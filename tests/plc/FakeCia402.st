@@ -44,9 +44,6 @@ VAR_OUTPUT
     Transitions   : INT;            (* state changes so far *)
     ResetEdges    : INT;            (* fault reset edges seen *)
 END_VAR
-VAR CONSTANT
-    TwoPi : LREAL := 6.28318530717958647692;
-END_VAR
 VAR
     Cycles     : INT;
     PrevCw     : WORD;
@@ -70,6 +67,9 @@ VAR
     TpValue    : DINT;
     Counts     : DINT;
     Sw         : WORD;
+END_VAR
+VAR CONSTANT
+    TwoPi : LREAL := 6.28318530717958647692;
 END_VAR
 
 K := TwoPi / (16.0 * 131072.0);
@@ -243,7 +243,9 @@ VAR_OUTPUT
     Tx1, Tx2, Tx3 : ST_Cia402In;   (* TxPDOs *)
 END_VAR
 VAR
-    D1, D2, D3 : FB_FakeCia402Drive;  (* the drives (white-box access from the tests) *)
+    D1 : FB_FakeCia402Drive;  (* drive 1 (white-box access from the tests) *)
+    D2 : FB_FakeCia402Drive;  (* drive 2 *)
+    D3 : FB_FakeCia402Drive;  (* drive 3 *)
     Theta      : T_Joint3;            (* true joint angles, rad *)
 END_VAR
 IF Follow THEN

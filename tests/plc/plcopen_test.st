@@ -421,7 +421,7 @@ TEST 'FB_MovePickPlace: state checks (busy, not homed, not ready), group unchang
 END_TEST
 
 TEST 'a second FB_GroupStop takes over StopHold; the aborted first one does not release it'
-    VAR G : ST_AxesGroup; S1, S2 : FB_GroupStop; K : FB_ScriptKernel; END_VAR
+    VAR G : ST_AxesGroup; S1 : FB_GroupStop; S2 : FB_GroupStop; K : FB_ScriptKernel; END_VAR
     G := F_TestGroup(GroupMoving, TRUE, TRUE);
     S1(AxesGroup := G, Execute := TRUE);
     K(G := G);

@@ -133,7 +133,7 @@ TEST 'the path table interpolates the dynamics coefficients'
 END_TEST
 
 TEST 'background use: one step per call gives the same result, Progress rises to 1'
-  VAR Fb, Base : FB_TimeOptimalPickPlace; Calls : INT; Last : LREAL; Mono : BOOL := TRUE; END_VAR
+  VAR Fb : FB_TimeOptimalPickPlace; Base : FB_TimeOptimalPickPlace; Calls : INT; Last : LREAL; Mono : BOOL := TRUE; END_VAR
   Base(Execute := TRUE, P1 := F_Vec3(0.2, 0.2, 0.75), P2 := F_Vec3(-0.2, -0.2, 0.75), Height := 0.025,
       A := 0.125, UseFriction := TRUE, Geo := F_DeltaGeometryThesis(1.0), Mass := F_DeltaMassRobot(9.81),
       Limits := F_PlanLimitsThesis(1.0E-3), StepsPerCall := 0);
