@@ -337,7 +337,6 @@ VAR
     HalfBind : E_PlanBinding;
     HalfAxis : INT;
     HalfU : LREAL;
-    Sampled : BOOL;  (* result of F_PlanEvalSample (always TRUE) *)
 END_VAR
 VAR CONSTANT
     GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
@@ -359,9 +358,11 @@ FOR Half := 0 TO 1 DO
                 IF (B < GC_PlanNodes - 2) AND (Y >= INT_TO_LREAL(B + 1)) THEN
                     EXIT;  (* next row *)
                 END_IF;
-                Sampled := F_PlanEvalSample(Row := Tab.Row[B], Acc := Acc, Tl := Y - INT_TO_LREAL(B),
-                                            Sd := Prof.Vel[K], Sdd := Prof.AccF[K] * InvF, K := K,
-                                            Model := Model, XRef := XRef, XPeak := XPeak);
+                IF NOT F_PlanEvalSample(Row := Tab.Row[B], Acc := Acc, Tl := Y - INT_TO_LREAL(B),
+                                        Sd := Prof.Vel[K], Sdd := Prof.AccF[K] * InvF, K := K,
+                                        Model := Model, XRef := XRef, XPeak := XPeak) THEN
+                    EXIT;  (* never: F_PlanEvalSample always returns TRUE *)
+                END_IF;
                 K := K + 1;
             END_WHILE;
         END_FOR;
@@ -375,9 +376,11 @@ FOR Half := 0 TO 1 DO
                 IF (B > 1) AND (Y < INT_TO_LREAL(B)) THEN
                     EXIT;  (* next row down *)
                 END_IF;
-                Sampled := F_PlanEvalSample(Row := Tab.Row[B], Acc := Acc, Tl := Y - INT_TO_LREAL(B),
-                                            Sd := Prof.Vel[K], Sdd := -Prof.AccF[K] * InvF, K := K,
-                                            Model := Model, XRef := XRef, XPeak := XPeak);
+                IF NOT F_PlanEvalSample(Row := Tab.Row[B], Acc := Acc, Tl := Y - INT_TO_LREAL(B),
+                                        Sd := Prof.Vel[K], Sdd := -Prof.AccF[K] * InvF, K := K,
+                                        Model := Model, XRef := XRef, XPeak := XPeak) THEN
+                    EXIT;  (* never: F_PlanEvalSample always returns TRUE *)
+                END_IF;
                 K := K + 1;
             END_WHILE;
         END_FOR;
