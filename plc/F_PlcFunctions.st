@@ -191,7 +191,7 @@ F_GroupConfigValid := (C.Geo.ActiveArm > 0.0) AND (C.Geo.PassiveArm > 0.0)
 END_FUNCTION
 
 (* F_CheckTaskPoint - validation of one platform position: finite, IK
-   reachable (F_DeltaIk: any error but NotFinite is ErrTargetUnreachable),
+   reachable (F_DeltaIk: any error but KinNotFinite is ErrTargetUnreachable),
    inside the box |xy| <= RadiusMax, ZMin <= z <= ZMax, joint angles inside
    [JointMin, JointMax], and the Jacobian's singularity measures
    (F_DeltaJacobian) at least MinParallel / MinSerial. *)

@@ -75,7 +75,7 @@ TYPE
         ErrNotHomed,             (* 5 the joints are not referenced: FB_GroupHome first *)
         ErrNotReady,             (* 6 not under computed torque at a known pose: FB_GroupHome first *)
         ErrNotFinite,            (* 7 a command input is NaN, infinite or beyond 1.0E6 *)
-        ErrTargetUnreachable,    (* 8 a target / path point outside the workspace (F_DeltaIk Unreachable) *)
+        ErrTargetUnreachable,    (* 8 a target / path point outside the workspace (F_DeltaIk KinUnreachable) *)
         ErrOutsideWorkspace,     (* 9 a target / path point outside the configured box or joint range *)
         ErrNearSingular,         (* 10 a target / path point too close to a singular pose *)
         ErrHeightOutOfRange,     (* 11 pick-and-place lift outside [HeightMin, HeightMax] *)

@@ -46,16 +46,16 @@ TYPE
     (* Result of a 3x3 inversion *)
     ST_Mat3InvResult :
     STRUCT
-        Error : E_KinError;  (* Ok or Singular *)
-        Inv   : ST_Mat3;     (* inverse (zero when Singular) *)
+        Error : E_KinError;  (* KinOk or KinSingular *)
+        Inv   : ST_Mat3;     (* inverse (zero when KinSingular) *)
         Det   : LREAL;       (* determinant of the input *)
     END_STRUCT;
 
     (* Result of a 3x3 linear solve *)
     ST_Vec3Result :
     STRUCT
-        Error : E_KinError;  (* Ok or Singular *)
-        V     : ST_Vec3;     (* solution (zero when Singular) *)
+        Error : E_KinError;  (* KinOk or KinSingular *)
+        V     : ST_Vec3;     (* solution (zero when KinSingular) *)
     END_STRUCT;
 
     (* Geometry of the Delta robot (tables 3-1, 3-2, 5-1).
@@ -90,14 +90,14 @@ TYPE
     (* Inverse kinematics result *)
     ST_IkResult :
     STRUCT
-        Error : E_KinError;  (* Ok, Unreachable, NotFinite or WrongAssemblyMode *)
+        Error : E_KinError;  (* KinOk, KinUnreachable, KinNotFinite or KinWrongAssemblyMode *)
         Theta : T_Joint3;    (* actuated angles theta_1i, rad (zero on error) *)
     END_STRUCT;
 
     (* Passive joint angles of eq. 3-1 (theta_2i, theta_3i) *)
     ST_IkPassiveResult :
     STRUCT
-        Error  : E_KinError;  (* Ok, Unreachable or NotFinite *)
+        Error  : E_KinError;  (* KinOk, KinUnreachable or KinNotFinite *)
         Theta2 : T_Joint3;    (* theta_2i, rod angle relative to the arm in the arm plane, rad *)
         Theta3 : T_Joint3;    (* theta_3i, rod angle to the arm-plane normal (eq. 3-3), rad *)
     END_STRUCT;
@@ -105,14 +105,14 @@ TYPE
     (* Forward kinematics result *)
     ST_FkResult :
     STRUCT
-        Error : E_KinError;  (* Ok, Unreachable, NotFinite or Singular *)
+        Error : E_KinError;  (* KinOk, KinUnreachable, KinNotFinite or KinSingular *)
         Pos   : ST_Vec3;     (* platform centre in the base frame, m (zero on error) *)
     END_STRUCT;
 
     (* Jacobian and the kinematic quantities the dynamics reuse (eq. 3-15..3-20) *)
     ST_DeltaJacobian :
     STRUCT
-        Error           : E_KinError;  (* Ok, NotFinite or Singular (det Jx ~ 0) *)
+        Error           : E_KinError;  (* KinOk, KinNotFinite or KinSingular (det Jx ~ 0) *)
         Theta           : T_Joint3;    (* joint angles the Jacobian was built at, rad *)
         Pos             : ST_Vec3;     (* platform position it was built at, m *)
         CosTheta        : T_Joint3;    (* COS(theta_1i), - *)
@@ -143,8 +143,8 @@ TYPE
         Total = Mass*(Acc_d + Kv*de + Kp*e) + Bias + Gravity + Friction). *)
     ST_DeltaDynResult :
     STRUCT
-        Error    : E_KinError;  (* Ok, Unreachable, NotFinite, Singular or (task space, from
-                                   F_DeltaIk) WrongAssemblyMode *)
+        Error    : E_KinError;  (* KinOk, KinUnreachable, KinNotFinite, KinSingular or (task space, from
+                                   F_DeltaIk) KinWrongAssemblyMode *)
         Inertial : T_Joint3;    (* mass-matrix times acceleration, N*m *)
         Bias     : T_Joint3;    (* velocity-product terms, N*m *)
         Gravity  : T_Joint3;    (* gravity terms (torque needed to hold), N*m *)

@@ -96,7 +96,7 @@ F_Mat3Det := A.M[1, 1] * (A.M[2, 2] * A.M[3, 3] - A.M[2, 3] * A.M[3, 2])
            + A.M[1, 3] * (A.M[2, 1] * A.M[3, 2] - A.M[2, 2] * A.M[3, 1]);
 END_FUNCTION
 
-(* F_Mat3Inverse - inverse of A by the adjugate.  Error = Singular (and a
+(* F_Mat3Inverse - inverse of A by the adjugate.  Error = KinSingular (and a
    zero Inv) when NOT (ABS(det) > MinAbsDet), which also catches NaN. *)
 FUNCTION F_Mat3Inverse : ST_Mat3InvResult
 VAR_INPUT
@@ -131,7 +131,7 @@ Res.Error := KinOk;
 F_Mat3Inverse := Res;
 END_FUNCTION
 
-(* F_Mat3Solve - solves A * X = V by Cramer's rule.  Error = Singular (and a
+(* F_Mat3Solve - solves A * X = V by Cramer's rule.  Error = KinSingular (and a
    zero solution) when NOT (ABS(det) > MinAbsDet). *)
 FUNCTION F_Mat3Solve : ST_Vec3Result
 VAR_INPUT

@@ -13,13 +13,13 @@
    not the plant's.  Each joint torque is limited to +/-TorqueMax (Saturated).
 
    Refusal (Error latched until Enable falls, Valid = FALSE) when:
-     InvalidParameter  Kp, Kv < 0 or not finite, TorqueMax <= 0, thresholds
+     CtrlInvalidParameter  Kp, Kv < 0 or not finite, TorqueMax <= 0, thresholds
                        outside [0, 1), geometry or mass parameters unusable;
-     NotFiniteInput    q, qdot, Xd, Xd_dot or Xd_ddot NaN / infinite / ABS > 1.0E6;
-     KinematicsFailed  F_DeltaFk of the measured q fails;
-     NearSingular      ParallelMeasure < MinParallelMeasure or
+     CtrlNotFiniteInput    q, qdot, Xd, Xd_dot or Xd_ddot NaN / infinite / ABS > 1.0E6;
+     CtrlKinematicsFailed  F_DeltaFk of the measured q fails;
+     CtrlNearSingular      ParallelMeasure < MinParallelMeasure or
                        SerialMeasure < MinSerialMeasure (F_DeltaJacobian);
-     NotFiniteResult   the torque is not finite (not passed on).
+     CtrlNotFiniteResult   the torque is not finite (not passed on).
    Safe stop while in error: Torque = the gravity-compensation torque of the
    last valid cycle (limited to TorqueMax), or zero if there was none or
    ZeroTorqueStop = TRUE.  It holds the weight but does not brake: the caller

@@ -11,8 +11,8 @@
    Bumpless enable: the first enabled cycle outputs TrackTorque (the torque
    applied until then, e.g. the holding torque of the previous controller).
    Errors (latched until Enable falls, Torque = SafeTorque limited, or 0 when
-   SafeTorque is not finite): InvalidParameter (a gain, limit or period out of
-   range), NotFiniteInput (a setpoint or measurement NaN / ABS > 1.0E6) and the
+   SafeTorque is not finite): CtrlInvalidParameter (a gain, limit or period out of
+   range), CtrlNotFiniteInput (a setpoint or measurement NaN / ABS > 1.0E6) and the
    errors of the velocity-loop PID.  Enable = FALSE: Torque = 0.
    =========================================================================== *)
 FUNCTION_BLOCK FB_JointCascade

@@ -28,10 +28,10 @@
      LIMIT(OutMin, TrackValue, OutMax) (the value applied until then); the
      integrator takes the difference, the first derivative sample is zero.
    - Errors (latched until Enable falls; Valid = FALSE, Output = SafeValue
-     limited, or 0 if SafeValue is not finite): NotFiniteInput (Setpoint,
-     Actual, Feedforward or TrackValue NaN / ABS > 1.0E6), InvalidParameter
+     limited, or 0 if SafeValue is not finite): CtrlNotFiniteInput (Setpoint,
+     Actual, Feedforward or TrackValue NaN / ABS > 1.0E6), CtrlInvalidParameter
      (a gain not finite, Tf < 0, Tt < 0, CycleTime <= 0, OutMin > OutMax),
-     NotFiniteResult.  A NaN never reaches Output.
+     CtrlNotFiniteResult.  A NaN never reaches Output.
    - Enable = FALSE: Output = 0, all flags FALSE, state reset.
    =========================================================================== *)
 FUNCTION_BLOCK FB_Pid

@@ -6,7 +6,7 @@
    (eq. 3-35).  Parts: Inertial = M(q)*qdd with
      M(q) = Iat + (mb/6)*(J^T*Ju + Ju^T*J) + (mp+mb)*J^T*J   (returned in Mass),
    Bias = everything quadratic in qd, Gravity, Friction; Total = their sum.
-   Errors: Kin.Error is passed through; NotFinite for NaN / ABS > 1.0E6 inputs.
+   Errors: Kin.Error is passed through; KinNotFinite for NaN / ABS > 1.0E6 inputs.
    Model (non-simplified, eq. 3-30 with the digest's corrections; uniform
    thin rods; motor inertia reflected as Im*N^2):
      tau = (Iat + (1/6)*J^T*Ju*mb)*qdd + [J^T*(mp+mb) + (1/6)*Ju^T*mb]*Xdd

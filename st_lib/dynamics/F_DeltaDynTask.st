@@ -8,8 +8,8 @@
    Bias = (Iat + (1/6)*J^T*Ju*mb)*Jq^-1*(JxDot*Xd - JqDot*qd) + (1/6)*J^T*Ju2*mb*qd^2,
    Gravity, Friction; Total = their sum.  For computed-torque control in task
    space call it with Acc = the commanded acceleration.
-   Errors: Kin.Error passed through; Singular when Kin.SerialMeasure <= 1.0E-12;
-   NotFinite for NaN / ABS > 1.0E6 inputs.
+   Errors: Kin.Error passed through; KinSingular when Kin.SerialMeasure <= 1.0E-12;
+   KinNotFinite for NaN / ABS > 1.0E6 inputs.
    Model (non-simplified, eq. 3-30 with the digest's corrections; uniform
    thin rods; motor inertia reflected as Im*N^2):
      tau = (Iat + (1/6)*J^T*Ju*mb)*qdd + [J^T*(mp+mb) + (1/6)*Ju^T*mb]*Xdd

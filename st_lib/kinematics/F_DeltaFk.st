@@ -20,8 +20,8 @@
    is returned; F_DeltaIk applies the same rule.
    The computation does not divide by any projection of the triangle, so it
    is equally accurate for every orientation of the elbow plane.
-   Errors: NotFinite (NaN or ABS(theta) > 1.0E6 rad), Singular (elbows
-   (nearly) collinear: |N| <= 1.0E-12*b^2), Unreachable (spheres do not
+   Errors: KinNotFinite (NaN or ABS(theta) > 1.0E6 rad), KinSingular (elbows
+   (nearly) collinear: |N| <= 1.0E-12*b^2), KinUnreachable (spheres do not
    intersect: rho > b).
    =========================================================================== *)
 FUNCTION F_DeltaFk : ST_FkResult

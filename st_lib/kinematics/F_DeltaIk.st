@@ -11,16 +11,16 @@
        u = Num/Den,  Num = K - Cx,  Den = Cz + SQRT(Cx^2 + Cz^2 - K^2),
    evaluated with every length multiplied by 2a (Num, Den, Cx, Cz, K; u is
    unchanged), so that K needs no division.
-   Cx^2 + Cz^2 - K^2 < 0 on any arm -> Unreachable.  A NaN input or one with
-   magnitude > 1.0E6 m -> NotFinite.
+   Cx^2 + Cz^2 - K^2 < 0 on any arm -> KinUnreachable.  A NaN input or one with
+   magnitude > 1.0E6 m -> KinNotFinite.
 
    Assembly mode.  The same angles also reach the mirror image of X in the
    plane of the elbows B_i (eq. 3-6: both points are at distance b from every
    B_i); F_DeltaFk returns the one with the larger z, i.e. the side of the
    normal N = (B_2 - B_1) x (B_3 - B_1) with N_z >= 0 (the N side if N_z = 0).
    A point on the other side (platform above the elbow plane, the other
-   assembly mode) -> WrongAssemblyMode, so F_DeltaFk(F_DeltaIk(X)) = X for
-   every Ok result.  With r_i = X - B_i (row i of Jx, eq. 3-18), u_i its
+   assembly mode) -> KinWrongAssemblyMode, so F_DeltaFk(F_DeltaIk(X)) = X for
+   every KinOk result.  With r_i = X - B_i (row i of Jx, eq. 3-18), u_i its
    horizontal part and h_i = a*SIN(t_i):
        N_z = sum over (i,j,k) = (1,2,3), (2,3,1), (3,1,2) of (u_j x u_k)_z,
        (X - B_1) . N = det Jx = Z*N_z - sum of h_i*(u_j x u_k)_z,

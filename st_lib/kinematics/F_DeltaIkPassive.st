@@ -4,7 +4,7 @@
        theta_3i = ACOS(Cy_i / b)                                   (eq. 3-3)
        theta_1i + theta_2i = F_Atan2(Cz - a*SIN(t1), Cx - a*COS(t1))
    (the signed form of eq. 3-4, valid because SIN(theta_3i) >= 0); theta_2i
-   is wrapped into (-pi, pi].  ABS(Cy_i) > b -> Unreachable.
+   is wrapped into (-pi, pi].  ABS(Cy_i) > b -> KinUnreachable.
    Not needed by the dynamics; for display, limits and collision checks.
    =========================================================================== *)
 FUNCTION F_DeltaIkPassive : ST_IkPassiveResult

@@ -12,8 +12,8 @@
        ParallelMeasure = ABS(det Jx)/b^3  (0: parallel/direct singularity)
        SerialMeasure   = MIN ABS(Jq_ii)/(a*b)  (0: serial/inverse singularity;
                          J^-1 and the task-space dynamics need it > 0)
-   Error = Singular when ParallelMeasure <= 1.0E-12 (then JxInv, J are zero);
-   NotFinite for NaN / ABS > 1.0E6 inputs.
+   Error = KinSingular when ParallelMeasure <= 1.0E-12 (then JxInv, J are zero);
+   KinNotFinite for NaN / ABS > 1.0E6 inputs.
    =========================================================================== *)
 FUNCTION F_DeltaJacobian : ST_DeltaJacobian
 VAR_INPUT

@@ -6,7 +6,7 @@
        JqDot_ii = a*((t_i . Xd) - (Cz*SIN(t) + Cx*COS(t))*qd_i)  (d/dt of 3-17)
        JDot = Jx^-1 * (diag(JqDot) - JxDot*J)               (d/dt of eq. 3-20)
    Qd and Vel must be consistent (Vel = J*Qd); this is not checked.
-   Error is copied from Jac (the matrices are zero unless Jac.Error = Ok).
+   Error is copied from Jac (the matrices are zero unless Jac.Error = KinOk).
    =========================================================================== *)
 FUNCTION F_DeltaJacobianDot : ST_DeltaJacobianDot
 VAR_INPUT

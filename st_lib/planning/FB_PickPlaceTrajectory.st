@@ -29,7 +29,7 @@ VAR_OUTPUT
     Done    : BOOL;         (* P2 reached *)
     Busy    : BOOL;         (* moving *)
     Error   : BOOL;         (* inputs rejected, see ErrorID *)
-    ErrorID : E_PlanError;  (* PlanOk or BadInput *)
+    ErrorID : E_PlanError;  (* PlanOk or PlanBadInput *)
     Pos     : ST_Vec3;      (* X, m *)
     Vel     : ST_Vec3;      (* dX/dt, m/s *)
     Acc     : ST_Vec3;      (* d2X/dt2, m/s^2 *)

@@ -87,7 +87,7 @@ VAR_OUTPUT
     Done        : BOOL;           (* the optimum is available *)
     Busy        : BOOL;           (* working *)
     Error       : BOOL;           (* failed, see ErrorID *)
-    ErrorID     : E_PlanError;    (* PlanOk, BadInput, PathUnreachable, PathSingular, Infeasible *)
+    ErrorID     : E_PlanError;    (* PlanOk, PlanBadInput, PlanUnreachable, PlanSingular, PlanInfeasible *)
     Progress    : LREAL;          (* fraction of the work done, 0..1 *)
     OptimalAf   : LREAL;          (* Af of the optimum, - *)
     MotionTime  : LREAL;          (* smallest T, s *)

@@ -15,7 +15,7 @@ END_FUNCTION
 (* F_EllipsePathMake - elliptical path from P1 to P2 with lift Height
    (eq. 3-39..3-43).  With z pointing down the lift goes towards the base:
    B = -Height (DIGEST section 7).  Departure and arrival are vertical.
-   BadInput (and a path at rest at the origin) for NaN / huge inputs, a
+   PlanBadInput (and a path at rest at the origin) for NaN / huge inputs, a
    negative height, or P1 = P2 with no lift. *)
 FUNCTION F_EllipsePathMake : ST_EllipsePath
 VAR_INPUT
@@ -97,7 +97,7 @@ END_FUNCTION
    across at the top level, quarter arc, vertical down to P2.  The top level
    is Height above the higher of P1, P2 (z down: TopZ = MIN(z1, z2) - Height).
    Arc length parametrisation; only C1 (the curvature jumps at the arcs).
-   BadInput for NaN / huge inputs, Height <= 0, or a horizontal distance
+   PlanBadInput for NaN / huge inputs, Height <= 0, or a horizontal distance
    shorter than Height (no room for the two arcs). *)
 FUNCTION F_RectPathMake : ST_RectPath
 VAR_INPUT

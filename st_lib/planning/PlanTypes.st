@@ -90,7 +90,7 @@ TYPE
     (* Elliptical pick-and-place path, eq. 3-38..3-43 *)
     ST_EllipsePath :
     STRUCT
-        Error  : E_PlanError;  (* PlanOk or BadInput *)
+        Error  : E_PlanError;  (* PlanOk or PlanBadInput *)
         Center : ST_Vec3;      (* P0 = (P1 + P2)/2, eq. 3-39, m *)
         CosPhi : LREAL;        (* COS(phi), phi of eq. 3-40, - *)
         SinPhi : LREAL;        (* SIN(phi), - *)
@@ -103,7 +103,7 @@ TYPE
        parametrised by arc length *)
     ST_RectPath :
     STRUCT
-        Error  : E_PlanError;         (* PlanOk or BadInput *)
+        Error  : E_PlanError;         (* PlanOk or PlanBadInput *)
         Start  : ST_Vec3;             (* P1, m *)
         Dir    : ST_Vec3;             (* horizontal unit vector from P1 to P2, - *)
         Radius : LREAL;               (* corner radius r = height/2, m *)
@@ -139,7 +139,7 @@ TYPE
        tau = Ms*sdd + Cs*sd^2 + Ns + Kv*Q1*sd + Fc*sgn(Q1*sd) *)
     ST_PlanPathCoef :
     STRUCT
-        Error : E_PlanError;  (* PlanOk, PathUnreachable, PathSingular or BadInput *)
+        Error : E_PlanError;  (* PlanOk, PlanUnreachable, PlanSingular or PlanBadInput *)
         S     : LREAL;        (* path parameter, - *)
         Pos   : ST_Vec3;      (* platform position, m *)
         Q     : T_Joint3;     (* joint angles q(s), rad *)

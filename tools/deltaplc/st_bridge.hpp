@@ -16,7 +16,8 @@ namespace deltaplc::cli {
 
 using Joint3 = iec::Array<iec::LREAL, 1, 3>;
 
-/// "Ok", "Unreachable", "NotFinite", "Singular" (the ST enumerator names).
+/// "Ok", "Unreachable", "NotFinite", "Singular" (the ST enumerator names without their "Kin" prefix;
+/// the JSON of `deltaplc kin/dyn` keeps these).
 std::string error_name(deltaplc_st::E_KinError e);
 /// One sentence for people.
 std::string error_text(deltaplc_st::E_KinError e);
