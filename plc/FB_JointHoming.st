@@ -53,6 +53,7 @@ VAR
     OffSwitch : BOOL;   (* left the switch in step 3, - *)
     Target    : LREAL;  (* velocity the ramp goes to, rad/s *)
     DV        : LREAL;  (* velocity step per cycle, rad/s *)
+    ConfigOk  : BOOL;   (* every speed, range and the cycle time > 0 (FALSE for NaN) *)
 END_VAR
 
 Trig(CLK := Start);
@@ -65,8 +66,9 @@ IF Trig.Q THEN
     Vel := 0.0;
     StartQ := Q;
     OffSwitch := FALSE;
-    IF NOT ((SearchVelocity > 0.0) AND (IndexVelocity > 0.0) AND (Acc > 0.0) AND (CycleTime > 0.0)
-            AND (SearchRange > 0.0) AND (IndexRange > 0.0)) THEN
+    ConfigOk := (SearchVelocity > 0.0) AND (IndexVelocity > 0.0) AND (Acc > 0.0) AND (CycleTime > 0.0)
+                AND (SearchRange > 0.0) AND (IndexRange > 0.0);
+    IF NOT ConfigOk THEN
         Stage := 8;
         Error := TRUE;
         ErrorID := ErrInvalidConfig;

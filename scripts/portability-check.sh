@@ -53,8 +53,17 @@ fi
 mkdir -p "$work/strucpp"
 if node "$strucpp" "${sources[@]}" -o "$work/strucpp/deltaplc.cpp" > "$work/strucpp.log" 2>&1 \
    && grep -q "Compilation successful" "$work/strucpp.log"; then
-  echo "STruC++ ($(node "$strucpp" --version 2>/dev/null | tr -d '\n'), $(git -C "$strucpp_dir" rev-parse --short HEAD 2>/dev/null || echo '?')): PASS (${#sources[@]} files)"
-  grep -E "warning|error" "$work/strucpp.log" | sed 's/^/  /'
+  version="$(node "$strucpp" --version 2>/dev/null | tr -d '\n'), $(git -C "$strucpp_dir" rev-parse --short HEAD 2>/dev/null || echo '?')"
+  # what OpenPLC v4 does next: compile the generated C++ against STruC++'s runtime headers
+  if g++ -std=c++17 -fsyntax-only -I "$strucpp_dir/src/runtime/include" "$work/strucpp/deltaplc.cpp" \
+       > "$work/strucpp-gxx.log" 2>&1; then
+    echo "STruC++ ($version): PASS (${#sources[@]} files; its C++ compiles with g++ -std=c++17)"
+    grep -E "warning|error" "$work/strucpp.log" | sed 's/^/  /'
+  else
+    echo "STruC++ ($version): FAIL (accepted, but its C++ does not compile)"
+    grep -E "error" "$work/strucpp-gxx.log" | head -20 | sed 's/^/  /'
+    status=1
+  fi
 else
   echo "STruC++ ($(git -C "$strucpp_dir" rev-parse --short HEAD 2>/dev/null || echo '?')): FAIL"
   sed 's/^/  /' "$work/strucpp.log"

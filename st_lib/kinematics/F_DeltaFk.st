@@ -48,11 +48,12 @@ VAR
     Alpha, Beta : LREAL;          (* circumcentre O = B1 + Alpha*U + Beta*V, - *)
     Ox, Oy, Oz : LREAL;           (* O - B1, m *)
     H2 : LREAL;                   (* b^2 - rho^2 (squared distance from O), m^2 *)
-    Gain : LREAL;                (* signed SQRT(H2)/|N|, 1/m *)
+    Gain    : LREAL;              (* signed SQRT(H2)/|N|, 1/m *)
+    InRange : BOOL;               (* every |theta| <= 1.0E6 (FALSE for NaN) *)
 END_VAR
 
-IF (Theta[1] <> Theta[1]) OR (Theta[2] <> Theta[2]) OR (Theta[3] <> Theta[3])
-   OR NOT ((ABS(Theta[1]) <= 1.0E6) AND (ABS(Theta[2]) <= 1.0E6) AND (ABS(Theta[3]) <= 1.0E6)) THEN
+InRange := (ABS(Theta[1]) <= 1.0E6) AND (ABS(Theta[2]) <= 1.0E6) AND (ABS(Theta[3]) <= 1.0E6);
+IF (Theta[1] <> Theta[1]) OR (Theta[2] <> Theta[2]) OR (Theta[3] <> Theta[3]) OR NOT InRange THEN
     Res.Error := KinNotFinite;
     F_DeltaFk := Res;
     RETURN;

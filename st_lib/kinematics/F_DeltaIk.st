@@ -66,11 +66,12 @@ VAR
     A1, A2, A3 : LREAL;        (* (U2 x U3)_z, (U3 x U1)_z, (U1 x U2)_z, m^10 *)
     NzQ     : LREAL;           (* Q1*Q2*Q3 * N_z, m^14 *)
     DetQ    : LREAL;           (* Q1*Q2*Q3 * det Jx, m^15 *)
+    InRange : BOOL;            (* |X|, |Y|, |Z| <= 1.0E6 (FALSE for NaN) *)
 END_VAR
 
 (* reject infinite / absurd inputs and NaN (x <> x) *)
-IF NOT ((ABS(X) <= 1.0E6) AND (ABS(Y) <= 1.0E6) AND (ABS(Z) <= 1.0E6))
-   OR (X <> X) OR (Y <> Y) OR (Z <> Z) THEN
+InRange := (ABS(X) <= 1.0E6) AND (ABS(Y) <= 1.0E6) AND (ABS(Z) <= 1.0E6);
+IF NOT InRange OR (X <> X) OR (Y <> Y) OR (Z <> Z) THEN
     Res.Error := KinNotFinite;
     F_DeltaIk := Res;
     RETURN;

@@ -131,6 +131,7 @@ VAR
     Lim     : ST_PlanLimits;
     Ok      : BOOL;
     Stored  : BOOL;               (* result of the table builders (TRUE: indices in range) *)
+    Inside  : BOOL;               (* Zc strictly inside the bracket (Lo, Hi) *)
 END_VAR
 VAR CONSTANT
     AfLow   : LREAL := 0.1;       (* search interval of Af (section 3.4.2) *)
@@ -259,7 +260,8 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         ELSE
             Zc := Zl + Gl / SlopeGuess;
         END_IF;
-        IF NOT ((Zc > Lo) AND (Zc < Hi)) THEN
+        Inside := (Zc > Lo) AND (Zc < Hi);
+        IF NOT Inside THEN
             IF (Zc >= Hi) AND NOT HiKnown THEN
                 Zc := Hi;
             ELSIF (Zc <= Lo) AND NOT LoKnown THEN

@@ -121,10 +121,12 @@ VAR
     Jm   : LREAL;          (* jerk magnitude, - *)
     Am   : LREAL;          (* acceleration magnitude, - *)
     Mirror : BOOL;         (* u in the falling half *)
+    Valid  : BOOL;         (* the segment fractions make a profile *)
 END_VAR
 Tj := JerkFrac;
 Ta := 0.5 * (1.0 - CruiseFrac) - 2.0 * Tj;
-IF NOT ((Tj > 0.0) AND (Ta >= 0.0) AND (CruiseFrac >= 0.0) AND (CruiseFrac < 1.0)) THEN
+Valid := (Tj > 0.0) AND (Ta >= 0.0) AND (CruiseFrac >= 0.0) AND (CruiseFrac < 1.0);
+IF NOT Valid THEN
     F_ProfileSCurveGen := F_ProfileRest(0.0);
     RETURN;
 END_IF;
