@@ -53,6 +53,7 @@ VAR
     OffSwitch : BOOL;   (* left the switch in step 3, - *)
     Target    : LREAL;  (* velocity the ramp goes to, rad/s *)
     DV        : LREAL;  (* velocity step per cycle, rad/s *)
+    ConfigOk  : BOOL;   (* every speed, range and the cycle time > 0 (FALSE for NaN) *)
 END_VAR
 
 Trig(CLK := Start);
@@ -61,15 +62,16 @@ IF Trig.Q THEN
     Done := FALSE;
     Aborted := FALSE;
     Error := FALSE;
-    ErrorID := E_MotionError#MotionOk;
+    ErrorID := MotionOk;
     Vel := 0.0;
     StartQ := Q;
     OffSwitch := FALSE;
-    IF NOT ((SearchVelocity > 0.0) AND (IndexVelocity > 0.0) AND (Acc > 0.0) AND (CycleTime > 0.0)
-            AND (SearchRange > 0.0) AND (IndexRange > 0.0)) THEN
+    ConfigOk := (SearchVelocity > 0.0) AND (IndexVelocity > 0.0) AND (Acc > 0.0) AND (CycleTime > 0.0)
+                AND (SearchRange > 0.0) AND (IndexRange > 0.0);
+    IF NOT ConfigOk THEN
         Stage := 8;
         Error := TRUE;
-        ErrorID := E_MotionError#ErrInvalidConfig;
+        ErrorID := ErrInvalidConfig;
     ELSIF NegLimit THEN
         Stage := 3;
     ELSE
@@ -132,7 +134,7 @@ END_CASE;
 IF Stage = 8 THEN
     IF NOT Error THEN
         Error := TRUE;
-        ErrorID := E_MotionError#ErrHomingFailed;
+        ErrorID := ErrHomingFailed;
     END_IF;
     Vel := 0.0;
 ELSIF (Stage >= 1) AND (Stage <= 6) THEN

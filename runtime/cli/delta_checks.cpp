@@ -101,7 +101,7 @@ Stroke plan_stroke(const plc::ST_GroupConfig& c, const plc::ST_Vec3& from, const
   fb->body();
   Stroke s;
   if (fb->Error) s.error = fb->ErrorID;
-  else if (!fb->Done) s.error = plc::E_PlanError::BadInput;
+  else if (!fb->Done) s.error = plc::E_PlanError::PlanBadInput;
   s.t = fb->MotionTime;
   return s;
 }
@@ -109,14 +109,14 @@ Stroke plan_stroke(const plc::ST_GroupConfig& c, const plc::ST_Vec3& from, const
 }  // namespace
 
 std::string check_stop_time(const DeltaOptions& o) {
-  const plc::ST_GroupConfig c = plc::F_GroupConfigThesis();
+  const plc::ST_GroupConfig c = plc::F_GroupConfigThesis(0.001);  // as PRG_Motion configures it (1 ms motion task)
   if (plc::F_IsFiniteBounded(o.stop_time, 1.0e6) && o.stop_time >= 0.0 && o.stop_time <= c.StopTimeMax) return "";
   return "--stop-time " + fmt("%g", o.stop_time) + ": " + error_name(plc::E_MotionError::ErrInvalidParameter) +
          fmt(": FB_GroupStop takes 0 .. %g s (0: the PLC's default %g s)", c.StopTimeMax, c.StopTimeDefault);
 }
 
 std::string check_auto_request(const DeltaOptions& o) {
-  const plc::ST_GroupConfig c = plc::F_GroupConfigThesis();
+  const plc::ST_GroupConfig c = plc::F_GroupConfigThesis(0.001);  // as PRG_Motion configures it (1 ms motion task)
   const plc::E_MotionError e = plc::F_CheckPickPlace(c, c.Origin, st_vec(o.pick), st_vec(o.place), o.height,
                                                      o.motion_time, o.dwell, static_cast<iec::DINT>(o.cycles));
   if (e != plc::E_MotionError::MotionOk) return explain(o, c, e);

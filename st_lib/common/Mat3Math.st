@@ -96,7 +96,7 @@ F_Mat3Det := A.M[1, 1] * (A.M[2, 2] * A.M[3, 3] - A.M[2, 3] * A.M[3, 2])
            + A.M[1, 3] * (A.M[2, 1] * A.M[3, 2] - A.M[2, 2] * A.M[3, 1]);
 END_FUNCTION
 
-(* F_Mat3Inverse - inverse of A by the adjugate.  Error = Singular (and a
+(* F_Mat3Inverse - inverse of A by the adjugate.  Error = KinSingular (and a
    zero Inv) when NOT (ABS(det) > MinAbsDet), which also catches NaN. *)
 FUNCTION F_Mat3Inverse : ST_Mat3InvResult
 VAR_INPUT
@@ -113,7 +113,7 @@ C12 := A.M[2, 3] * A.M[3, 1] - A.M[2, 1] * A.M[3, 3];
 C13 := A.M[2, 1] * A.M[3, 2] - A.M[2, 2] * A.M[3, 1];
 Res.Det := A.M[1, 1] * C11 + A.M[1, 2] * C12 + A.M[1, 3] * C13;
 IF NOT (ABS(Res.Det) > MinAbsDet) THEN
-    Res.Error := E_KinError#Singular;
+    Res.Error := KinSingular;
     F_Mat3Inverse := Res;
     RETURN;
 END_IF;
@@ -127,11 +127,11 @@ Res.Inv.M[3, 2] := (A.M[1, 2] * A.M[3, 1] - A.M[1, 1] * A.M[3, 2]) * InvDet;
 Res.Inv.M[1, 3] := (A.M[1, 2] * A.M[2, 3] - A.M[1, 3] * A.M[2, 2]) * InvDet;
 Res.Inv.M[2, 3] := (A.M[1, 3] * A.M[2, 1] - A.M[1, 1] * A.M[2, 3]) * InvDet;
 Res.Inv.M[3, 3] := (A.M[1, 1] * A.M[2, 2] - A.M[1, 2] * A.M[2, 1]) * InvDet;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_Mat3Inverse := Res;
 END_FUNCTION
 
-(* F_Mat3Solve - solves A * X = V by Cramer's rule.  Error = Singular (and a
+(* F_Mat3Solve - solves A * X = V by Cramer's rule.  Error = KinSingular (and a
    zero solution) when NOT (ABS(det) > MinAbsDet). *)
 FUNCTION F_Mat3Solve : ST_Vec3Result
 VAR_INPUT
@@ -150,7 +150,7 @@ C12 := A.M[2, 3] * A.M[3, 1] - A.M[2, 1] * A.M[3, 3];
 C13 := A.M[2, 1] * A.M[3, 2] - A.M[2, 2] * A.M[3, 1];
 Det := A.M[1, 1] * C11 + A.M[1, 2] * C12 + A.M[1, 3] * C13;
 IF NOT (ABS(Det) > MinAbsDet) THEN
-    Res.Error := E_KinError#Singular;
+    Res.Error := KinSingular;
     F_Mat3Solve := Res;
     RETURN;
 END_IF;
@@ -165,20 +165,20 @@ Res.V.Y := (C12 * V.X
 Res.V.Z := (C13 * V.X
           + (A.M[1, 2] * A.M[3, 1] - A.M[1, 1] * A.M[3, 2]) * V.Y
           + (A.M[1, 1] * A.M[2, 2] - A.M[1, 2] * A.M[2, 1]) * V.Z) * InvDet;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_Mat3Solve := Res;
 END_FUNCTION
 
 (* F_Mat3Identity - 3x3 identity *)
 FUNCTION F_Mat3Identity : ST_Mat3
 VAR_INPUT
-    Scale : LREAL;  (* value on the diagonal (1.0 for the identity) *)
+    Diagonal : LREAL;  (* value on the diagonal (1.0 for the identity) *)
 END_VAR
 VAR
     Res : ST_Mat3;
 END_VAR
-Res.M[1, 1] := Scale;
-Res.M[2, 2] := Scale;
-Res.M[3, 3] := Scale;
+Res.M[1, 1] := Diagonal;
+Res.M[2, 2] := Diagonal;
+Res.M[3, 3] := Diagonal;
 F_Mat3Identity := Res;
 END_FUNCTION

@@ -11,8 +11,8 @@
    Bumpless enable: the first enabled cycle outputs TrackTorque (the torque
    applied until then, e.g. the holding torque of the previous controller).
    Errors (latched until Enable falls, Torque = SafeTorque limited, or 0 when
-   SafeTorque is not finite): InvalidParameter (a gain, limit or period out of
-   range), NotFiniteInput (a setpoint or measurement NaN / ABS > 1.0E6) and the
+   SafeTorque is not finite): CtrlInvalidParameter (a gain, limit or period out of
+   range), CtrlNotFiniteInput (a setpoint or measurement NaN / ABS > 1.0E6) and the
    errors of the velocity-loop PID.  Enable = FALSE: Torque = 0.
    =========================================================================== *)
 FUNCTION_BLOCK FB_JointCascade
@@ -52,7 +52,7 @@ IF NOT Enable THEN
     Valid := FALSE;
     Busy := FALSE;
     Error := FALSE;
-    ErrorID := E_CtrlError#NoError;
+    ErrorID := CtrlOk;
     Torque := 0.0;
     VelCmd := 0.0;
     PosErr := 0.0;
@@ -75,11 +75,11 @@ END_IF;
 IF NOT Error THEN
     IF NOT ParamOk THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#InvalidParameter;
+        ErrorID := CtrlInvalidParameter;
     ELSIF NOT (F_IsFiniteBounded(PosDes, 1.0E6) AND F_IsFiniteBounded(Pos, 1.0E6)
                AND F_IsFiniteBounded(VelFf, 1.0E6)) THEN
         Error := TRUE;
-        ErrorID := E_CtrlError#NotFiniteInput;
+        ErrorID := CtrlNotFiniteInput;
     END_IF;
 END_IF;
 
@@ -102,7 +102,7 @@ IF NOT Error THEN
             CycleTime := Gains.CycleTime,
             OutMin := -Gains.TorqueMax,
             OutMax := Gains.TorqueMax,
-            Form := E_PidForm#Positional,
+            Form := PidPositional,
             TrackValue := TrackTorque,
             SafeValue := Safe);
     IF VelLoop.Error THEN
@@ -183,7 +183,7 @@ ELSIF Axis2.Error THEN
 ELSIF Axis3.Error THEN
     ErrorID := Axis3.ErrorID;
 ELSE
-    ErrorID := E_CtrlError#NoError;
+    ErrorID := CtrlOk;
 END_IF;
 Valid := Axis1.Valid AND Axis2.Valid AND Axis3.Valid;
 Busy := Enable AND NOT Error;

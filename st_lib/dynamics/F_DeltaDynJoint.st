@@ -6,7 +6,7 @@
    (eq. 3-35).  Parts: Inertial = M(q)*qdd with
      M(q) = Iat + (mb/6)*(J^T*Ju + Ju^T*J) + (mp+mb)*J^T*J   (returned in Mass),
    Bias = everything quadratic in qd, Gravity, Friction; Total = their sum.
-   Errors: Kin.Error is passed through; NotFinite for NaN / ABS > 1.0E6 inputs.
+   Errors: Kin.Error is passed through; KinNotFinite for NaN / ABS > 1.0E6 inputs.
    Model (non-simplified, eq. 3-30 with the digest's corrections; uniform
    thin rods; motor inertia reflected as Im*N^2):
      tau = (Iat + (1/6)*J^T*Ju*mb)*qdd + [J^T*(mp+mb) + (1/6)*Ju^T*mb]*Xdd
@@ -50,7 +50,7 @@ VAR
     Xbx, Xby, Xbz : LREAL;         (* velocity part of Xdd, m/s^2 *)
 END_VAR
 
-IF Kin.Error <> E_KinError#Ok THEN
+IF Kin.Error <> KinOk THEN
     Res.Error := Kin.Error;
     F_DeltaDynJointKin := Res;
     RETURN;
@@ -58,7 +58,7 @@ END_IF;
 IF NOT (F_IsFiniteBounded(Qd[1], 1.0E6) AND F_IsFiniteBounded(Qd[2], 1.0E6)
         AND F_IsFiniteBounded(Qd[3], 1.0E6) AND F_IsFiniteBounded(Qdd[1], 1.0E6)
         AND F_IsFiniteBounded(Qdd[2], 1.0E6) AND F_IsFiniteBounded(Qdd[3], 1.0E6)) THEN
-    Res.Error := E_KinError#NotFinite;
+    Res.Error := KinNotFinite;
     F_DeltaDynJointKin := Res;
     RETURN;
 END_IF;
@@ -167,7 +167,7 @@ Res.Pos := Kin.Pos;
 Res.Vel.X := Vx;  Res.Vel.Y := Vy;  Res.Vel.Z := Vz;
 Res.Qd := Qd;
 Res.Qdd := Qdd;
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_DeltaDynJointKin := Res;
 END_FUNCTION
 
@@ -190,7 +190,7 @@ VAR
 END_VAR
 
 Fk := F_DeltaFk(Geo, Theta);
-IF Fk.Error <> E_KinError#Ok THEN
+IF Fk.Error <> KinOk THEN
     Res.Error := Fk.Error;
     F_DeltaDynJoint := Res;
     RETURN;

@@ -11,16 +11,16 @@
        u = Num/Den,  Num = K - Cx,  Den = Cz + SQRT(Cx^2 + Cz^2 - K^2),
    evaluated with every length multiplied by 2a (Num, Den, Cx, Cz, K; u is
    unchanged), so that K needs no division.
-   Cx^2 + Cz^2 - K^2 < 0 on any arm -> Unreachable.  A NaN input or one with
-   magnitude > 1.0E6 m -> NotFinite.
+   Cx^2 + Cz^2 - K^2 < 0 on any arm -> KinUnreachable.  A NaN input or one with
+   magnitude > 1.0E6 m -> KinNotFinite.
 
    Assembly mode.  The same angles also reach the mirror image of X in the
    plane of the elbows B_i (eq. 3-6: both points are at distance b from every
    B_i); F_DeltaFk returns the one with the larger z, i.e. the side of the
    normal N = (B_2 - B_1) x (B_3 - B_1) with N_z >= 0 (the N side if N_z = 0).
    A point on the other side (platform above the elbow plane, the other
-   assembly mode) -> WrongAssemblyMode, so F_DeltaFk(F_DeltaIk(X)) = X for
-   every Ok result.  With r_i = X - B_i (row i of Jx, eq. 3-18), u_i its
+   assembly mode) -> KinWrongAssemblyMode, so F_DeltaFk(F_DeltaIk(X)) = X for
+   every KinOk result.  With r_i = X - B_i (row i of Jx, eq. 3-18), u_i its
    horizontal part and h_i = a*SIN(t_i):
        N_z = sum over (i,j,k) = (1,2,3), (2,3,1), (3,1,2) of (u_j x u_k)_z,
        (X - B_1) . N = det Jx = Z*N_z - sum of h_i*(u_j x u_k)_z,
@@ -66,12 +66,13 @@ VAR
     A1, A2, A3 : LREAL;        (* (U2 x U3)_z, (U3 x U1)_z, (U1 x U2)_z, m^10 *)
     NzQ     : LREAL;           (* Q1*Q2*Q3 * N_z, m^14 *)
     DetQ    : LREAL;           (* Q1*Q2*Q3 * det Jx, m^15 *)
+    InRange : BOOL;            (* |X|, |Y|, |Z| <= 1.0E6 (FALSE for NaN) *)
 END_VAR
 
 (* reject infinite / absurd inputs and NaN (x <> x) *)
-IF NOT ((ABS(X) <= 1.0E6) AND (ABS(Y) <= 1.0E6) AND (ABS(Z) <= 1.0E6))
-   OR (X <> X) OR (Y <> Y) OR (Z <> Z) THEN
-    Res.Error := E_KinError#NotFinite;
+InRange := (ABS(X) <= 1.0E6) AND (ABS(Y) <= 1.0E6) AND (ABS(Z) <= 1.0E6);
+IF NOT InRange OR (X <> X) OR (Y <> Y) OR (Z <> Z) THEN
+    Res.Error := KinNotFinite;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -92,7 +93,7 @@ Cxa := TwoA * (Radial - Offs);
 Ka := SumSq - TwoOffs * Radial;
 Disc := Cxa * Cxa + ZaSq - Ka * Ka;
 IF Disc < 0.0 THEN
-    Res.Error := E_KinError#Unreachable;
+    Res.Error := KinUnreachable;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -112,7 +113,7 @@ Cxa := TwoA * (Radial - Offs);
 Ka := SumSq - TwoOffs * Radial;
 Disc := Cxa * Cxa + ZaSq - Ka * Ka;
 IF Disc < 0.0 THEN
-    Res.Error := E_KinError#Unreachable;
+    Res.Error := KinUnreachable;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -132,7 +133,7 @@ Cxa := TwoA * (Radial - Offs);
 Ka := SumSq - TwoOffs * Radial;
 Disc := Cxa * Cxa + ZaSq - Ka * Ka;
 IF Disc < 0.0 THEN
-    Res.Error := E_KinError#Unreachable;
+    Res.Error := KinUnreachable;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -153,7 +154,7 @@ A3 := U1x * U2y - U1y * U2x;
 NzQ := Q1 * A1 + Q2 * A2 + Q3 * A3;
 DetQ := Z * NzQ - TwoA * (Nd1 * A1 + Nd2 * A2 + Nd3 * A3);
 IF ((NzQ >= 0.0) AND (DetQ < 0.0)) OR ((NzQ < 0.0) AND (DetQ > 0.0)) THEN
-    Res.Error := E_KinError#WrongAssemblyMode;
+    Res.Error := KinWrongAssemblyMode;
     F_DeltaIk := Res;
     RETURN;
 END_IF;
@@ -175,7 +176,7 @@ ELSE
     Res.Theta[3] := F_WrapPi(2.0 * F_Atan2(Num3, Den3));
 END_IF;
 
-Res.Error := E_KinError#Ok;
+Res.Error := KinOk;
 F_DeltaIk := Res;
 END_FUNCTION
 

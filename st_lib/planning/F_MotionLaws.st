@@ -121,10 +121,12 @@ VAR
     Jm   : LREAL;          (* jerk magnitude, - *)
     Am   : LREAL;          (* acceleration magnitude, - *)
     Mirror : BOOL;         (* u in the falling half *)
+    Valid  : BOOL;         (* the segment fractions make a profile *)
 END_VAR
 Tj := JerkFrac;
 Ta := 0.5 * (1.0 - CruiseFrac) - 2.0 * Tj;
-IF NOT ((Tj > 0.0) AND (Ta >= 0.0) AND (CruiseFrac >= 0.0) AND (CruiseFrac < 1.0)) THEN
+Valid := (Tj > 0.0) AND (Ta >= 0.0) AND (CruiseFrac >= 0.0) AND (CruiseFrac < 1.0);
+IF NOT Valid THEN
     F_ProfileSCurveGen := F_ProfileRest(0.0);
     RETURN;
 END_IF;
@@ -229,14 +231,14 @@ VAR_INPUT
     A   : LREAL;  (* jerk factor a, - *)
     F   : LREAL;  (* duration of this half: Af (rising) or 1 - Af (falling), - *)
 END_VAR
-VAR CONSTANT
-    Pi : LREAL := 3.14159265358979323846;
-END_VAR
 VAR
     Res : ST_ProfilePoint;
     Ca  : LREAL;  (* eq. 3-46, - *)
     Th  : LREAL;  (* sine argument, rad *)
     Amp : LREAL;  (* Ca/(2F), peak acceleration, - *)
+END_VAR
+VAR CONSTANT
+    Pi : LREAL := 3.14159265358979323846;
 END_VAR
 Ca := F_ModSineCa(A);
 Amp := Ca / (2.0 * F);
@@ -315,11 +317,11 @@ VAR_INPUT
     Af  : LREAL;        (* asymmetry factor Af (modified sine), - *)
 END_VAR
 CASE Law OF
-    E_MotionLaw#LawTrapezoid:
+    LawTrapezoid:
         F_MotionLaw := F_ProfileTrapezoid(U);
-    E_MotionLaw#LawCubic:
+    LawCubic:
         F_MotionLaw := F_ProfileCubic(U);
-    E_MotionLaw#LawSCurve:
+    LawSCurve:
         F_MotionLaw := F_ProfileSCurve(U);
 ELSE
     F_MotionLaw := F_ProfileModSine(U, A, Af);

@@ -15,7 +15,7 @@ END_FUNCTION
 (* F_EllipsePathMake - elliptical path from P1 to P2 with lift Height
    (eq. 3-39..3-43).  With z pointing down the lift goes towards the base:
    B = -Height (DIGEST section 7).  Departure and arrival are vertical.
-   BadInput (and a path at rest at the origin) for NaN / huge inputs, a
+   PlanBadInput (and a path at rest at the origin) for NaN / huge inputs, a
    negative height, or P1 = P2 with no lift. *)
 FUNCTION F_EllipsePathMake : ST_EllipsePath
 VAR_INPUT
@@ -29,14 +29,14 @@ VAR
 END_VAR
 IF NOT (F_PlanVecFinite(P1) AND F_PlanVecFinite(P2) AND F_IsFiniteBounded(Height, 1.0E6)
         AND (Height >= 0.0)) THEN
-    Res.Error := E_PlanError#BadInput;
+    Res.Error := PlanBadInput;
     F_EllipsePathMake := Res;
     RETURN;
 END_IF;
 Dx := P1.X - P2.X;
 Dy := P1.Y - P2.Y;
 IF (Dx = 0.0) AND (Dy = 0.0) AND (P1.Z = P2.Z) AND (Height = 0.0) THEN
-    Res.Error := E_PlanError#BadInput;
+    Res.Error := PlanBadInput;
     F_EllipsePathMake := Res;
     RETURN;
 END_IF;
@@ -52,7 +52,7 @@ ELSE
 END_IF;
 Res.LiftB := -Height;                 (* eq. 3-42 with z down *)
 Res.HalfC := 0.5 * (P1.Z - P2.Z);     (* eq. 3-43 *)
-Res.Error := E_PlanError#PlanOk;
+Res.Error := PlanOk;
 F_EllipsePathMake := Res;
 END_FUNCTION
 
@@ -64,13 +64,13 @@ VAR_INPUT
     Path : ST_EllipsePath;  (* from F_EllipsePathMake *)
     S    : LREAL;           (* path parameter, - *)
 END_VAR
-VAR CONSTANT
-    Pi : LREAL := 3.14159265358979323846;
-END_VAR
 VAR
     Res : ST_PathPoint;
     Cs, Sn : LREAL;   (* COS(pi*s), SIN(pi*s), - *)
     Vx, Vz : LREAL;   (* in-plane components, m *)
+END_VAR
+VAR CONSTANT
+    Pi : LREAL := 3.14159265358979323846;
 END_VAR
 Cs := COS(Pi * S);
 Sn := SIN(Pi * S);
@@ -97,7 +97,7 @@ END_FUNCTION
    across at the top level, quarter arc, vertical down to P2.  The top level
    is Height above the higher of P1, P2 (z down: TopZ = MIN(z1, z2) - Height).
    Arc length parametrisation; only C1 (the curvature jumps at the arcs).
-   BadInput for NaN / huge inputs, Height <= 0, or a horizontal distance
+   PlanBadInput for NaN / huge inputs, Height <= 0, or a horizontal distance
    shorter than Height (no room for the two arcs). *)
 FUNCTION F_RectPathMake : ST_RectPath
 VAR_INPUT
@@ -105,17 +105,17 @@ VAR_INPUT
     P2     : ST_Vec3;  (* place point, m *)
     Height : LREAL;    (* lift of the horizontal leg above the higher end, m *)
 END_VAR
-VAR CONSTANT
-    Pi : LREAL := 3.14159265358979323846;
-END_VAR
 VAR
     Res : ST_RectPath;
     Dx, Dy, Dist : LREAL;  (* horizontal displacement and its length, m *)
     R : LREAL;             (* corner radius, m *)
 END_VAR
+VAR CONSTANT
+    Pi : LREAL := 3.14159265358979323846;
+END_VAR
 IF NOT (F_PlanVecFinite(P1) AND F_PlanVecFinite(P2) AND F_IsFiniteBounded(Height, 1.0E6)
         AND (Height > 0.0)) THEN
-    Res.Error := E_PlanError#BadInput;
+    Res.Error := PlanBadInput;
     F_RectPathMake := Res;
     RETURN;
 END_IF;
@@ -123,7 +123,7 @@ Dx := P2.X - P1.X;
 Dy := P2.Y - P1.Y;
 Dist := SQRT(Dx * Dx + Dy * Dy);
 IF NOT (Dist >= Height) THEN
-    Res.Error := E_PlanError#BadInput;
+    Res.Error := PlanBadInput;
     F_RectPathMake := Res;
     RETURN;
 END_IF;
@@ -141,7 +141,7 @@ Res.Ends[5] := Res.Ends[4] + (P2.Z - Res.TopZ) - R;  (* down leg *)
 Res.Length := Res.Ends[5];
 Res.Corner1 := F_Vec3(P1.X + R * Res.Dir.X, P1.Y + R * Res.Dir.Y, Res.TopZ + R);
 Res.Corner2 := F_Vec3(P2.X - R * Res.Dir.X, P2.Y - R * Res.Dir.Y, Res.TopZ + R);
-Res.Error := E_PlanError#PlanOk;
+Res.Error := PlanOk;
 F_RectPathMake := Res;
 END_FUNCTION
 

@@ -35,11 +35,11 @@ TYPE
     E_PlanError :
     (
         PlanOk,          (* no error *)
-        BadInput,        (* NaN / out-of-range parameter, degenerate path *)
-        PathUnreachable, (* a point of the path is outside the workspace *)
-        PathSingular,    (* a point of the path is (nearly) singular *)
-        Infeasible,      (* a limit is violated at rest (gravity + Coulomb) *)
-        TableFull        (* a requested size exceeds the planner's arrays *)
+        PlanBadInput,        (* NaN / out-of-range parameter, degenerate path *)
+        PlanUnreachable, (* a point of the path is outside the workspace *)
+        PlanSingular,    (* a point of the path is (nearly) singular *)
+        PlanInfeasible,      (* a limit is violated at rest (gravity + Coulomb) *)
+        PlanTableFull        (* a requested size exceeds the planner's arrays *)
     );
 
     (* 1-D motion laws of section 2.2 and eq. 3-44 *)
@@ -90,7 +90,7 @@ TYPE
     (* Elliptical pick-and-place path, eq. 3-38..3-43 *)
     ST_EllipsePath :
     STRUCT
-        Error  : E_PlanError;  (* PlanOk or BadInput *)
+        Error  : E_PlanError;  (* PlanOk or PlanBadInput *)
         Center : ST_Vec3;      (* P0 = (P1 + P2)/2, eq. 3-39, m *)
         CosPhi : LREAL;        (* COS(phi), phi of eq. 3-40, - *)
         SinPhi : LREAL;        (* SIN(phi), - *)
@@ -103,7 +103,7 @@ TYPE
        parametrised by arc length *)
     ST_RectPath :
     STRUCT
-        Error  : E_PlanError;         (* PlanOk or BadInput *)
+        Error  : E_PlanError;         (* PlanOk or PlanBadInput *)
         Start  : ST_Vec3;             (* P1, m *)
         Dir    : ST_Vec3;             (* horizontal unit vector from P1 to P2, - *)
         Radius : LREAL;               (* corner radius r = height/2, m *)
@@ -139,7 +139,7 @@ TYPE
        tau = Ms*sdd + Cs*sd^2 + Ns + Kv*Q1*sd + Fc*sgn(Q1*sd) *)
     ST_PlanPathCoef :
     STRUCT
-        Error : E_PlanError;  (* PlanOk, PathUnreachable, PathSingular or BadInput *)
+        Error : E_PlanError;  (* PlanOk, PlanUnreachable, PlanSingular or PlanBadInput *)
         S     : LREAL;        (* path parameter, - *)
         Pos   : ST_Vec3;      (* platform position, m *)
         Q     : T_Joint3;     (* joint angles q(s), rad *)
@@ -202,9 +202,12 @@ TYPE
         VMax : LREAL;           (* largest |Q1*sd|, rad *)
         AMax : LREAL;           (* largest |Q1*sdd + Q2*sd^2|, rad *)
         BindT : E_PlanBinding;  (* torque bound that set TTau *)
-        BindI, BindK : INT;     (* its joint and sample *)
-        VelI, VelK : INT;       (* joint and sample of VMax *)
-        AccI, AccK : INT;       (* joint and sample of AMax *)
+        BindI : INT;            (* its joint, - *)
+        BindK : INT;            (* its sample, - *)
+        VelI : INT;             (* joint of VMax, - *)
+        VelK : INT;             (* sample of VMax, - *)
+        AccI : INT;             (* joint of AMax, - *)
+        AccK : INT;             (* sample of AMax, - *)
         Infeasible : BOOL;      (* |gravity + Coulomb| >= bound at some sample *)
         Peak : T_Joint3;        (* max |tau| per joint at XPeak (when asked), N*m *)
     END_STRUCT;

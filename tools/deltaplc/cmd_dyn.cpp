@@ -42,7 +42,7 @@ void dyn_help(std::FILE* out) {
       "             4 stdout could not be written\n"
       "example: deltaplc dyn --q 0.3,0.3,0.3 --qd 1,0,-1 --qdd 50,0,0 --friction\n",
       out);
-  std::fprintf(out, "E_KinError: %s\n", enum_list(deltaplc_st::stc_enum_E_KinError).c_str());
+  std::fprintf(out, "E_KinError: %s\n", enum_list(deltaplc_st::stc_enum_E_KinError, 0, kin_error_name).c_str());
 }
 
 std::string param_note(const deltaplc_st::ST_DeltaMass& m, bool friction) {
@@ -60,10 +60,10 @@ void check_near_singular(const deltaplc_st::ST_DeltaGeometry& geo, const deltapl
   const deltaplc_st::ST_DeltaJacobian jac = deltaplc_st::F_DeltaJacobian(geo, r.Theta, r.Pos);
   const NearSingularLimits lim = near_singular_limits();
   o.diagnostics.add("parallel_measure", jac.ParallelMeasure).add("serial_measure", jac.SerialMeasure);
-  if (jac.Error != E_KinError::Ok) {
+  if (jac.Error != E_KinError::KinOk) {
     o.error = jac.Error;
   } else if (!(jac.ParallelMeasure >= lim.parallel) || !(jac.SerialMeasure >= lim.serial)) {
-    o.error = E_KinError::Singular;
+    o.error = E_KinError::KinSingular;
     o.message = format("near-singular pose: singularity measures parallel %.3g, serial %.3g; st_lib's controller "
                        "(FB_ComputedTorque) refuses below %g / %g",
                        jac.ParallelMeasure, jac.SerialMeasure, lim.parallel, lim.serial);
@@ -103,7 +103,7 @@ int dyn_run(const std::vector<std::string>& argv) {
     return v ? parse_triple(*v, std::string("dyn: ") + name + " " + what) : Triple{0.0, 0.0, 0.0};
   };
 
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   deltaplc_st::ST_DeltaDynResult r;
   Outcome o;
   o.command = "dyn";
@@ -131,7 +131,7 @@ int dyn_run(const std::vector<std::string>& argv) {
                    : deltaplc_st::F_DeltaDynTask(geo, *mass, to_vec(x), to_vec(xd), to_vec(xdd));
   }
   o.error = r.Error;
-  if (r.Error == E_KinError::Ok) check_near_singular(geo, r, o);
+  if (r.Error == E_KinError::KinOk) check_near_singular(geo, r, o);
 
   const Triple tau = from_joint(r.Total), inertial = from_joint(r.Inertial), bias = from_joint(r.Bias),
                gravity = from_joint(r.Gravity), fric = from_joint(r.Friction);

@@ -52,24 +52,15 @@ void plan_help(std::FILE* out) {
       "             3 internal error, 4 stdout could not be written\n"
       "example: deltaplc plan --from 0.2,0.2,0.75 --to -0.2,-0.2,0.75 --height 0.025 --friction\n",
       out);
-  std::fprintf(out, "E_PlanError: %s\n", enum_list(deltaplc_st::stc_enum_E_PlanError, 1).c_str());
-}
-
-// "Ok" for PlanOk (as kin and dyn answer), else the compiled enumerator's name.
-std::string plan_error_name(E_PlanError e) {
-  if (e == E_PlanError::PlanOk) return "Ok";
-  const stc::EnumType& t = deltaplc_st::stc_enum_E_PlanError;
-  for (std::size_t i = 0; i < t.count; ++i)
-    if (t.values[i].value == static_cast<long long>(e)) return t.values[i].name;
-  return "Unknown";
+  std::fprintf(out, "E_PlanError: %s\n", enum_list(deltaplc_st::stc_enum_E_PlanError, 1, plan_error_name_of).c_str());
 }
 
 const char* plan_error_text(E_PlanError e) {
   switch (e) {
-    case E_PlanError::BadInput: return "a parameter is not finite or out of range, or the path is degenerate";
-    case E_PlanError::PathUnreachable: return "a point of the path is outside the workspace";
-    case E_PlanError::PathSingular: return "a point of the path is at a singular pose";
-    case E_PlanError::Infeasible: return "gravity and friction alone exceed the torque limit";
+    case E_PlanError::PlanBadInput: return "a parameter is not finite or out of range, or the path is degenerate";
+    case E_PlanError::PlanUnreachable: return "a point of the path is outside the workspace";
+    case E_PlanError::PlanSingular: return "a point of the path is at a singular pose";
+    case E_PlanError::PlanInfeasible: return "gravity and friction alone exceed the torque limit";
     default: return "";
   }
 }
@@ -97,8 +88,8 @@ std::string triple_text(const Triple& t) { return format("%g,%g,%g", t[0], t[1],
 
 // A point the path starts or ends at, when the compiled ST kinematics cannot reach it.
 std::string end_point_problem(const char* option, const Triple& p) {
-  const deltaplc_st::ST_IkResult ik = deltaplc_st::F_DeltaIk(deltaplc_st::F_DeltaGeometryThesis(), p[0], p[1], p[2]);
-  if (ik.Error == deltaplc_st::E_KinError::Ok) return "";
+  const deltaplc_st::ST_IkResult ik = deltaplc_st::F_DeltaIk(deltaplc_st::F_DeltaGeometryThesis(1.0), p[0], p[1], p[2]);
+  if (ik.Error == deltaplc_st::E_KinError::KinOk) return "";
   return std::string(option) + " " + triple_text(p) + ": " + error_name(ik.Error) + " (" + error_text(ik.Error) + ")";
 }
 
@@ -107,7 +98,7 @@ std::string end_point_problem(const char* option, const Triple& p) {
 std::string plan_error_message(E_PlanError e, const PlanInputs& in) {
   const deltaplc_st::ST_Vec3 p1 = to_vec(in.p1), p2 = to_vec(in.p2);
   switch (e) {
-    case E_PlanError::BadInput:
+    case E_PlanError::PlanBadInput:
       if (!deltaplc_st::F_PlanVecFinite(p1)) return "--from: not finite or beyond the sanity bound 1e6";
       if (!deltaplc_st::F_PlanVecFinite(p2)) return "--to: not finite or beyond the sanity bound 1e6";
       if (!(deltaplc_st::F_IsFiniteBounded(in.height, 1.0e6) && in.height >= 0.0))
@@ -117,14 +108,14 @@ std::string plan_error_message(E_PlanError e, const PlanInputs& in) {
       if (in.fixed && !deltaplc_st::F_ModSineValid(in.a, in.af))
         return format("--Af %g: the asymmetry must be within 0.01 .. 0.99", in.af);
       return "a parameter is not finite or out of range";
-    case E_PlanError::PathUnreachable:
-    case E_PlanError::PathSingular: {
+    case E_PlanError::PlanUnreachable:
+    case E_PlanError::PlanSingular: {
       for (const std::string& m : {end_point_problem("--from", in.p1), end_point_problem("--to", in.p2)})
         if (!m.empty()) return m;
       return format("the path from --from to --to with --height %g ", in.height) +
-             (e == E_PlanError::PathSingular ? "passes a (near-)singular pose" : "leaves the workspace");
+             (e == E_PlanError::PlanSingular ? "passes a (near-)singular pose" : "leaves the workspace");
     }
-    case E_PlanError::Infeasible:
+    case E_PlanError::PlanInfeasible:
       return "gravity and friction alone exceed the torque limit on the path from --from to --to (--height, --friction)";
     default: return "";
   }
@@ -140,7 +131,7 @@ struct Sample {
 
 std::vector<Sample> sample_motion(const deltaplc_st::ST_EllipsePath& path, const deltaplc_st::ST_DeltaMass& mass,
                                   double a, double af, double t_total, double dt) {
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   std::vector<Sample> out;
   const int n = int(std::ceil(t_total / dt - 1e-9));
   for (int k = 0; k <= n; ++k) {
@@ -200,7 +191,7 @@ bool write_torque_png(const std::string& file, const std::vector<Sample>& v, dou
 
 bool write_coef(const std::string& file, const deltaplc_st::ST_EllipsePath& path, const deltaplc_st::ST_DeltaMass& mass,
                 int samples, const deltaplc_st::ST_PlanLimits& lim, E_PlanError& error) {
-  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
+  const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
   deltaplc_st::ST_DeltaMass coulomb = mass, viscous = mass;  // friction parts of F_DeltaJointFriction
   coulomb.ViscousFriction = 0.0;
   viscous.CoulombFriction = 0.0;
@@ -265,9 +256,9 @@ int plan_run(const std::vector<std::string>& argv) {
   fb.FixedAf = fixed;
   fb.Af = af_in;
   fb.UseFriction = friction;
-  fb.Geo = deltaplc_st::F_DeltaGeometryThesis();
-  fb.Mass = deltaplc_st::F_DeltaMassRobot();
-  fb.Limits = deltaplc_st::F_PlanLimitsThesis();
+  fb.Geo = deltaplc_st::F_DeltaGeometryThesis(1.0);
+  fb.Mass = deltaplc_st::F_DeltaMassRobot(9.81);
+  fb.Limits = deltaplc_st::F_PlanLimitsThesis(1.0e-3);
   fb.StepsPerCall = 0;
   fb.body();
 
@@ -277,24 +268,24 @@ int plan_run(const std::vector<std::string>& argv) {
     return kExitInternal;
   }
   E_PlanError error = fb.Error ? fb.ErrorID : E_PlanError::PlanOk;
-  if (!fb.Error && !fb.Done) error = E_PlanError::BadInput;  // cannot happen with StepsPerCall = 0
+  if (!fb.Error && !fb.Done) error = E_PlanError::PlanBadInput;  // cannot happen with StepsPerCall = 0
   const PlanInputs inputs{p1, p2, height, a, af_in, fixed};
   std::string message = plan_error_message(error, inputs);
   // A motion must last at least one cycle of the motion task that executes it (issue 14): a
   // shorter plan is refused, not silently stretched (its Af and peak torques would not hold).
   const double cycle = motion_task_cycle_s();
   if (error == E_PlanError::PlanOk && fb.MotionTime < cycle) {
-    error = E_PlanError::BadInput;
+    error = E_PlanError::PlanBadInput;
     const double d = std::sqrt(std::pow(p2[0] - p1[0], 2) + std::pow(p2[1] - p1[1], 2) + std::pow(p2[2] - p1[2], 2));
     message = format("the motion would last %.3g ms, shorter than one %.3g ms cycle of the PLC's motion task: "
                      "--from and --to are %.3g m apart with --height %g",
                      fb.MotionTime * 1e3, cycle * 1e3, d, height);
   }
 
-  deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot();
+  deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot(9.81);
   if (!friction) mass.ViscousFriction = 0.0, mass.CoulombFriction = 0.0;
   const deltaplc_st::ST_EllipsePath path = deltaplc_st::F_EllipsePathMake(fb.P1, fb.P2, height);
-  const deltaplc_st::ST_PlanLimits lim = deltaplc_st::F_PlanLimitsThesis();
+  const deltaplc_st::ST_PlanLimits lim = deltaplc_st::F_PlanLimitsThesis(1.0e-3);
 
   if (args.option("--export-coef") && path.Error == E_PlanError::PlanOk) {
     E_PlanError coef_error = E_PlanError::PlanOk;

@@ -39,8 +39,8 @@ void main_help(std::FILE* out) {
       "\"error\", the name of the ST library's answer:\n",
       out);
   // The error codes from the compiled enumerations (stc's tables), not a hand-kept list.
-  std::fprintf(out, "  kin, dyn: E_KinError   %s\n", deltaplc::cli::enum_list(deltaplc_st::stc_enum_E_KinError).c_str());
-  std::fprintf(out, "  plan:     E_PlanError  Ok, %s\n", deltaplc::cli::enum_list(deltaplc_st::stc_enum_E_PlanError, 1).c_str());
+  std::fprintf(out, "  kin, dyn: E_KinError   %s\n", deltaplc::cli::enum_list(deltaplc_st::stc_enum_E_KinError, 0, deltaplc::cli::kin_error_name).c_str());
+  std::fprintf(out, "  plan:     E_PlanError  Ok, %s\n", deltaplc::cli::enum_list(deltaplc_st::stc_enum_E_PlanError, 1, deltaplc::cli::plan_error_name_of).c_str());
   std::fputs(
       "exit status: 0 ok; 1 the ST library answered an error code; 2 malformed command line (message\n"
       "on stderr, nothing on stdout); 3 internal error (an IEC runtime fault in the ST code);\n"

@@ -5,16 +5,33 @@ namespace deltaplc::cli {
 using deltaplc_st::E_KinError;
 
 std::string error_name(E_KinError e) {
-  const stc::EnumType& t = deltaplc_st::stc_enum_E_KinError;
-  for (std::size_t i = 0; i < t.count; ++i)
-    if (t.values[i].value == static_cast<long long>(e)) return t.values[i].name;
+  switch (e) {
+    case E_KinError::KinOk: return "Ok";
+    case E_KinError::KinUnreachable: return "Unreachable";
+    case E_KinError::KinNotFinite: return "NotFinite";
+    case E_KinError::KinSingular: return "Singular";
+    case E_KinError::KinWrongAssemblyMode: return "WrongAssemblyMode";
+  }
   return "Unknown(" + std::to_string(static_cast<long long>(e)) + ")";
 }
 
-std::string enum_list(const stc::EnumType& t, std::size_t first) {
+std::string enum_list(const stc::EnumType& t, std::size_t first, std::string (*name)(long long value)) {
   std::string s;
-  for (std::size_t i = first; i < t.count; ++i) s += (s.empty() ? "" : ", ") + std::string(t.values[i].name);
+  for (std::size_t i = first; i < t.count; ++i) s += (s.empty() ? "" : ", ") + name(t.values[i].value);
   return s;
+}
+
+std::string plan_error_name(deltaplc_st::E_PlanError e) {
+  using deltaplc_st::E_PlanError;
+  switch (e) {
+    case E_PlanError::PlanOk: return "Ok";
+    case E_PlanError::PlanBadInput: return "BadInput";
+    case E_PlanError::PlanUnreachable: return "PathUnreachable";
+    case E_PlanError::PlanSingular: return "PathSingular";
+    case E_PlanError::PlanInfeasible: return "Infeasible";
+    case E_PlanError::PlanTableFull: return "TableFull";
+  }
+  return "Unknown";
 }
 
 NearSingularLimits near_singular_limits() {
@@ -24,11 +41,11 @@ NearSingularLimits near_singular_limits() {
 
 std::string error_text(E_KinError e) {
   switch (e) {
-    case E_KinError::Ok: return "ok";
-    case E_KinError::Unreachable: return "outside the workspace (no real solution)";
-    case E_KinError::NotFinite: return "an input is NaN, infinite or beyond the sanity bound 1e6";
-    case E_KinError::Singular: return "singular or near-singular pose";
-    case E_KinError::WrongAssemblyMode: return "reachable only with the platform above the elbows (other assembly mode)";
+    case E_KinError::KinOk: return "ok";
+    case E_KinError::KinUnreachable: return "outside the workspace (no real solution)";
+    case E_KinError::KinNotFinite: return "an input is NaN, infinite or beyond the sanity bound 1e6";
+    case E_KinError::KinSingular: return "singular pose (a matrix that must be inverted is singular)";
+    case E_KinError::KinWrongAssemblyMode: return "reachable only with the platform above the elbows (other assembly mode)";
   }
   return "unknown error code";
 }
@@ -56,9 +73,9 @@ Matrix3 from_mat(const deltaplc_st::ST_Mat3& m) {
 }
 
 std::optional<deltaplc_st::ST_DeltaMass> mass_params(const std::string& name) {
-  if (name == "robot") return deltaplc_st::F_DeltaMassRobot();
-  if (name == "sim-controller") return deltaplc_st::F_DeltaMassSimController();
-  if (name == "sim-plant") return deltaplc_st::F_DeltaMassSimPlant();
+  if (name == "robot") return deltaplc_st::F_DeltaMassRobot(9.81);
+  if (name == "sim-controller") return deltaplc_st::F_DeltaMassSimController(9.81);
+  if (name == "sim-plant") return deltaplc_st::F_DeltaMassSimPlant(9.81);
   return std::nullopt;
 }
 
@@ -95,7 +112,7 @@ int emit(const Outcome& o, bool json) {
                  fault.c_str());
     return kExitInternal;
   }
-  const bool ok = o.error == deltaplc_st::E_KinError::Ok;
+  const bool ok = o.error == deltaplc_st::E_KinError::KinOk;
   if (json) {
     JsonObject head;
     head.add("command", o.command).add("ok", ok).add("error", error_name(o.error));

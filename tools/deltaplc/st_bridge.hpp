@@ -16,12 +16,18 @@ namespace deltaplc::cli {
 
 using Joint3 = iec::Array<iec::LREAL, 1, 3>;
 
-/// The ST enumerator name ("Ok", "Unreachable", "NotFinite", "Singular", "WrongAssemblyMode", ...),
-/// from the compiled enum table.
+/// "Ok", "Unreachable", "NotFinite", "Singular", "WrongAssemblyMode" (the ST enumerator names without
+/// their "Kin" prefix; the JSON of `deltaplc kin/dyn` keeps these).
 std::string error_name(deltaplc_st::E_KinError e);
 /// Every enumerator of a compiled ST enumeration, "A, B, C" (from index `first` on), for the help
 /// texts: they list what the compiled library can answer, not a hand-kept copy.
-std::string enum_list(const stc::EnumType& t, std::size_t first = 0);
+/// `name` maps an enumerator's value to the name the CLI answers (error_name, plan_error_name).
+std::string enum_list(const stc::EnumType& t, std::size_t first, std::string (*name)(long long value));
+/// The names of E_PlanError as `deltaplc plan` answers them ("Ok", "BadInput", "PathUnreachable", ...).
+std::string plan_error_name(deltaplc_st::E_PlanError e);
+/// error_name / plan_error_name of a raw enumerator value (for enum_list).
+inline std::string kin_error_name(long long v) { return error_name(static_cast<deltaplc_st::E_KinError>(v)); }
+inline std::string plan_error_name_of(long long v) { return plan_error_name(static_cast<deltaplc_st::E_PlanError>(v)); }
 /// Near-singular (not only exactly singular) poses: the measures of F_DeltaJacobian below the
 /// thresholds at which st_lib's computed-torque controller refuses (FB_ComputedTorque's
 /// MinParallelMeasure / MinSerialMeasure defaults).
@@ -54,7 +60,7 @@ namespace deltaplc::cli {
 /// What a subcommand computed, ready to print.
 struct Outcome {
   std::string command;          ///< e.g. "kin ik" (the JSON "command" field)
-  deltaplc_st::E_KinError error = deltaplc_st::E_KinError::Ok;
+  deltaplc_st::E_KinError error = deltaplc_st::E_KinError::KinOk;
   JsonObject inputs;            ///< echoed inputs (always printed)
   JsonObject results;           ///< computed values (printed only when error == Ok)
   std::string text;             ///< the human-readable result (printed only when error == Ok)
