@@ -26,6 +26,9 @@ RATIOS = [
     # issue 6: release jitter of the runtime's 1 ms task vs cyclictest run the same way (bench/runtime)
     ("BM_RuntimeJitter1ms_p99", "BM_CyclictestJitter1ms_p99", 1.2),
     ("BM_RuntimeJitter1ms_max", "BM_CyclictestJitter1ms_max", 1.2),
+    # issue 14: the plant (DeltaRobot, RK4 125 us) >= 20x faster than MuJoCo (PyPI wheel's C library) on the
+    # same Delta robot at equal or better accuracy, per simulated ms (bench/mujoco)
+    ("BM_DeltaPlant_SimMs", "BM_MuJoCo_SimMs", 0.05),
 ]
 
 # (benchmark, goal in ns of CPU time per iteration): absolute goals the issues set. One iteration of a
