@@ -56,6 +56,13 @@ bench: deps
 	@cmake --build $(BUILD) -j $(JOBS)
 	@python3 bench/run_all.py $(BUILD)
 
+# The reliability campaign (issue 14, tests/reliability): PLCopen property test, 1 h simulated soak and a
+# 1 h fault campaign; prints the table of scenarios × outcomes, writes $(BUILD)/reliability/.
+.PHONY: reliability
+reliability: deps configure
+	@cmake --build $(BUILD) --target deltaplc-reliability -j $(JOBS)
+	@$(BUILD)/tests/reliability/deltaplc-reliability --soak 3600s --faults 3600s --out $(BUILD)/reliability
+
 # The chapter-5 experiments in simulation (experiments/README.md): report.md + figures.
 experiments: build
 	@$(BUILD)/experiments/deltaplc-experiments --out $(BUILD)/experiments

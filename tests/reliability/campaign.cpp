@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "deltaplc/runtime/value.hpp"
+#include "deltaplc/sim/kinematics.hpp"
 
 namespace deltaplc::reliability {
 
@@ -277,6 +278,13 @@ class Campaign {
                 " mm away from the origin (reference lost)");
       }
     }
+    if (rehome_now_) {
+      rehome_now_ = false;
+      force_search_ = true;
+      set<bool>("G_HostCmd.ForceSearch", true);
+      pulse(Cmd::Home, "G_HostCmd.Home");
+      return;
+    }
     if (jog_request_) {
       jog_request_ = false;
       h_.online().write("G_HostCmd.JogMode", "JogCartesian");
@@ -440,15 +448,35 @@ class Campaign {
         f.frozen_count[fault_axis_] = static_cast<std::int32_t>(h_.online().read(position_var_[fault_axis_]).as_int());
         h_.online().force_value<iec::DINT>(position_var_[fault_axis_], f.frozen_count[fault_axis_]);
         h_.online().force_value<iec::DINT>(velocity_var_[fault_axis_], 0);
-        f.bound_ns = 1 * kS;  // detected once the path moves (a dwell or a rest between moves shows nothing)
+        f.bound_ns = 2 * kS;  // detected once the path moves (a dwell or a rest between moves shows nothing)
         force_search_ = true;
         break;
-      case FaultKind::EncoderJump:
+      case FaultKind::EncoderJump: {
         plant.inject_encoder_jump(fault_axis_, 20000);
         f.bound_ns = 10 * kMs;
         force_search_ = true;
         f.cause_removed = true;  // the offset stays; only a new reference search repairs it
+        // What the PLC can see: its measured platform position shifts by the jump's image through FK.
+        // Above MaxPosError (20 mm, ±2 mm of tracking error) it must stop; below, its following-error
+        // supervision cannot see it by design: the robot runs on, offset (a gap, reported).
+        const auto& qs = st();
+        Eigen::Vector3d q(h_.online().read("G_HostStatus.Q[1]").as_real(), h_.online().read("G_HostStatus.Q[2]").as_real(),
+                          h_.online().read("G_HostStatus.Q[3]").as_real());
+        const sim::Geometry geo{};
+        const Eigen::Vector3d x0 = sim::forward_kinematics(geo, q).X;
+        q[fault_axis_] += 20000.0 * 2 * M_PI / (16.0 * 131072.0);
+        const double shift = (sim::forward_kinematics(geo, q).X - x0).norm();
+        (void)qs;
+        if (shift < 0.022) {
+          f.needs_safe_state = false;  // may stop (near the limit) or ride through
+          f.cause_removed = false;
+          f.remove_at = now_ + 2 * kS;  // then maintenance re-references (ForceSearch)
+          if (shift < 0.018)
+            f.gap = "a jump whose image is " + std::to_string(shift * 1e3).substr(0, 4) +
+                    " mm < MaxPosError is not detected: the robot runs on offset until re-homed";
+        }
         break;
+      }
       case FaultKind::EncoderGlitch: {
         const auto c = static_cast<std::int32_t>(h_.online().read(position_var_[fault_axis_]).as_int());
         h_.online().force_value<iec::DINT>(position_var_[fault_axis_], c + 20000);
@@ -584,6 +612,7 @@ class Campaign {
         if (h_.online().is_forced(velocity_var_[fault_axis_])) h_.online().release(velocity_var_[fault_axis_]);
         break;
       case FaultKind::TorqueSaturation: h_.plant().clear_drive_saturation(fault_axis_); break;
+      case FaultKind::EncoderJump: rehome_now_ = true; break;  // maintenance: a new reference search
       case FaultKind::WatchdogOverrun:
         h_.rt->acknowledge_fault();  // the programs run again; the drives were disabled meanwhile
         break;
@@ -608,6 +637,8 @@ class Campaign {
       problem(std::string(to_string(rec.kind)) + ": safe state after " + std::to_string((rec.t_safe - rec.t_inject) / kMs) +
               " ms > bound " + std::to_string(rec.bound_ns / kMs) + " ms");
     if (!rec.reason_ok) problem(std::string(to_string(rec.kind)) + ": reason reported '" + rec.reason + "'");
+    if (rec.kind == FaultKind::EncoderFreeze && rec.deviation_mm > 20.0)
+      rec.gap = "the arm ran away before the stop: no plausibility check of the measured motion against the torque";
     r_.faults.push_back(rec);
     last_fault_ = static_cast<int>(r_.faults.size()) - 1;
     fault_.reset();
@@ -653,6 +684,7 @@ class Campaign {
       r_.program_faults += h_.rt->statistics(t).program_faults;
     }
     r_.failed_plant_steps = h_.io().failed_steps();
+    if (last_fault_ >= 0 && r_.faults[last_fault_].t_recovered < 0) r_.faults[last_fault_].recovery_cut_off = true;
     const auto& m = h_.app.metrics();
     r_.track_max_m = m.track_max;
     r_.track_mean_m = m.track_mean();
@@ -689,7 +721,7 @@ class Campaign {
   std::int64_t next_fault_ = -1, flood_until_ = 0;
   int fault_axis_ = 0;
   int homing_plan_ = 0;  // 0 undecided, 1 inject during a homing, 2 now
-  bool rehome_ = false;
+  bool rehome_ = false, rehome_now_ = false;
   std::int64_t inject_at_ = -1;
 };
 

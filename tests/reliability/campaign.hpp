@@ -66,6 +66,8 @@ struct FaultRecord {
   std::int64_t t_recovered = -1;   // next move Done after the fault
   bool origin_ok = true;           // at Ready after recovery: within 0.2 mm of the origin (reference intact)
   std::string note;
+  std::string gap;                 // behaviour as designed, but a safety gap the PLC should close (reported)
+  bool recovery_cut_off = false;   // the run ended before the next move after this fault
 };
 
 struct CampaignResult {

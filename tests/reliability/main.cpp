@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
   }
 
   std::vector<Row> rows;
+  std::vector<std::string> gap_lines;  // designed behaviour that is still a safety gap (not failures)
   std::ostringstream js;
   bool all_ok = true;
   js << "{\n  \"seed\": " << seed << ",\n";
@@ -182,7 +183,8 @@ int main(int argc, char** argv) {
       continue;
     }
     ++kinds_seen;
-    int safe_in = 0, reason_in = 0, recovered = 0, stopped = 0, origin = 0;
+    int safe_in = 0, reason_in = 0, recovered = 0, stopped = 0, origin = 0, cut = 0, gaps = 0;
+    std::string gap;
     std::int64_t worst = 0;
     double dev = 0.0;
     std::map<std::string, int> reasons;
@@ -193,6 +195,11 @@ int main(int argc, char** argv) {
       if (r->needs_safe_state && lat > worst) worst = lat;
       if (r->reason_ok) ++reason_in;
       if (r->t_recovered >= 0) ++recovered;
+      if (r->recovery_cut_off) ++cut;
+      if (!r->gap.empty()) {
+        ++gaps;
+        if (gap.empty()) gap = r->gap;
+      }
       if (r->origin_ok) ++origin;
       ++reasons[r->reason];
       dev = std::max(dev, r->deviation_mm);
@@ -207,14 +214,16 @@ int main(int argc, char** argv) {
                                                  : std::to_string(safe_in) + "/" + std::to_string(v.size()) + " ok (" +
                                                        std::to_string(stopped) + " stopped)";
     const int n = static_cast<int>(v.size());
-    const bool ok = safe_in == n && reason_in == n && origin == n;
+    const bool ok = safe_in == n && reason_in == n && origin == n && recovered + cut == n;
     // the last fault of the run may not have had the time to recover: counted, not failed
-    const std::string rec = std::to_string(recovered) + "/" + std::to_string(n) + (origin < n ? " (reference lost!)" : "");
+    const std::string rec = std::to_string(recovered) + "/" + std::to_string(n - cut) + (cut ? " (+1 at the end of the run)" : "") +
+                            (origin < n ? " (reference lost!)" : "");
     std::string inv = "max |true − commanded| " + fmt("%.1f", dev) + " mm";
-    if (static_cast<FaultKind>(k) == FaultKind::EncoderFreeze && dev > 20.0)
-      inv += " — FINDING: the arm runs away before the stop (no plausibility check of measured motion against torque)";
+    if (gaps) inv += "; GAP (" + std::to_string(gaps) + "/" + std::to_string(n) + "): " + gap;
     if (!notes.empty()) inv += "; " + notes;
-    rows.push_back({to_string(static_cast<FaultKind>(k)), std::to_string(n), safe, rs, rec, inv, ok ? "PASS" : "FAIL"});
+    rows.push_back({to_string(static_cast<FaultKind>(k)), std::to_string(n), safe, rs, rec, inv,
+                    ok ? (gaps ? "PASS, GAP" : "PASS") : "FAIL"});
+    if (gaps) gap_lines.push_back(std::string(to_string(static_cast<FaultKind>(k))) + ": " + gap);
     all_ok &= ok;
   }
   if (faults_ns > 0) {
@@ -238,7 +247,7 @@ int main(int argc, char** argv) {
          << (r.t_safe >= 0 ? (r.t_safe - r.t_inject) / 1e6 : -1.0) << ", \"bound_ms\": " << r.bound_ns / 1e6 << ", \"reason\": \""
          << json_escape(r.reason) << "\", \"reason_ok\": " << (r.reason_ok ? "true" : "false") << ", \"recovered_ms\": "
          << (r.t_recovered >= 0 ? (r.t_recovered - r.t_inject) / 1e6 : -1.0) << ", \"deviation_mm\": " << r.deviation_mm
-         << ", \"note\": \"" << json_escape(r.note) << "\"}";
+         << ", \"note\": \"" << json_escape(r.note) << "\", \"gap\": \"" << json_escape(r.gap) << "\"}";
     }
     js << "],\n    \"problems\": [";
     for (std::size_t i = 0; i < f.problems.size(); ++i) js << (i ? ", " : "") << "\"" << json_escape(f.problems[i]) << "\"";
@@ -258,6 +267,7 @@ int main(int argc, char** argv) {
   if (faults_ns > 0)
     md << "Fault campaign: " << fmt("%.0f", f.simulated_ns / 1e9) << " s simulated in " << fmt("%.1f", f.cpu_s) << " s CPU"
        << (f.cut_off.empty() ? std::string(".") : "; the run ended during a " + f.cut_off + " (not judged).") << "\n";
+  for (const auto& g : gap_lines) md << "- GAP (as designed, to be closed in plc/): " << g << "\n";
   for (const auto& p : soak_problems) md << "- soak problem: " << p << "\n";
   for (const auto& p : f.problems) md << "- fault campaign problem: " << p << "\n";
   md << "\n" << (all_ok ? "ALL PASS" : "FAILED") << "\n";
