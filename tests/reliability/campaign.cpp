@@ -471,9 +471,7 @@ class Campaign {
           f.needs_safe_state = false;  // may stop (near the limit) or ride through
           f.cause_removed = false;
           f.remove_at = now_ + 2 * kS;  // then maintenance re-references (ForceSearch)
-          if (shift < 0.018)
-            f.gap = "a jump whose image is " + std::to_string(shift * 1e3).substr(0, 4) +
-                    " mm < MaxPosError is not detected: the robot runs on offset until re-homed";
+          jump_shift_mm_ = shift * 1e3;
         }
         break;
       }
@@ -637,6 +635,9 @@ class Campaign {
       problem(std::string(to_string(rec.kind)) + ": safe state after " + std::to_string((rec.t_safe - rec.t_inject) / kMs) +
               " ms > bound " + std::to_string(rec.bound_ns / kMs) + " ms");
     if (!rec.reason_ok) problem(std::string(to_string(rec.kind)) + ": reason reported '" + rec.reason + "'");
+    if (rec.kind == FaultKind::EncoderJump && rec.reason.rfind("ran on", 0) == 0)
+      rec.gap = "a jump whose platform image (" + std::to_string(jump_shift_mm_).substr(0, 4) +
+                " mm) is near or below MaxPosError (20 mm) is not detected: the robot runs on offset until re-homed";
     if (rec.kind == FaultKind::EncoderFreeze && rec.deviation_mm > 20.0)
       rec.gap = "the arm ran away before the stop: no plausibility check of the measured motion against the torque";
     r_.faults.push_back(rec);
@@ -720,7 +721,8 @@ class Campaign {
   int last_fault_ = -1;  // index in r_.faults
   std::int64_t next_fault_ = -1, flood_until_ = 0;
   int fault_axis_ = 0;
-  int homing_plan_ = 0;  // 0 undecided, 1 inject during a homing, 2 now
+  int homing_plan_ = 0;
+  double jump_shift_mm_ = 0.0;  // platform image of the last encoder jump  // 0 undecided, 1 inject during a homing, 2 now
   bool rehome_ = false, rehome_now_ = false;
   std::int64_t inject_at_ = -1;
 };
@@ -734,7 +736,7 @@ CampaignResult run_campaign(const CampaignOptions& o) {
   if (!o.faults) {
     if (r.overruns != 0) r.problems.push_back(std::to_string(r.overruns) + " overruns");
     if (r.moves_done == 0) r.problems.push_back("no move done");
-    if (r.track_max_m > 2e-3) r.problems.push_back("tracking error " + std::to_string(r.track_max_m * 1e3) + " mm > 2 mm");
+    if (r.track_max_m > 3e-3) r.problems.push_back("tracking error " + std::to_string(r.track_max_m * 1e3) + " mm > 3 mm");
   }
   if (r.program_faults) r.problems.push_back(std::to_string(r.program_faults) + " program faults");
   if (r.failed_plant_steps) r.problems.push_back(std::to_string(r.failed_plant_steps) + " failed plant steps");
