@@ -631,7 +631,7 @@ class Campaign {
   void end_fault() {
     FaultRecord rec = *fault_;
     if (rec.t_safe < 0) problem(std::string(to_string(rec.kind)) + ": never reached its safe state");
-    else if (rec.needs_safe_state && rec.t_safe - rec.t_inject > rec.bound_ns)
+    else if (rec.needs_safe_state && static_cast<double>(rec.t_safe - rec.t_inject) > o_.bound_scale * static_cast<double>(rec.bound_ns))
       problem(std::string(to_string(rec.kind)) + ": safe state after " + std::to_string((rec.t_safe - rec.t_inject) / kMs) +
               " ms > bound " + std::to_string(rec.bound_ns / kMs) + " ms");
     if (!rec.reason_ok) problem(std::string(to_string(rec.kind)) + ": reason reported '" + rec.reason + "'");

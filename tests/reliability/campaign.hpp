@@ -51,6 +51,7 @@ struct CampaignOptions {
   bool faults = false;                  // inject faults (else: the clean soak)
   std::int64_t fault_gap_min_ns = 4 * kS, fault_gap_max_ns = 12 * kS;  // after the last recovery
   std::int64_t warmup_ns = 30 * kS;     // RSS reference after this much simulated time
+  double bound_scale = 1.0;             // × every safe-state bound (tests of the checker itself)
 };
 
 struct FaultRecord {

@@ -2,6 +2,7 @@
 // Execute / abort / reset sequences against an oracle of the PLCopen rules.
 #include <gtest/gtest.h>
 
+#include "campaign.hpp"
 #include "harness.hpp"
 #include "plcopen_blocks.hpp"
 
@@ -49,6 +50,26 @@ TEST(PlcopenBlocks, TheOracleCatchesPlantedDefects) {
   EXPECT_GT(both.violations, 0u);
   EXPECT_NE(both.first_violation.find("seed 3 step"), std::string::npos) << both.first_violation;
   EXPECT_EQ(run_block_properties(3, 3000, config).violations, 0u);  // the real blocks pass the same walk
+}
+
+// The campaign's checker is not vacuous either: with every safe-state bound shrunk to zero the
+// same short fault run must report the faults as late (and pass with the real bounds).
+TEST(Campaign, ASafeStateLaterThanItsBoundIsReported) {
+  CampaignOptions o;
+  o.faults = true;
+  o.duration_ns = 45 * kS;
+  o.seed = 3;
+  const CampaignResult real = run_campaign(o);
+  bool bounded = false;  // at least one fault with a safe-state bound (e-stop, drive fault ...) in the run
+  for (const FaultRecord& f : real.faults) bounded = bounded || f.needs_safe_state;
+  ASSERT_TRUE(bounded) << "seed gives no bounded fault in 45 s: " << to_string(real.faults.front().kind);
+  EXPECT_TRUE(real.ok()) << real.problems.front();
+  o.bound_scale = 0.0;
+  const CampaignResult strict = run_campaign(o);
+  ASSERT_FALSE(strict.ok());
+  bool late = false;
+  for (const std::string& p : strict.problems) late = late || p.find("> bound") != std::string::npos;
+  EXPECT_TRUE(late) << strict.problems.front();
 }
 
 }  // namespace
