@@ -100,6 +100,13 @@ class Campaign {
       velocity_var_[i] = "G_Drive" + std::to_string(i + 1) + "Velocity";
     }
     motion_ = *h_.rt->find_task("MotionTask");
+    // every REAL / LREAL variable of the PLC (globals, program and FB instances, nested): "no
+    // non-finite value anywhere" in the clean soak (a flood writes NaN into the host's inputs on purpose)
+    for (const runtime::Variable& v : vt) {
+      if (v.code == iec::TypeCode::LREAL) lreals_.push_back({static_cast<const double*>(v.addr), &v.name});
+      if (v.code == iec::TypeCode::REAL) reals_.push_back({static_cast<const float*>(v.addr), &v.name});
+    }
+    r_.real_variables = lreals_.size() + reals_.size();
     h_.app.on_cycle = [this](DeltaApplication&, runtime::OnlineAccess&, std::int64_t t) { cycle(t); };
     next_fault_ = o_.faults ? rng_.uni(15.0, 20.0) * kS : -1;  // after the first homing
     bag_refill();
@@ -154,6 +161,7 @@ class Campaign {
     now_ = t;
     ++r_.motion_cycles;
     check_invariants();
+    if (!o_.faults && t % (10 * kMs) == 0) scan_reals();
     for (BlockMonitor& m : mon_) {
       ++r_.plcopen_checks;
       const std::string v = m.check();
@@ -175,6 +183,14 @@ class Campaign {
     }
     if (o_.faults && !fault_ && next_fault_ >= 0 && t >= next_fault_) maybe_inject();
     host();
+  }
+
+  void scan_reals() {
+    ++r_.real_scans;
+    for (const auto& [p, name] : lreals_)
+      if (!std::isfinite(*p) && r_.nonfinite_variables++ == 0) problem("non-finite PLC variable " + *name);
+    for (const auto& [p, name] : reals_)
+      if (!std::isfinite(*p) && r_.nonfinite_variables++ == 0) problem("non-finite PLC variable " + *name);
   }
 
   void check_invariants() {
@@ -704,6 +720,8 @@ class Campaign {
   std::vector<BlockMonitor> mon_;
   const runtime::Variable *power_busy_, *power_status_, *power_error_, *host_alive_;
   std::string position_var_[3], velocity_var_[3];
+  std::vector<std::pair<const double*, const std::string*>> lreals_;
+  std::vector<std::pair<const float*, const std::string*>> reals_;
   std::size_t motion_ = 0;
   std::int64_t now_ = 0;
   // host

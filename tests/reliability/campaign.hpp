@@ -83,6 +83,7 @@ struct CampaignResult {
   int max_permille = 0;            // largest |target torque| the PLC sent
   double max_motor_torque = 0.0;   // largest true motor torque (N·m)
   std::uint64_t torque_violations = 0, nonfinite = 0;
+  std::uint64_t real_variables = 0, real_scans = 0, nonfinite_variables = 0;  // every REAL/LREAL of the PLC, every 10 ms (soak)
   std::uint64_t nonzero_torque_in_safe_state = 0;
   std::uint64_t plcopen_checks = 0, plcopen_violations = 0;
   std::string first_plcopen_violation;

@@ -139,7 +139,8 @@ int main(int argc, char** argv) {
   const double rss_growth_mib = static_cast<double>(s.rss_end - s.rss_warm) / (1024.0 * 1024.0);
   std::vector<std::string> soak_problems = soak_ns > 0 ? s.problems : std::vector<std::string>{};
   if (soak_ns > 0 && rss_growth_mib >= 1.0) soak_problems.push_back("RSS growth " + fmt("%.2f", rss_growth_mib) + " MiB >= 1 MiB");
-  if (s.nonfinite || s.torque_violations || s.nonzero_torque_in_safe_state) soak_problems.push_back("invariant broken");
+  if (s.nonfinite || s.nonfinite_variables || s.torque_violations || s.nonzero_torque_in_safe_state)
+    soak_problems.push_back("invariant broken");
   const bool soak_ok = soak_problems.empty();
   all_ok &= soak_ok;
   if (soak_ns > 0) {
@@ -147,7 +148,8 @@ int main(int argc, char** argv) {
     inv << s.moves_done << " moves (" << s.strokes_timeopt << " time-optimal plans), " << s.moves_refused
         << " targets refused; overruns " << s.overruns << "; tracking max " << fmt("%.3f", s.track_max_m * 1e3) << " mm, mean "
         << fmt("%.3f", s.track_mean_m * 1e3) << " mm; torque ≤ " << s.max_permille << " ‰, motors ≤ "
-        << fmt("%.2f", s.max_motor_torque) << " N·m; non-finite " << s.nonfinite << "; RSS " << fmt("%.1f", s.rss_warm / 1048576.0)
+        << fmt("%.2f", s.max_motor_torque) << " N·m; non-finite " << s.nonfinite << " (status, plant), "
+        << s.nonfinite_variables << " in " << s.real_scans << " scans of all " << s.real_variables << " REAL/LREAL PLC variables; RSS " << fmt("%.1f", s.rss_warm / 1048576.0)
         << " → " << fmt("%.1f", s.rss_end / 1048576.0) << " MiB (" << fmt("%+.3f", rss_growth_mib) << "); PLCopen "
         << s.plcopen_violations << "/" << s.plcopen_checks;
     rows.push_back({"soak: random targets, time-optimal strokes", fmt("%.0f s simulated", s.simulated_ns / 1e9), "n/a", "n/a",
@@ -158,7 +160,8 @@ int main(int argc, char** argv) {
        << s.strokes_timeopt << ", \"targets_refused\": " << s.moves_refused << ", \"overruns\": " << s.overruns
        << ", \"tracking_max_mm\": " << s.track_max_m * 1e3 << ", \"tracking_mean_mm\": " << s.track_mean_m * 1e3
        << ", \"max_torque_permille\": " << s.max_permille << ", \"max_motor_torque_nm\": " << s.max_motor_torque
-       << ", \"nonfinite\": " << s.nonfinite << ", \"rss_warm_bytes\": " << s.rss_warm << ", \"rss_end_bytes\": " << s.rss_end
+       << ", \"nonfinite\": " << s.nonfinite << ", \"nonfinite_plc_variables\": " << s.nonfinite_variables
+       << ", \"real_variables\": " << s.real_variables << ", \"rss_warm_bytes\": " << s.rss_warm << ", \"rss_end_bytes\": " << s.rss_end
        << ", \"rss_growth_mib\": " << rss_growth_mib << ", \"refusals\": {";
     bool first = true;
     for (const auto& [k, v] : s.refusals) js << (first ? "" : ", ") << "\"" << k << "\": " << v, first = false;
