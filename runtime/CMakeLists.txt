@@ -36,6 +36,8 @@ add_library(deltaplc_runtime_cli STATIC
   cli/summary.cpp)
 target_include_directories(deltaplc_runtime_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime deltaplc_runtime_plant_io PRIVATE runtime_fixture deltaplc_plc)
+# The LCM bridge for host programs and the web HMI (issue 15): --lcm URL.
+add_subdirectory(lcm_bridge)
 
 add_executable(deltaplc-runtime cli/main.cpp)
 target_link_libraries(deltaplc-runtime PRIVATE deltaplc_runtime_cli)

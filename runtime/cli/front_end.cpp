@@ -15,6 +15,7 @@
 #include "command_line.hpp"
 #include "deltaplc/runtime/runtime.hpp"
 #include "hosted_application.hpp"
+#include "cli_hook.hpp"  // runtime/lcm_bridge: --lcm
 #include "summary.hpp"
 
 namespace deltaplc::runtime::cli {
@@ -167,6 +168,8 @@ int run_front_end(int argc, char** argv) {
   CommandLine cl;
   add_generic_options(cl, s);
   if (app) app->add_options(cl);
+  LcmHook lcm;  // issue 15: the LCM host interface (--lcm URL)
+  lcm.add_options(cl);
   try {
     cl.parse(argc, argv);
   } catch (const UsageError& e) {
@@ -198,6 +201,8 @@ int run_front_end(int argc, char** argv) {
     for (const auto& f : s.force) rt->online().force(f.first, f.second);
     for (const auto& w : s.set) rt->online().write(w.first, w.second);
     app->prepare(*rt);
+    if (!s.list_vars) lcm.start(*app, *rt);
+    if (!lcm.describe().empty()) std::cerr << "deltaplc-runtime: " << lcm.describe() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "deltaplc-runtime: " << e.what() << "\n";
     return 2;
@@ -284,6 +289,7 @@ int run_front_end(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "deltaplc-runtime: " << e.what() << "\n";
     rt->stop();
+    lcm.stop();
     return 2;
   }
   note_fault();
@@ -299,6 +305,7 @@ int run_front_end(int argc, char** argv) {
                                               : "run-for";
   if (stop_signal) std::cerr << "deltaplc-runtime: " << info.stop_reason << " received, shutting down\n";
   info.shutdown = rt->shutdown(s.stop_timeout);
+  lcm.stop();  // after the controlled stop: the hosts see it, then the final status
   info.wall_ns = monotonic_ns() - wall0;
   std::cerr << "deltaplc-runtime: controlled stop "
             << (info.shutdown.skipped_for_fault ? "skipped (fault)" : info.shutdown.controlled_stop_done ? "done" : "TIMED OUT")
