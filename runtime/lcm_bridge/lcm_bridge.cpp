@@ -2,6 +2,8 @@
 #include "lcm_bridge.hpp"
 
 #include <poll.h>
+#include <pthread.h>
+#include <signal.h>
 #include <time.h>
 
 #include <algorithm>
@@ -141,7 +143,8 @@ class MotionSide {
     }
     power_error_ = &vars.at("Motion.Power.Error");
     power_error_id_ = &vars.at("Motion.Power.ErrorID");
-    standstill_ = &vars.at("Motion.Group.Standstill");
+    cycle_busy_ = &vars.at("Motion.Kernel.Cycle.Busy");
+    cycle_moving_ = &vars.at("Motion.Kernel.Cycle.Moving");
     for (int i = 0; i < 3; ++i) {
       const std::string idx = "[" + std::to_string(i + 1) + "]";
       q_[i] = &vars.at("G_HostStatus.Q" + idx);
@@ -392,12 +395,12 @@ class MotionSide {
     power_.active = false;
   }
 
-  // Deadman: a controlled stop at the end of the current stroke, i.e. once the platform dwells at
-  // P1 or P2 (at rest in PhaseAuto); at once when not in a stroke; at the latest after 10 s.
+  // Deadman: a controlled stop at the end of the current stroke, i.e. once FB_PickPlaceCycle dwells
+  // at P1 or P2 (Busy, not Moving); at once while planning; at the latest after 10 s.
   void deadman(const cli::GroupStatus& st, OnlineAccess& online) {
     ++deadman_age_;
     const bool in_auto = st.phase == kPhaseAuto;
-    const bool at_end = in_auto && standstill_->load().as_bool();
+    const bool at_end = in_auto && cycle_busy_->load().as_bool() && !cycle_moving_->load().as_bool();
     if (!slots_[kMove].active && st.phase != kPhaseAuto && st.phase != kPhasePlanning) {
       deadman_pending_ = false;  // auto already over
       return;
@@ -447,7 +450,8 @@ class MotionSide {
 
   const BridgeOptions& opt_;
   Block blocks_[kBlocks];
-  const Variable *power_error_ = nullptr, *power_error_id_ = nullptr, *standstill_ = nullptr, *height_ = nullptr;
+  const Variable *power_error_ = nullptr, *power_error_id_ = nullptr, *height_ = nullptr;
+  const Variable *cycle_busy_ = nullptr, *cycle_moving_ = nullptr;
   const Variable *q_[3]{}, *qd_[3]{}, *p1_[3]{}, *p2_[3]{};
   Slot slots_[kBlocks];
   Slot power_, estop_;
@@ -845,6 +849,12 @@ struct Bridge::Impl {
   }
 
   void run() {
+    // SIGINT/SIGTERM belong to the front end's thread (it turns them into a controlled stop)
+    sigset_t stop_signals;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
     pollfd pfd{lcm->getFileno(), POLLIN, 0};
     while (running.load(std::memory_order_relaxed)) {
       const int rc = ::poll(&pfd, 1, 1);  // 1 ms: the status rate is up to 1 kHz

@@ -7,9 +7,10 @@ namespace deltaplc::cli {
 extern const Command kKinCommand;  // cmd_kin.cpp
 extern const Command kDynCommand;  // cmd_dyn.cpp
 extern const Command kPlanCommand;  // cmd_plan.cpp
+extern const Command kHmiCommand;  // cmd_hmi.cpp (issue 15)
 
 const std::vector<const Command*>& all_commands() {
-  static const std::vector<const Command*> list = {&kKinCommand, &kDynCommand, &kPlanCommand};
+  static const std::vector<const Command*> list = {&kKinCommand, &kDynCommand, &kPlanCommand, &kHmiCommand};
   return list;
 }
 

@@ -1,0 +1,54 @@
+// `deltaplc hmi …` — the web HMI (host_ui/): runs its Python gateway from the build's venv with the
+// lcm-gen bindings of lcmtypes/ and the bundled front end. `deltaplc hmi serve`, `adduser`, `deluser`.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+
+namespace deltaplc::cli {
+
+namespace {
+
+void hmi_help(std::FILE* out) {
+  std::fputs(
+      "usage: deltaplc hmi serve [--lcm URL] [--bind 127.0.0.1] [--port 8080] [--users FILE] [--audit FILE]\n"
+      "                          [--rate 60] [--replay] [--tls-cert PEM --tls-key PEM]\n"
+      "       deltaplc hmi adduser NAME --role viewer|operator|engineer [--users FILE] [--password-stdin]\n"
+      "       deltaplc hmi deluser NAME [--users FILE]\n"
+      "\n"
+      "The web HMI of a running `deltaplc-runtime --lcm URL`: status, alarms, commands by role, jog,\n"
+      "auto set-up, live plots, 3D view, task statistics, variable monitor. Binds 127.0.0.1 unless\n"
+      "--bind says otherwise. Users live in a file of scrypt hashes (default ~/.config/deltaplc/\n"
+      "hmi-users.json); every command is written to the audit log with user, time and result.\n"
+      "`deltaplc hmi serve --help` lists every option.\n",
+      out);
+}
+
+int hmi_run(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    hmi_help(args.empty() ? stderr : stdout);
+    return args.empty() ? kExitUsage : kExitOk;
+  }
+  const std::string pythonpath = std::string(DELTAPLC_HMI_SOURCE) + ":" + DELTAPLC_LCMTYPES_PYTHON;
+  setenv("PYTHONPATH", pythonpath.c_str(), 1);
+  setenv("DELTAPLC_HMI_WEB", DELTAPLC_HMI_WEB_DIR, 0);
+  std::vector<std::string> argv_s = {DELTAPLC_HMI_PYTHON, "-m", "deltaplc_hmi"};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  std::perror("deltaplc hmi: cannot run " DELTAPLC_HMI_PYTHON " (run `make deps`)");
+  return kExitInternal;
+}
+
+}  // namespace
+
+extern const Command kHmiCommand;
+const Command kHmiCommand = {"hmi", "web HMI: gateway LCM <-> browser, users (host_ui/)", hmi_run, hmi_help};
+
+}  // namespace deltaplc::cli
