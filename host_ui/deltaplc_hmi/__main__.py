@@ -26,6 +26,8 @@ def main(argv=None):
     s.add_argument("--audit", default=os.environ.get("DELTAPLC_HMI_AUDIT", DEFAULT_AUDIT), help="audit log (JSON lines)")
     s.add_argument("--web", default=os.environ.get("DELTAPLC_HMI_WEB", ""), help="the built front end (build/host_ui/web)")
     s.add_argument("--rate", type=float, default=60.0, help="updates per second to each browser, 30..60 (default 60)")
+    s.add_argument("--browser-timeout", type=float, default=1.5,
+                   help="stop the runtime heartbeat of a page not heard for this long, s (default 1.5)")
     s.add_argument("--replay", action="store_true", help="the LCM traffic is a replay (lcm-logplayer): commands off")
     s.add_argument("--tls-cert")
     s.add_argument("--tls-key")
@@ -42,6 +44,8 @@ def main(argv=None):
     if args.cmd == "serve":
         if not 30 <= args.rate <= 60:
             p.error("--rate must be in 30..60")
+        if not 0.2 <= args.browser_timeout <= 30:
+            p.error("--browser-timeout must be in 0.2..30 s")
         if not 1 <= args.port <= 65535:
             p.error("--port must be in 1..65535")
         if bool(args.tls_cert) != bool(args.tls_key):

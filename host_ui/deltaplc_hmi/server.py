@@ -9,8 +9,10 @@ Security: users with roles (users.py), session cookie HttpOnly + SameSite=Strict
 Origin must be this server, every command is checked against the role here (and the PLC validates
 it again), every command and login goes to the audit log (JSON lines).
 """
+import array
 import asyncio
 import collections
+import fcntl
 import json
 import math
 import os
@@ -18,6 +20,7 @@ import secrets
 import socket
 import struct
 import sys
+import termios
 import time
 
 import lcm
@@ -80,6 +83,19 @@ KINDS = {"power_on": "POWER_ON", "power_off": "POWER_OFF", "home": "HOME", "auto
 VAR_OPS = {"list": "LIST", "read": "READ", "write": "WRITE", "force": "FORCE", "unforce": "UNFORCE"}
 
 
+def unsent_bytes(transport, sock):
+    """What a browser has not taken yet: the transport's buffer plus the kernel's send queue."""
+    n = transport.get_write_buffer_size() if transport is not None else 0
+    if sock is not None:
+        buf = array.array("i", [0])
+        try:
+            fcntl.ioctl(sock.fileno(), termios.TIOCOUTQ, buf)
+            n += buf[0]
+        except OSError:
+            pass
+    return n
+
+
 class BadRequest(ValueError):
     pass
 
@@ -117,6 +133,7 @@ class Client:
         self.dropped_ticks = 0
         self.dropped_events = 0
         self.wake = asyncio.Event()
+        self.last_seen = time.monotonic()  # the browser's last heartbeat (or any message)
 
     def event(self, msg):
         if len(self.events) >= EVENT_QUEUE:
@@ -127,12 +144,13 @@ class Client:
 
 class Gateway:
     def __init__(self, lcm_url, users_file, audit_file, web_dir, rate_hz=60.0, replay=False, tls=False,
-                 command_timeout=5.0):
+                 command_timeout=5.0, browser_timeout=1.5):
         self.t = types()
         self.url = lcm_url
         self.users_file, self.audit_file, self.web_dir = users_file, audit_file, web_dir
         self.rate_hz, self.replay, self.tls = rate_hz, replay, tls
         self.command_timeout = command_timeout
+        self.browser_timeout = browser_timeout
         self.sessions = {}
         self.clients = set()
         self.latest = {}  # channel -> [version, payload (raw bytes or dict), cached json]
@@ -366,6 +384,17 @@ class Gateway:
         hb.utime, hb.host, hb.seq = time.time_ns() // 1000, client.host, self.next_seq()
         self.lc.publish(CH_HEARTBEAT, hb.encode())
 
+    async def heartbeats(self):
+        """The runtime's heartbeat for every session (LCM host) whose page is alive: 10 Hz, as long as
+        its browser was heard within browser_timeout (a page busy drawing may stall its own timers
+        longer than the runtime's 500 ms deadman; a closed or dead page stops them)."""
+        while True:
+            await asyncio.sleep(0.1)
+            now = time.monotonic()
+            for c in list(self.clients):
+                if now - c.last_seen <= self.browser_timeout:
+                    self.heartbeat(c)
+
     async def expire(self):
         while True:
             await asyncio.sleep(0.2)
@@ -475,8 +504,9 @@ class Gateway:
                     client.event({"t": "error", "text": "malformed message (JSON object expected)"})
                     continue
                 t = msg.get("t")
+                client.last_seen = time.monotonic()
                 if t == "hb":
-                    self.heartbeat(client)
+                    pass
                 elif t == "cmd":
                     self.command(client, msg)
                 elif t == "var":
@@ -499,6 +529,7 @@ class Gateway:
         period = 1.0 / self.rate_hz
         next_t = time.monotonic()
         transport = client.request.transport
+        sock = transport.get_extra_info("socket") if transport is not None else None
         while not client.ws.closed:
             now = time.monotonic()
             if now < next_t:
@@ -514,7 +545,7 @@ class Gateway:
                 next_t = max(next_t + period, time.monotonic() - period)
                 version, payload = self.status_payload()
                 if version and version != client.sent.get(CH_STATUS):
-                    if transport is not None and transport.get_write_buffer_size() > SLOW_BYTES:
+                    if unsent_bytes(transport, sock) > SLOW_BYTES:
                         client.dropped_ticks += 1  # slow browser: skip, the next tick has a newer value
                     else:
                         client.sent[CH_STATUS] = version
@@ -542,9 +573,11 @@ class Gateway:
             loop = asyncio.get_running_loop()
             self.start_lcm(loop)
             app["expire"] = asyncio.ensure_future(self.expire())
+            app["heartbeats"] = asyncio.ensure_future(self.heartbeats())
 
         async def on_cleanup(app):
             app["expire"].cancel()
+            app["heartbeats"].cancel()
             if self.lc is not None:
                 asyncio.get_running_loop().remove_reader(self.lc.fileno())
 
@@ -568,7 +601,8 @@ def serve(args):
               + ("keep it on 127.0.0.1" if args.bind in ("127.0.0.1", "localhost", "::1") else
                  f"and it listens on {args.bind}"), file=sys.stderr)
     url = args.lcm if args.lcm != "default" else os.environ.get("LCM_DEFAULT_URL", "")
-    gw = Gateway(url, args.users, args.audit, args.web, rate_hz=args.rate, replay=args.replay, tls=bool(ssl_ctx))
+    gw = Gateway(url, args.users, args.audit, args.web, rate_hz=args.rate, replay=args.replay, tls=bool(ssl_ctx),
+                 browser_timeout=args.browser_timeout)
     scheme = "https" if ssl_ctx else "http"
     print(f"deltaplc hmi: {scheme}://{args.bind}:{args.port}/ (LCM {url or 'default'}, {args.rate:g} Hz to browsers"
           + (", REPLAY: commands off" if args.replay else "") + ")", file=sys.stderr, flush=True)

@@ -12,7 +12,7 @@ import lcm  # noqa: E402
 from deltaplc import (alarm_t, command_t, heartbeat_t, reply_t, status_t, var_reply_t,  # noqa: E402
                       var_request_t)
 
-URL = "udpm://239.255.76.67:7667?ttl=0"
+URL = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152"  # room for 1 kHz on a loaded machine
 
 
 class Host:

@@ -296,10 +296,20 @@ setInterval(() => send({ t: "stats" }), 1000);
 
 // ------------------------------------------------------------------ drawing: once per frame
 let last3d = 0;
+hmi.plotMs = 0;
+hmi.view3dMs = 0;
+hmi.rafFrames = 0;
 function frame() {
+  hmi.rafFrames++;
+  const t0 = performance.now();
   for (const p of Object.values(plots)) if (p.frame()) hmi.plotDraws++;
+  const t1 = performance.now();
+  hmi.plotMs = 0.9 * hmi.plotMs + 0.1 * (t1 - t0);  // cost per frame (EMA), for the benchmark
   // the 3D view at most 30 frames per second and only when a new pose came (software WebGL is costly)
-  if (performance.now() - last3d >= 33 && view.render()) last3d = performance.now();
+  if (t1 - last3d >= 33 && view.render()) {
+    last3d = performance.now();
+    hmi.view3dMs = 0.9 * hmi.view3dMs + 0.1 * (last3d - t1);
+  }
   hmi.frames3d = view.frames;
   requestAnimationFrame(frame);
 }

@@ -21,7 +21,7 @@ export class RobotView {
   constructor(el) {
     this.el = el;
     this.geo = { R: 0.2, a: 0.35, b: 0.8, r: 0.05, azimuth: [0, 2.0944, 4.18879] };
-    this.renderer = new THREE.WebGLRenderer({ antialias: true });
+    this.renderer = new THREE.WebGLRenderer({ antialias: false });
     this.renderer.setPixelRatio(1);  // software WebGL on a busy host: keep the frame cheap
     this.renderer.setClearColor(0xf4f6f8);
     el.appendChild(this.renderer.domElement);

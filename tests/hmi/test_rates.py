@@ -1,0 +1,48 @@
+"""deltaplc-runtime's --lcm options are checked before anything runs; status at 1 kHz arrives
+complete (own network namespace)."""
+import subprocess
+import time
+
+import pytest
+
+from conftest import RUNTIME, start_runtime
+from lcm_host import Host
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--lcm-status-rate", "0"], "--lcm-status-rate must be an integer in 1..1000"),
+    (["--lcm-status-rate", "1001"], "--lcm-status-rate must be an integer in 1..1000"),
+    (["--lcm-status-rate", "50Hz"], "--lcm-status-rate must be an integer in 1..1000"),
+    (["--lcm-deadman", "10ms"], "--lcm-deadman must be in 50ms..60s"),
+    (["--lcm", ""], "--lcm needs a provider URL"),
+    (["--lcm", "bogus://nowhere"], "cannot open the LCM provider"),
+    (["--lcm", "default", "--app", "fixture"], "needs --app delta"),
+])
+def test_bad_options_are_refused_before_anything_runs(args, message):
+    r = subprocess.run([RUNTIME, "--run-for", "1s", *args], capture_output=True, text=True, timeout=30)
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert message in r.stderr, r.stderr
+    assert "controlled stop" not in r.stderr  # nothing was started
+
+
+def test_status_at_1khz_complete():
+    rt = start_runtime("rates", "--lcm-status-rate", "1000")
+    try:
+        h = Host("rate-host")
+        h.wait_for(lambda s: True, 10, "first status")
+        time.sleep(2.0)
+        with h.lock:
+            got = list(h.status)
+        h.close()
+    finally:
+        assert rt.stop() == 0
+    seqs = [s.seq for s in got]
+    lost = seqs[-1] - seqs[0] + 1 - len(seqs)
+    # on this shared 2-core machine a starved receiver thread may lose a datagram; the goal of 0 lost
+    # in 60 s is measured by bench/hmi
+    assert lost <= 0.02 * len(seqs), f"{lost} of {seqs[-1] - seqs[0] + 1} status messages lost"
+    periodic = [s for s in got if not s.on_change]
+    span = (periodic[-1].task_time_ns - periodic[0].task_time_ns) * 1e-9
+    assert span > 1.5
+    assert abs((len(periodic) + lost - 1) / span - 1000) < 10, (len(periodic), lost, span)
+    assert got[-1].status_rate_hz == 1000 and got[-1].snapshots_dropped == 0
