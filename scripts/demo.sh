@@ -41,6 +41,27 @@ deltaplc — the PLC program on the simulated Delta robot (paced to the wall clo
 
 TXT
 
-exec "$EXE" --app delta --io sim --clock simulated --pace --auto \
+# The web HMI (issue 15, host_ui/): the runtime publishes over LCM (--lcm), `deltaplc hmi serve`
+# bridges it to the browser on 127.0.0.1:${HMI_PORT:-8080}. A demo user is made on the first run.
+HMI=()
+TOOL="$BUILD/tools/deltaplc/deltaplc"
+if [[ -x "$TOOL" && -f "$BUILD/host_ui/web/app.js" && "${DEMO_HMI:-1}" != 0 ]]; then
+  HMI_DIR="$BUILD/hmi"
+  mkdir -p "$HMI_DIR"
+  if [[ ! -s "$HMI_DIR/demo-password" ]]; then
+    head -c 12 /dev/urandom | base64 | tr -d '/+=' > "$HMI_DIR/demo-password"
+    "$TOOL" hmi adduser operator --role operator --users "$HMI_DIR/users.json" --password-stdin \
+      < "$HMI_DIR/demo-password" >/dev/null
+  fi
+  "$TOOL" hmi serve --port "${HMI_PORT:-8080}" --users "$HMI_DIR/users.json" --audit "$HMI_DIR/audit.jsonl" \
+    > "$HMI_DIR/gateway.log" 2>&1 &
+  HMI_PID=$!
+  trap 'kill "$HMI_PID" 2>/dev/null; wait "$HMI_PID" 2>/dev/null' EXIT
+  HMI=(--lcm default)
+  echo "  HMI: http://127.0.0.1:${HMI_PORT:-8080}/  (user operator, password $(cat "$HMI_DIR/demo-password"); log $HMI_DIR/gateway.log)"
+  echo
+fi
+
+"$EXE" --app delta --io sim --clock simulated --pace --auto \
   --pick 0.15,0,0.75 --place -0.15,0,0.75 --height 0.025 --period optimal --dwell 0.05 \
-  --status-period 250ms "${RUN_FOR[@]}" "$@"
+  --status-period 250ms "${HMI[@]}" "${RUN_FOR[@]}" "$@"
