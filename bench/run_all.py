@@ -26,6 +26,9 @@ RATIOS = [
     # issue 6: release jitter of the runtime's 1 ms task vs cyclictest run the same way (bench/runtime)
     ("BM_RuntimeJitter1ms_p99", "BM_CyclictestJitter1ms_p99", 1.2),
     ("BM_RuntimeJitter1ms_max", "BM_CyclictestJitter1ms_max", 1.2),
+    # issue 15: the motion task with the LCM bridge at 1 kHz + gateway + browser vs without (bench/hmi)
+    ("BM_HmiMotionExecP99_WithHmi", "BM_HmiMotionExecP99_NoHmi", 1.05),
+    ("BM_HmiMotionJitterP99_WithHmi", "BM_HmiMotionJitterP99_NoHmi", 1.05),
 ]
 
 # (benchmark, goal in ns of CPU time per iteration): absolute goals the issues set. One iteration of a
@@ -39,6 +42,9 @@ GOALS = [
     ("BM_RuntimeClosedLoop1ms", 2000.0),
     # issue 6: the motion program's full scan (I/O, FK, trajectory, CTC, safety) in auto mode (bench/plc)
     ("BM_PlcMotionScan", 5000.0),
+    # issue 15 (bench/hmi): status at 1 kHz for 60 s, none lost (a count), runtime -> browser p99 <= 50 ms
+    ("BM_HmiStatusLost", 0.0),
+    ("BM_HmiLatencyP99", 50e6),
 ]
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 

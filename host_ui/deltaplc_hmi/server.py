@@ -36,6 +36,7 @@ SESSION_COOKIE = "deltaplc_session"
 SESSION_SECONDS = 8 * 3600
 EVENT_QUEUE = 256
 SLOW_BYTES = 64 * 1024  # unsent bytes above which a browser is "slow" and the tick is dropped
+MAX_UNACKED = 3  # status ticks a page may have received but not yet processed (its own queue)
 COMMAND_ROLES = ("operator", "engineer")
 GEOMETRY_VARS = ["G_Config.Geo.BaseRadius", "G_Config.Geo.ActiveArm", "G_Config.Geo.PassiveArm",
                  "G_Config.Geo.PlatformRadius", "G_Config.Geo.Azimuth[1]", "G_Config.Geo.Azimuth[2]",
@@ -134,6 +135,8 @@ class Client:
         self.dropped_events = 0
         self.wake = asyncio.Event()
         self.last_seen = time.monotonic()  # the browser's last heartbeat (or any message)
+        self.tick = 0  # status ticks sent; the page acknowledges each one it has processed
+        self.acked = 0
 
     def event(self, msg):
         if len(self.events) >= EVENT_QUEUE:
@@ -168,10 +171,11 @@ class Gateway:
     # ------------------------------------------------------------------ LCM side
     def start_lcm(self, loop):
         self.lc = lcm.LCM(self.url) if self.url else lcm.LCM()
-        self.lc.subscribe(CH_STATUS, self.on_status)
-        self.lc.subscribe(CH_ALARM, self.on_alarm)
-        self.lc.subscribe(CH_REPLY, self.on_reply)
-        self.lc.subscribe(CH_VAR_REPLY, self.on_var_reply)
+        # LCM keeps 30 messages per subscription by default and drops silently beyond: at 1 kHz that
+        # is 30 ms of a busy event loop. 2 s of room instead; the sequence numbers count real losses.
+        for ch, fn in ((CH_STATUS, self.on_status), (CH_ALARM, self.on_alarm), (CH_REPLY, self.on_reply),
+                       (CH_VAR_REPLY, self.on_var_reply)):
+            self.lc.subscribe(ch, fn).set_queue_capacity(2000)
         loop.add_reader(self.lc.fileno(), self.lc.handle)
 
     def next_seq(self):
@@ -505,7 +509,12 @@ class Gateway:
                     continue
                 t = msg.get("t")
                 client.last_seen = time.monotonic()
-                if t == "hb":
+                if t == "ack":
+                    n = msg.get("n")
+                    if isinstance(n, int) and client.acked < n <= client.tick:
+                        client.acked = n
+                        client.wake.set()
+                elif t == "hb":
                     pass
                 elif t == "cmd":
                     self.command(client, msg)
@@ -545,10 +554,12 @@ class Gateway:
                 next_t = max(next_t + period, time.monotonic() - period)
                 version, payload = self.status_payload()
                 if version and version != client.sent.get(CH_STATUS):
-                    if unsent_bytes(transport, sock) > SLOW_BYTES:
+                    if client.tick - client.acked >= MAX_UNACKED or unsent_bytes(transport, sock) > SLOW_BYTES:
                         client.dropped_ticks += 1  # slow browser: skip, the next tick has a newer value
                     else:
                         client.sent[CH_STATUS] = version
+                        client.tick += 1
+                        batch.append(f'{{"t":"tick","n":{client.tick}}}')
                         batch.append(payload)
             if batch:
                 try:

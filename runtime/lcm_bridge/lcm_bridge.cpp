@@ -471,9 +471,11 @@ struct Bridge::Impl {
     }
     lcm = std::make_unique<lcm::LCM>(opt.url);
     if (!lcm->good()) throw std::runtime_error("cannot open the LCM provider '" + opt.url + "'");
-    lcm->subscribe(kChCommand, &Impl::on_command, this);
-    lcm->subscribe(kChHeartbeat, &Impl::on_heartbeat, this);
-    lcm->subscribe(kChVarRequest, &Impl::on_var_request, this);
+    // LCM's default queue per subscription (30 messages) drops silently: room for a flood, which the
+    // bridge's own checks then count (rx_flood) instead.
+    lcm->subscribe(kChCommand, &Impl::on_command, this)->setQueueCapacity(1000);
+    lcm->subscribe(kChHeartbeat, &Impl::on_heartbeat, this)->setQueueCapacity(1000);
+    lcm->subscribe(kChVarRequest, &Impl::on_var_request, this)->setQueueCapacity(200);
     period_ns = 1000000000LL / opt.status_rate_hz;
   }
 

@@ -12,7 +12,7 @@ import lcm  # noqa: E402
 from deltaplc import (alarm_t, command_t, heartbeat_t, reply_t, status_t, var_reply_t,  # noqa: E402
                       var_request_t)
 
-URL = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152"  # room for 1 kHz on a loaded machine
+URL = "udpm://239.255.76.67:7667?ttl=0"
 
 
 class Host:
@@ -28,10 +28,9 @@ class Host:
         self.seq = int(time.time() * 1e6)
         self.heartbeat_on = True
         self.running = True
-        self.lc.subscribe("DELTAPLC_STATUS", self._on_status)
-        self.lc.subscribe("DELTAPLC_REPLY", self._on_reply)
-        self.lc.subscribe("DELTAPLC_ALARM", self._on_alarm)
-        self.lc.subscribe("DELTAPLC_VAR_REPLY", self._on_var)
+        for ch, fn in (("DELTAPLC_STATUS", self._on_status), ("DELTAPLC_REPLY", self._on_reply),
+                       ("DELTAPLC_ALARM", self._on_alarm), ("DELTAPLC_VAR_REPLY", self._on_var)):
+            self.lc.subscribe(ch, fn).set_queue_capacity(5000)  # LCM's default (30) drops silently
         self.rx = threading.Thread(target=self._rx, daemon=True)
         self.rx.start()
         self.hb = threading.Thread(target=self._hb, daemon=True)

@@ -38,9 +38,7 @@ def test_status_at_1khz_complete():
         assert rt.stop() == 0
     seqs = [s.seq for s in got]
     lost = seqs[-1] - seqs[0] + 1 - len(seqs)
-    # on this shared 2-core machine a starved receiver thread may lose a datagram; the goal of 0 lost
-    # in 60 s is measured by bench/hmi
-    assert lost <= 0.02 * len(seqs), f"{lost} of {seqs[-1] - seqs[0] + 1} status messages lost"
+    assert lost == 0, f"{lost} of {seqs[-1] - seqs[0] + 1} status messages lost"
     periodic = [s for s in got if not s.on_change]
     span = (periodic[-1].task_time_ns - periodic[0].task_time_ns) * 1e-9
     assert span > 1.5

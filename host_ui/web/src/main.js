@@ -48,7 +48,9 @@ function connect() {
   ws.onmessage = (ev) => {
     let batch;
     try { batch = JSON.parse(ev.data); } catch { return; }
-    for (const m of batch) if (m) handle(m);
+    let tick = 0;
+    for (const m of batch) if (m) m.t === "tick" ? (tick = m.n) : handle(m);
+    if (tick) send({ t: "ack", n: tick });  // processed: the gateway sends the next status only then
   };
 }
 setInterval(() => send({ t: "hb" }), 100);  // this page's heartbeat: the runtime's deadman for auto and jog
