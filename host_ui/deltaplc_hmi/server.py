@@ -383,6 +383,33 @@ class Gateway:
         self.var_pending[(m.host, m.seq)] = (client, cid, rec)
         self.lc.publish(CH_VAR_REQUEST, m.encode())
 
+    async def plan_preview(self, client, msg):
+        """The plan before start: `deltaplc plan` (the compiled ST planner FB_TimeOptimalPickPlace, with
+        the friction model) for the typed P1/P2/lift: stroke time, Af, peak joint torque."""
+        cid = msg.get("id")
+        tool = os.environ.get("DELTAPLC_TOOL", "")
+        try:
+            p1, p2 = _vec(msg.get("p1"), "p1"), _vec(msg.get("p2"), "p2")
+            h = _float(msg.get("height"), "height")
+            if not tool:
+                raise BadRequest("plan preview needs the deltaplc tool (run the gateway with `deltaplc hmi serve`)")
+            fmt = lambda v: ",".join(repr(x) for x in v)
+            proc = await asyncio.create_subprocess_exec(
+                tool, "plan", "--from", fmt(p1), "--to", fmt(p2), "--height", repr(h), "--friction", "--json",
+                stdout=asyncio.subprocess.PIPE, stderr=asyncio.subprocess.PIPE)
+            out, err = await asyncio.wait_for(proc.communicate(), 10)
+            if proc.returncode == 2:
+                raise BadRequest(err.decode().strip().splitlines()[-1] if err else "bad parameters")
+            r = json.loads(out)
+            ans = {"t": "plan", "id": cid, "ok": r.get("ok", False), "error": r.get("error"),
+                   "T": r.get("T"), "Af": r.get("Af"),
+                   "peak_torque_pct": [abs(x) / 36.358 * 100 for x in r.get("peak_torque", [])],
+                   "binding": r.get("binding_constraint")}
+        except (BadRequest, ValueError, asyncio.TimeoutError, OSError) as e:
+            ans = {"t": "plan", "id": cid, "ok": False, "error": str(e) or type(e).__name__}
+        client.event(ans)
+        client.wake.set()
+
     def heartbeat(self, client):
         hb = self.t["heartbeat_t"]()
         hb.utime, hb.host, hb.seq = time.time_ns() // 1000, client.host, self.next_seq()
@@ -520,6 +547,8 @@ class Gateway:
                     self.command(client, msg)
                 elif t == "var":
                     self.var_request(client, msg)
+                elif t == "plan":
+                    asyncio.ensure_future(self.plan_preview(client, msg))
                 elif t == "stats":
                     client.event({"t": "stats", "s": self.all_stats()})
                 else:

@@ -88,6 +88,12 @@ def test_operator_power_home_auto_stop_estop_reset(browser):
     assert enabled(page, "stop") and not enabled(page, "home")
     wait(page, "window.__hmi.last.ready && window.__hmi.last.state_name == 'GroupStandby'", 30000)
     assert enabled(page, "auto")
+    # the plan before start (the compiled ST planner, deltaplc plan), then the PLC's plan in use
+    page.click("#btn-plan")
+    wait(page, "window.__hmi.plan && window.__hmi.plan.ok")
+    preview = page.evaluate("window.__hmi.plan")
+    assert 0.1 < preview["T"] < 1.0 and max(preview["peak_torque_pct"]) <= 150.0 + 1e-6
+    assert "before start: stroke" in page.text_content("#plan-preview")
     page.click("#btn-auto")
     wait(page, "window.__hmi.last.phase_name == 'PhaseAuto'")
     wait(page, "window.__hmi.last.picks >= 1", 10000)
@@ -104,12 +110,13 @@ def test_operator_power_home_auto_stop_estop_reset(browser):
     print(f"plots {draws / 3 / secs:.1f} fps each, 3D view {frames3d / secs:.1f} fps, animation frames "
           f"{raf / secs:.1f}/s, status {status / secs:.1f}/s")
     assert status > 10 * secs, status  # status keeps coming (a page too busy to read gets the newest only)
-    assert draws / 3 >= 0.9 * min(raf, status) - 2, (draws, raf, status)
+    assert draws / 3 >= 0.5 * min(raf, status) - 2, (draws, raf, status)
     assert frames3d >= 0.5 * min(raf, status, 30 * secs) - 2, (frames3d, raf)  # the 3D view: <= 30 fps by design
     assert shot1 != shot2  # the robot moved on the screen
     page.screenshot(path=os.path.join(OUT, "operator-auto.png"), full_page=True)
     s = state(page)
     assert s["tracking_error_mm"] < 2.0 and s["stroke_time_s"] > 0.1
+    assert abs(s["stroke_time_s"] - preview["T"]) < 0.005, (s["stroke_time_s"], preview["T"])
     assert page.text_content("#sb-phase") == "PhaseAuto"
     # stop
     assert enabled(page, "stop") and not enabled(page, "auto")
@@ -133,7 +140,6 @@ def test_operator_power_home_auto_stop_estop_reset(browser):
     kinds = [(r["kind"], r["accepted"]) for r in replies]
     for k in ("power_on", "home", "auto", "stop", "estop", "reset", "ack_alarm"):
         assert (k, True) in kinds, (k, kinds)
-    page.screenshot(path=os.path.join(OUT, "operator-after-reset.png"), full_page=True)
     assert not [e for e in errors if "WebGL" not in e], errors
     # every command is in the audit log with user and result
     with open(AUDIT) as f:

@@ -1,11 +1,13 @@
 """deltaplc-runtime's --lcm options are checked before anything runs; status at 1 kHz arrives
 complete (own network namespace)."""
+import json
+import os
 import subprocess
 import time
 
 import pytest
 
-from conftest import RUNTIME, start_runtime
+from conftest import BUILD, OUT, RUNTIME, Proc, add_user, start_gateway, start_runtime
 from lcm_host import Host
 
 
@@ -44,3 +46,49 @@ def test_status_at_1khz_complete():
     assert span > 1.5
     assert abs((len(periodic) + lost - 1) / span - 1000) < 10, (len(periodic), lost, span)
     assert got[-1].status_rate_hz == 1000 and got[-1].snapshots_dropped == 0
+
+
+def test_a_recorded_session_replays_into_the_hmi_with_commands_off():
+    """lcm-logger records a session, lcm-logplayer replays it into `deltaplc hmi serve --replay`."""
+    import asyncio
+    import aiohttp
+    log = os.path.join(OUT, "replay-session.lcmlog")
+    if os.path.exists(log):
+        os.remove(log)
+    bindir = os.path.join(BUILD, "venv", "bin")
+    logger = Proc([os.path.join(bindir, "lcm-logger"), "-q", "-f", log], os.path.join(OUT, "replay-logger.log"))
+    time.sleep(0.3)
+    rt = start_runtime("replay")
+    time.sleep(2.0)
+    assert rt.stop() == 0
+    logger.stop()
+    assert os.path.getsize(log) > 1000
+    users = os.path.join(OUT, "replay-users.json")
+    add_user(users, "op", "operator", "operator-pass")
+    gw = start_gateway("replay", users, os.path.join(OUT, "replay-audit.jsonl"), 8082, "--replay")
+    player = Proc([os.path.join(bindir, "lcm-logplayer"), log], os.path.join(OUT, "replay-player.log"))
+    base = "http://127.0.0.1:8082"
+
+    async def go():
+        async with aiohttp.ClientSession(cookie_jar=aiohttp.CookieJar(unsafe=True)) as s:
+            await s.post(base + "/login", data={"user": "op", "password": "operator-pass"})
+            ws = await s.ws_connect(base + "/ws", origin=base)
+            seen = {}
+            end = time.time() + 10
+            while time.time() < end and not ("status" in seen and "reply" in seen):
+                m = await ws.receive(timeout=5)
+                for x in json.loads(m.data):
+                    if x and x["t"] in ("hello", "status", "reply"):
+                        seen[x["t"]] = x
+                        if x["t"] == "status":
+                            await ws.send_str(json.dumps({"t": "cmd", "id": 1, "kind": "power_on"}))
+            await ws.close()
+            return seen
+    try:
+        seen = asyncio.run(go())
+    finally:
+        player.stop()
+        gw.stop()
+    assert seen["hello"]["replay"] is True
+    assert seen["status"]["s"]["state_name"] == "GroupDisabled"  # the recorded robot
+    assert not seen["reply"]["accepted"] and seen["reply"]["error"] == "Replay"

@@ -36,6 +36,12 @@ int hmi_run(const std::vector<std::string>& args) {
   const std::string pythonpath = std::string(DELTAPLC_HMI_SOURCE) + ":" + DELTAPLC_LCMTYPES_PYTHON;
   setenv("PYTHONPATH", pythonpath.c_str(), 1);
   setenv("DELTAPLC_HMI_WEB", DELTAPLC_HMI_WEB_DIR, 0);
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    self[n] = '\0';
+    setenv("DELTAPLC_TOOL", self, 0);  // the gateway's plan preview runs `deltaplc plan` (compiled ST)
+  }
   std::vector<std::string> argv_s = {DELTAPLC_HMI_PYTHON, "-m", "deltaplc_hmi"};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;

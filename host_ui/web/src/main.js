@@ -82,6 +82,12 @@ function handle(m) {
       if (cb) cb(m);
       break;
     }
+    case "plan":
+      hmi.plan = m;
+      $("plan-preview").textContent = m.ok
+        ? `before start: stroke ${fmt(m.T)} s, Af ${fmt(m.Af)}, peak torque ${fmt(Math.max(...m.peak_torque_pct), 1)} % of rated (${m.binding})`
+        : `no plan: ${m.error}`;
+      break;
     case "stats": showStats(m.s); break;
     case "error": hmi.errors.push(m.text); break;
   }
@@ -206,6 +212,10 @@ function autoParams() {
 }
 for (const b of document.querySelectorAll("button[data-cmd]"))
   b.addEventListener("click", () => command(b.dataset.cmd, b.dataset.cmd === "auto" ? autoParams() : {}));
+$("btn-plan").onclick = () => {
+  const p = autoParams();
+  send({ t: "plan", id: nextId++, p1: p.p1, p2: p.p2, height: p.height });
+};
 $("btn-teach1").onclick = () => command("teach", { slot: 1 });
 $("btn-teach2").onclick = () => command("teach", { slot: 2 });
 
