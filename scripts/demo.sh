@@ -45,7 +45,12 @@ TXT
 # bridges it to the browser on 127.0.0.1:${HMI_PORT:-8080}. A demo user is made on the first run.
 HMI=()
 TOOL="$BUILD/tools/deltaplc/deltaplc"
-if [[ -x "$TOOL" && -f "$BUILD/host_ui/web/app.js" && "${DEMO_HMI:-1}" != 0 ]]; then
+if [[ -x "$TOOL" && -f "$BUILD/host_ui/web/app.js" && "${DEMO_HMI:-1}" != 0 ]] &&
+   ! "$EXE" --lcm default --run-for 1ms >/dev/null 2>&1; then
+  # LCM's udpm provider needs a multicast route (e.g. `ip route add 224.0.0.0/4 dev lo` as root)
+  echo "  HMI off: LCM cannot open its default provider here (no multicast route?)"
+  echo
+elif [[ -x "$TOOL" && -f "$BUILD/host_ui/web/app.js" && "${DEMO_HMI:-1}" != 0 ]]; then
   HMI_DIR="$BUILD/hmi"
   mkdir -p "$HMI_DIR"
   if [[ ! -s "$HMI_DIR/demo-password" ]]; then
@@ -53,15 +58,21 @@ if [[ -x "$TOOL" && -f "$BUILD/host_ui/web/app.js" && "${DEMO_HMI:-1}" != 0 ]]; 
     "$TOOL" hmi adduser operator --role operator --users "$HMI_DIR/users.json" --password-stdin \
       < "$HMI_DIR/demo-password" >/dev/null
   fi
-  "$TOOL" hmi serve --port "${HMI_PORT:-8080}" --users "$HMI_DIR/users.json" --audit "$HMI_DIR/audit.jsonl" \
-    > "$HMI_DIR/gateway.log" 2>&1 &
-  HMI_PID=$!
-  trap 'kill "$HMI_PID" 2>/dev/null; wait "$HMI_PID" 2>/dev/null' EXIT
+  # the gateway lives as long as the runtime, which replaces this shell below (exec: same pid, so
+  # signals such as Ctrl-C reach it directly)
+  RT_PID=$$
+  (
+    "$TOOL" hmi serve --port "${HMI_PORT:-8080}" --users "$HMI_DIR/users.json" --audit "$HMI_DIR/audit.jsonl" \
+      > "$HMI_DIR/gateway.log" 2>&1 &
+    gw=$!
+    while kill -0 "$RT_PID" 2>/dev/null && kill -0 "$gw" 2>/dev/null; do sleep 0.5; done
+    kill "$gw" 2>/dev/null
+  ) > /dev/null 2>&1 &
   HMI=(--lcm default)
   echo "  HMI: http://127.0.0.1:${HMI_PORT:-8080}/  (user operator, password $(cat "$HMI_DIR/demo-password"); log $HMI_DIR/gateway.log)"
   echo
 fi
 
-"$EXE" --app delta --io sim --clock simulated --pace --auto \
+exec "$EXE" --app delta --io sim --clock simulated --pace --auto \
   --pick 0.15,0,0.75 --place -0.15,0,0.75 --height 0.025 --period optimal --dwell 0.05 \
   --status-period 250ms "${HMI[@]}" "${RUN_FOR[@]}" "$@"

@@ -27,9 +27,12 @@ export class RobotView {
     el.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 20);
-    this.camera.position.set(1.1, 0.0, 1.4);
-    this.camera.lookAt(0, -0.5, 0);
-    this.scene.add(new THREE.AmbientLight(0xffffff, 1.2));
+    this.camera.position.set(0.95, 0.45, 1.15);  // from above the base, looking at the workspace
+    this.camera.lookAt(0, -0.42, 0);
+    this.scene.add(new THREE.AmbientLight(0xffffff, 0.9));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.2);
+    sun.position.set(1, 2, 1);
+    this.scene.add(sun);
     const grid = new THREE.GridHelper(1.2, 12, 0xaab4c0, 0xd5dbe2);
     grid.position.y = -1.0;
     this.scene.add(grid);
