@@ -12,7 +12,7 @@ PKGS=(
   libxml2-utils                       # xmllint: PLCopen XML validation
   python3                             # test drivers
   rt-tests                            # cyclictest: bench/runtime compares release jitter with it
-  libglib2.0-0 python3-venv nodejs chromium  # issue 15: PyPI lcm needs GLib; host_ui venv and front end; browser tests
+  libglib2.0-0 python3-venv nodejs chromium iproute2  # issue 15: PyPI lcm needs GLib; host_ui venv, front end; browser tests; ip in tests/hmi netns
 )
 command -v npm >/dev/null || PKGS+=(npm)  # issue 15: Debian's npm, unless nodejs already brings one
 
