@@ -1,6 +1,10 @@
 # tests/hmi — the LCM host interface and the web HMI (issue 15), each test in its own network
 # namespace (in_netns.sh: loopback multicast for LCM's udpm provider), with the venv's Python
 # (pytest, lcm, aiohttp, playwright) and Debian's chromium. Registered when LCM is in the build.
+add_executable(test_hmi_spsc_ring test_spsc_ring.cpp)
+target_include_directories(test_hmi_spsc_ring PRIVATE ${PROJECT_SOURCE_DIR}/runtime/lcm_bridge)
+target_link_libraries(test_hmi_spsc_ring PRIVATE GTest::gtest_main Threads::Threads)
+add_test(NAME hmi.spsc_ring COMMAND test_hmi_spsc_ring)
 if(NOT DELTAPLC_HAVE_LCM OR NOT TARGET hmi_web)
   message(WARNING "tests/hmi not registered: LCM or the HMI front end is missing (run `make deps`)")
   return()

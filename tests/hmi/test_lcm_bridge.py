@@ -194,6 +194,17 @@ def test_jog_is_hold_to_run(host):
     host.wait_for(lambda s: s.phase_name == "PhaseManual", 2, "jogging")
     host.wait_for(lambda s: s.group_state_name == "GroupStandby", 3, "jog ended without refresh")
     assert time.time() - t0 < 2.0
+    # Cartesian: the platform along z (needs Ready)
+    time.sleep(0.05)
+    p0 = host.last().pos
+    assert host.ask(C.JOG, jog_mode=C.JOG_CARTESIAN, jog_axis=3, jog_velocity=0.02).accepted
+    for _ in range(5):
+        time.sleep(0.1)
+        host.command(C.JOG, jog_mode=C.JOG_CARTESIAN, jog_axis=3, jog_velocity=0.02)
+    assert host.ask(C.JOG_STOP).accepted
+    s = host.wait_for(lambda s: s.group_state_name == "GroupStandby", 3, "Cartesian jog ended")
+    assert s.pos[2] - p0[2] > 0.004 and norm(s.pos[:2], p0[:2]) < 1e-3, (p0, s.pos)  # along z only
+    time.sleep(0.05)
     # back to the origin for the next tests
     assert host.ask(C.HOME).accepted
     host.wait_for(lambda s: s.ready and s.group_state_name == "GroupStandby" and norm(s.pos, [0, 0, 0.7]) < 1e-3,
