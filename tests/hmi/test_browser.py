@@ -136,9 +136,19 @@ def test_operator_power_home_auto_stop_estop_reset(browser):
         page.locator("#alarms button.ack").first.click()
         time.sleep(0.2)
     wait(page, "document.querySelectorAll('#alarms button.ack').length == 0")
+    # jog hold-to-run with the mouse: joint 1 moves while "1 +" is held, stops when released
+    wait(page, "window.__hmi.last.state_name == 'GroupStandby'")
+    q0 = state(page)["q"][0]
+    page.hover("button.jog[data-axis='1'][data-dir='1']")
+    page.mouse.down()
+    wait(page, "window.__hmi.last.phase_name == 'PhaseManual'", 3000)
+    time.sleep(0.5)
+    page.mouse.up()
+    wait(page, "window.__hmi.last.state_name == 'GroupStandby'", 5000)
+    assert state(page)["q"][0] - q0 > 0.03, (q0, state(page)["q"])
     replies = page.evaluate("window.__hmi.replies")
     kinds = [(r["kind"], r["accepted"]) for r in replies]
-    for k in ("power_on", "home", "auto", "stop", "estop", "reset", "ack_alarm"):
+    for k in ("power_on", "home", "auto", "stop", "estop", "reset", "ack_alarm", "jog", "jog_stop"):
         assert (k, True) in kinds, (k, kinds)
     assert not [e for e in errors if "WebGL" not in e], errors
     # every command is in the audit log with user and result
