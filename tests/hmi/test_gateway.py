@@ -10,6 +10,7 @@ import urllib.parse
 
 import aiohttp
 import pytest
+import yarl
 
 from conftest import OUT, add_user, start_gateway, start_runtime
 
@@ -51,7 +52,11 @@ async def ws_messages(ws, pred, timeout=5.0):
         m = await ws.receive(timeout=max(0.01, end - time.time()))
         if m.type != aiohttp.WSMsgType.TEXT:
             raise AssertionError(f"websocket ended: {m.type}")
-        for x in json.loads(m.data):
+        batch = json.loads(m.data)
+        ticks = [x["n"] for x in batch if x and x["t"] == "tick"]
+        if ticks:  # processed, as the page acknowledges: the gateway sends the next status only then
+            await ws.send_str(json.dumps({"t": "ack", "n": ticks[-1]}))
+        for x in batch:
             if x and pred(x):
                 return x
     raise TimeoutError("message not seen")
@@ -163,7 +168,7 @@ def test_viewer_commands_refused_by_the_server_and_audited(gateway):
 def test_a_slow_browser_gets_dropped_ticks_not_a_backlog(gateway):
     async def cookie():
         s, r = await session("op", "operator-pass")
-        c = s.cookie_jar.filter_cookies(BASE)["deltaplc_session"].value
+        c = s.cookie_jar.filter_cookies(yarl.URL(BASE))["deltaplc_session"].value
         await s.close()
         return c
     tok = run(cookie())

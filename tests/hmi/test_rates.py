@@ -77,7 +77,11 @@ def test_a_recorded_session_replays_into_the_hmi_with_commands_off():
             end = time.time() + 10
             while time.time() < end and not ("status" in seen and "reply" in seen):
                 m = await ws.receive(timeout=5)
-                for x in json.loads(m.data):
+                batch = json.loads(m.data)
+                for x in batch:
+                    if x and x["t"] == "tick":
+                        await ws.send_str(json.dumps({"t": "ack", "n": x["n"]}))
+                for x in batch:
                     if x and x["t"] in ("hello", "status", "reply"):
                         seen[x["t"]] = x
                         if x["t"] == "status":
