@@ -110,6 +110,18 @@ function onStatus(s) {
   hmi.latency_ms.push(lat);
   if (hmi.latency_ms.length > 200000) hmi.latency_ms.splice(0, 100000);
   lastStatus = s;
+  if (s.phase_name === "PhaseAuto") peakTorque = Math.max(peakTorque, ...s.torque_pct.map((x) => Math.abs(x ?? 0)));
+  plots.track.push(s.t, [s.tracking_error_mm]);
+  plots.torque.push(s.t, s.torque_pct);
+  plots.q.push(s.t, s.q);
+  view.update(s);
+  enableButtons(s);  // at once: a button must never be enabled longer than the state allows
+  domDirty = true;
+}
+
+// The text of the page: once per animation frame, for the newest status (not for every message).
+let domDirty = false;
+function renderStatus(s) {
   $("sb-state").textContent = s.state_name;
   $("sb-phase").textContent = s.phase_name;
   setPill("sb-power", s.power_on);
@@ -124,18 +136,12 @@ function onStatus(s) {
   $("plc-p2").textContent = vec(s.p2);
   $("plan-t").textContent = s.stroke_time_s ? fmt(s.stroke_time_s) + " s" : "–";
   $("plan-af").textContent = s.plan_af ? fmt(s.plan_af) : "–";
-  if (s.phase_name === "PhaseAuto") peakTorque = Math.max(peakTorque, ...s.torque_pct.map((x) => Math.abs(x ?? 0)));
   $("peak-torque").textContent = peakTorque ? fmt(peakTorque, 1) + " % (auto, seen here)" : "–";
   $("pos").textContent = vec(s.pos);
-  plots.track.push(s.t, [s.tracking_error_mm]);
-  plots.torque.push(s.t, s.torque_pct);
-  plots.q.push(s.t, s.q);
-  view.update(s);
   if (performance.now() - lastTasks > 500) {
     lastTasks = performance.now();
     renderTasks(s);
   }
-  enableButtons(s);
 }
 
 // Which commands the state allows (the PLC's F_CmdStateError rules, plc/README.md); the PLC decides.
@@ -313,6 +319,10 @@ hmi.view3dMs = 0;
 hmi.rafFrames = 0;
 function frame() {
   hmi.rafFrames++;
+  if (domDirty && lastStatus) {
+    domDirty = false;
+    renderStatus(lastStatus);
+  }
   const t0 = performance.now();
   for (const p of Object.values(plots)) if (p.frame()) hmi.plotDraws++;
   const t1 = performance.now();
