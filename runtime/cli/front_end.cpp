@@ -17,6 +17,7 @@
 #include "deltaplc/runtime/runtime.hpp"
 #include "hosted_application.hpp"
 #include "session.hpp"
+#include "cli_hook.hpp"  // runtime/lcm_bridge: --lcm
 #include "summary.hpp"
 #include "terminal.hpp"
 
@@ -171,6 +172,8 @@ int run_front_end(int argc, char** argv) {
   SessionOptions session_options;
   add_session_options(cl, session_options);
   if (app) app->add_options(cl);
+  LcmHook lcm;  // issue 15: the LCM host interface (--lcm URL)
+  lcm.add_options(cl);
   try {
     cl.parse(argc, argv);
   } catch (const UsageError& e) {
@@ -222,6 +225,8 @@ int run_front_end(int argc, char** argv) {
     for (const auto& w : s.set) rt->online().write(w.first, w.second);
     app->prepare(*rt);
     if (!s.list_vars) session->attach(*rt, *app);  // RETAIN warm/cold start, control socket
+    if (!s.list_vars) lcm.start(*app, *rt);
+    if (!lcm.describe().empty()) std::cerr << "deltaplc-runtime: " << lcm.describe() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "deltaplc-runtime: " << e.what() << "\n";
     return 2;
@@ -265,6 +270,20 @@ int run_front_end(int argc, char** argv) {
     const std::string e = flush_stdout();
     if (!e.empty() && output_error.empty()) output_error = "--watch: " + e;
   };
+  // A download or rollback (session) replaces the runtime and may replace the application: the LCM
+  // bridge holds references to both, so it is restarted on the new pair.
+  bool lcm_released = false;
+  session->before_swap = [&] {
+    lcm.stop();
+    lcm_released = true;
+  };
+  auto poll_session = [&] {
+    session->poll(app, rt);
+    if (lcm_released) {
+      lcm_released = false;
+      lcm.start(*app, *rt);
+    }
+  };
   const std::int64_t wall0 = monotonic_ns();
   try {
     if (s.rt.clock == Clock::Simulated) {
@@ -272,7 +291,7 @@ int run_front_end(int argc, char** argv) {
       if (s.status_period > 0) slice = std::min(slice, s.status_period);
       std::int64_t next_watch = s.watch_period;
       for (;;) {
-        session->poll(app, rt);
+        poll_session();
         if (session->stopped()) {  // a stopped program: no cycles until 'start' or a signal
           if (wait_signal(10'000'000)) break;
           continue;
@@ -302,7 +321,7 @@ int run_front_end(int argc, char** argv) {
         if (s.status_period > 0) wait = std::min(wait, std::max<std::int64_t>(0, next_status - now));
         if (!session_options.control_socket.empty()) wait = std::min<std::int64_t>(wait, 10'000'000);
         if (wait_signal(wait)) break;
-        session->poll(app, rt);
+        poll_session();
         if (session->stopped()) continue;
         if (!s.watch.empty() && rt->now_ns() >= next_watch) {
           print_watch();
@@ -316,6 +335,7 @@ int run_front_end(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "deltaplc-runtime: " << e.what() << "\n";
     rt->stop();
+    lcm.stop();
     return 2;
   }
   note_fault();
@@ -334,6 +354,7 @@ int run_front_end(int argc, char** argv) {
     std::cerr << "deltaplc-runtime: cannot write " << output_error << "; shutting down (the summary goes to stderr)\n";
   info.shutdown = session->stopped() ? session->stop_report() : rt->shutdown(s.stop_timeout);
   session->finish(*rt);  // the final RETAIN save
+  lcm.stop();  // after the controlled stop: the hosts see it, then the final status
   info.wall_ns = monotonic_ns() - wall0;
   info.stop_problem = app->controlled_stop_problem();
   std::cerr << "deltaplc-runtime: controlled stop " << controlled_stop_text(info)

@@ -311,6 +311,7 @@ ControlReply Session::serve(Request& r, std::unique_ptr<HostedApplication>& app,
 
 ControlReply Session::swap(const AppImage& image, std::unique_ptr<HostedApplication>& app,
                            std::unique_ptr<Runtime>& rt, const char* what) {
+  if (before_swap) before_swap();
   const bool was_running = !stopped_;
   const AppImage* cur = current_image(*app);
   std::optional<AppImage> old_image;

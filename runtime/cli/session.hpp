@@ -7,6 +7,7 @@
 
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -63,6 +64,9 @@ class Session {
   // After the runtime's shutdown: the final retain save; stops the control socket.
   void finish(Runtime& rt);
   bool file_backed() const noexcept { return !opts_.app_file.empty(); }
+  // Called from poll() before a download or rollback touches the running runtime (the LCM bridge
+  // lets go of it here; the front end restarts it on whatever runtime poll() leaves).
+  std::function<void()> before_swap;
 
   // The transport-agnostic API (the socket and, later, LCM call these; thread-safe, blocking until
   // the loop has served the command, at most 10 s).
