@@ -35,7 +35,8 @@ add_library(deltaplc_runtime_cli STATIC
   cli/front_end.cpp
   cli/summary.cpp)
 target_include_directories(deltaplc_runtime_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime deltaplc_runtime_plant_io PRIVATE runtime_fixture deltaplc_plc)
+target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime deltaplc_runtime_plant_io PRIVATE runtime_fixture deltaplc_plc deltaplc_canopen_cli)
 
 add_executable(deltaplc-runtime cli/main.cpp)
 target_link_libraries(deltaplc-runtime PRIVATE deltaplc_runtime_cli)
+add_subdirectory(canopen)

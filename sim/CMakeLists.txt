@@ -28,3 +28,6 @@ target_link_libraries(deltaplc_plant PUBLIC deltaplc_sim)
 # -O3 in every optimised configuration, -fno-math-errno so that sqrt inlines. No fast-math: the
 # results stay IEEE-exact and deterministic.
 target_compile_options(deltaplc_plant PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-math-errno)
+
+# The drives as CANopen nodes on a bus (sim/drive_sim/README.md).
+add_subdirectory(drive_sim)

@@ -210,11 +210,21 @@ Configuration& DeltaApplication::configuration() { return plc_->config; }
 
 void DeltaApplication::add_options(CommandLine& cl) {
   cl.add_section("delta application (plc/ on the simulated robot)");
-  cl.add_option("io", "sim|none", "I/O: the simulated robot (default) or none", [this](const std::string& v) {
+  cl.add_option("io", "sim|none|socketcan:IFACE|canopen-sim",
+                "I/O: the simulated robot (default), none, the drives on a CANopen bus (runtime/canopen)",
+                [this](const std::string& v) {
+    opt_.bus_io.clear();
     if (v == "sim") opt_.simulated_plant = true;
     else if (v == "none") opt_.simulated_plant = false;
-    else throw UsageError("--io must be sim or none, not '" + v + "'");
+    else if (canopen::is_bus_spec(v)) { opt_.simulated_plant = false; opt_.bus_io = v; }
+    else throw UsageError("--io must be sim, none, socketcan:IFACE or canopen-sim, not '" + v + "'");
   });
+  canopen::add_bus_options([&cl](const std::string& n, const std::string& m, const std::string& h,
+                                 std::function<void(const std::string&)> f) {
+    cl.add_option(n, m, h, [f](const std::string& v) {
+      try { f(v); } catch (const std::invalid_argument& e) { throw UsageError(e.what()); }
+    });
+  }, opt_.bus);
   cl.add_flag("auto", "host sequence: power up, home, then pick-and-place between --pick and --place",
               [this] { opt_.auto_sequence = true; });
   cl.add_option("pick", "X,Y,Z", "taught pick point P1, m (default 0.15,0,0.75)",
@@ -246,6 +256,7 @@ void DeltaApplication::add_options(CommandLine& cl) {
 }
 
 void DeltaApplication::make_driver() {
+  if (!opt_.bus_io.empty() && !bus_) bus_ = canopen::make_bus_io(opt_.bus_io, opt_.bus);
   if (io_ || !opt_.simulated_plant) return;
   sim::plant::PlantConfig pc = sim::plant::plant_config(sim::plant::ParameterSet::robot, opt_.friction);
   if (opt_.initial_joints) {
@@ -257,17 +268,20 @@ void DeltaApplication::make_driver() {
 
 IoDriver& DeltaApplication::io_driver() {
   make_driver();
+  if (bus_) return bus_->driver();
   if (io_) return *io_;
   return null_io_;
 }
 
 SimulatedPlant* DeltaApplication::plant() {
   make_driver();
+  if (bus_) return bus_->clock();
   return io_.get();
 }
 
 void DeltaApplication::prepare(Runtime& rt) {
   if (!plc_->resolved) plc_->resolve(rt.variables());
+  if (bus_) bus_->start(rt.options().clock == Clock::Simulated);  // configures the drives, throws on failure
 }
 
 void DeltaApplication::on_fault(const FaultReport&) { faulted_ = true; }
@@ -430,6 +444,7 @@ void DeltaApplication::io_cycle_done(OnlineAccess& online, std::int64_t release_
     io_->reset_peaks();
     if (opt_.estop_at_ns >= 0 && release_ns >= opt_.estop_at_ns) io_->set_estop_pressed(true);
   }
+  if (bus_ && opt_.estop_at_ns >= 0 && release_ns >= opt_.estop_at_ns) bus_->set_estop_pressed(true);
 
   if (!faulted_) {
     // Heartbeat every 100 ms, as an HMI's (the PLC's jog dead-man).
@@ -495,6 +510,7 @@ std::string DeltaApplication::summary_json(const Runtime& rt) {
   o << "],\n    \"position_m\": " << vec_json(truth) << ", \"commanded_position_m\": " << vec_json(st_.cmd_pos)
     << ",\n    \"plant\": {\"time_s\": " << num(io_ ? io_->plant().time() : 0.0)
     << ", \"drive_cycles\": " << (io_ ? io_->drive_cycles() : 0) << "}"
+    << (bus_ ? ",\n    \"bus\": " + bus_->summary_json() : std::string())
     << ",\n    \"request\": {\"pick\": " << vec_json(opt_.pick) << ", \"place\": " << vec_json(opt_.place)
     << ", \"height\": " << num(opt_.height) << ", \"period\": " << num(opt_.motion_time) << ", \"dwell\": " << num(opt_.dwell)
     << ", \"cycles\": " << opt_.cycles << "}}";

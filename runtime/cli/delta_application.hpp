@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "deltaplc/canopen/cli_io.hpp"
 #include "deltaplc/runtime/plant_io.hpp"
 #include "hosted_application.hpp"
 
@@ -42,6 +43,8 @@ struct DeltaOptions {
   std::optional<Vec3> initial_joints;  // plant start pose, rad (default: the origin's)
   bool friction = true;                // plant joint friction
   std::int64_t estop_at_ns = -1;       // open the e-stop circuit at this task time (-1: never)
+  std::string bus_io;                  // --io socketcan:IFACE | canopen-sim (runtime/canopen/cli_io.hpp)
+  canopen::BusCliOptions bus;          // --can-* options
 };
 
 // Host sequencer steps.
@@ -135,6 +138,7 @@ class DeltaApplication final : public HostedApplication {
   DeltaOptions opt_;
   std::unique_ptr<Plc> plc_;
   std::unique_ptr<PlantIo> io_;
+  std::unique_ptr<canopen::BusIo> bus_;  // --io socketcan:IFACE / canopen-sim
   NullIoDriver null_io_;
   // Written by the I/O task's thread (and begin_controlled_stop between cycles), read by the
   // front end's thread on the real-time clock.
