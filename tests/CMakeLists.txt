@@ -1,7 +1,7 @@
 # Each area owns its own test folder; a folder joins the build when it has a CMakeLists.txt.
 set(_areas codegen st st_lib plc)
 if(NOT DELTAPLC_COMPILER_ONLY)
-  list(APPEND _areas sim runtime integration control planning system experiments)
+  list(APPEND _areas sim runtime integration control planning system experiments canopen)
 endif()
 foreach(area ${_areas})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

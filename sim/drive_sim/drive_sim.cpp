@@ -262,6 +262,7 @@ DriveSim::DriveSim(Transport& bus, DriveSimConfig config) : bus_(bus), cfg_(std:
 
 std::size_t DriveSim::pump(std::int64_t wall_ns) {
   std::size_t handled = 0;
+  BatchScope batch(bus_);  // every answer to this burst in one burst
   CanFrame f;
   while (bus_.receive(f)) {
     ++handled;
@@ -288,6 +289,7 @@ std::size_t DriveSim::pump(std::int64_t wall_ns) {
 }
 
 void DriveSim::tick(std::int64_t wall_ns) {
+  BatchScope batch(bus_);
   const bool running = last_sync_wall_ >= 0 && wall_ns - last_sync_wall_ < 100'000'000;
   for (auto& n : nodes_) n->tick(wall_ns, running);
 }

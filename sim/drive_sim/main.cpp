@@ -135,7 +135,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "deltaplc-drive-sim: %s node %d at %.3f s\n", in.kind.c_str(), cfg.nodes[in.axis], sim.plant_ns() * 1e-9);
       }
     }
-    if (json) std::printf("%s\n", sim.summary_json().c_str());
+    if (json) {
+      const canopen::TransportStats t = can.stats();
+      std::string j = sim.summary_json();
+      j.pop_back();
+      std::printf("%s, \"transport\": {\"sent\": %llu, \"received\": %llu, \"send_errors\": %llu, \"rx_dropped\": %llu}}\n",
+                  j.c_str(), (unsigned long long)t.sent, (unsigned long long)t.received, (unsigned long long)t.send_errors,
+                  (unsigned long long)t.rx_dropped);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "deltaplc-drive-sim: %s\n", e.what());
     return 1;

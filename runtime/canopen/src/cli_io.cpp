@@ -44,7 +44,7 @@ CanopenIoOptions io_options(const BusCliOptions& o) {
 }
 
 std::int64_t wait_for(const BusCliOptions& o, bool simulated) {
-  return o.lockstep_wait_ns >= 0 ? o.lockstep_wait_ns : simulated ? 50'000'000 : 0;
+  return o.lockstep_wait_ns >= 0 ? o.lockstep_wait_ns : simulated ? 200'000'000 : 0;
 }
 
 class SocketCanBusIo final : public BusIo {
@@ -83,7 +83,7 @@ class InProcessBusIo final : public BusIo {
   runtime::IoDriver& driver() override { return io_; }
   runtime::SimulatedPlant* clock() override { return &io_; }
   void start(bool simulated) override {
-    io_.set_lockstep_wait(wait_for(opt_, true) > 0 ? wait_for(opt_, true) : 50'000'000);
+    io_.set_lockstep_wait(wait_for(opt_, true) > 0 ? wait_for(opt_, true) : 200'000'000);
     (void)simulated;
     if (!io_.start()) throw std::runtime_error("--io canopen-sim: drive start-up failed: " + io_.error());
   }
@@ -144,7 +144,7 @@ void add_bus_options(const AddOption& add, BusCliOptions& o) {
   add("can-tpdo-missing", "N", "cycles without a drive's TPDOs before it is faulted (default 10)", [&o](const std::string& v) {
     o.tpdo_missing_limit = static_cast<int>(parse_int(v, "--can-tpdo-missing", 1, 100000));
   });
-  add("can-wait", "T", "wait this long for the drives' answer to each SYNC (default 50ms on the simulated clock, 0 on real time)",
+  add("can-wait", "T", "wait this long for the drives' answer to each SYNC (default 200ms on the simulated clock, 0 on real time)",
       [&o](const std::string& v) { o.lockstep_wait_ns = parse_duration_ns(v, "--can-wait"); });
 }
 

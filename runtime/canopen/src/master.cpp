@@ -292,10 +292,17 @@ bool Master::wait_sync_answers(std::int64_t now, std::int64_t wall_timeout_ns) {
   for (;;) {
     CanFrame f;
     while (bus_.receive(f)) handle(f, now);
-    bool all = true;
-    for (const Node& n : nodes_)
-      if (n.st.phase == NodePhase::operational && n.st.missed_cycles == 0 && !n.answered) all = false;
-    if (all) return true;
+    // A node that missed two cycles is not waited for (a dead node costs two waits, then its
+    // heartbeat timeout counts in task time); the others keep pacing the master. If every node
+    // missed, the master still waits for any answer: it never free-runs into a stalled simulator.
+    bool all = true, any = false, awaited = false, alive = false;
+    for (const Node& n : nodes_) {
+      if (n.st.phase != NodePhase::operational) continue;
+      alive = true;
+      any = any || n.answered;
+      if (n.st.missed_cycles < 2) { awaited = true; if (!n.answered) all = false; }
+    }
+    if (!alive || (awaited ? all : any)) return true;
     const std::int64_t left = end - wall_ns();
     if (left <= 0) return false;
     bus_.wait(left);
@@ -303,6 +310,7 @@ bool Master::wait_sync_answers(std::int64_t now, std::int64_t wall_timeout_ns) {
 }
 
 void Master::send_cycle(std::int64_t now) {
+  BatchScope batch(bus_);  // RPDOs and SYNC in one burst
   const std::uint64_t drops = bus_.stats().rx_dropped;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     Node& n = nodes_[i];

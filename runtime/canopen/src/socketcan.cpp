@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 
 #include "deltaplc/canopen/protocol.hpp"
@@ -25,6 +26,8 @@ namespace {
 }
 bool link_error(int e) { return e == ENETDOWN || e == ENXIO || e == ENODEV; }
 }  // namespace
+
+CanFrame decode_frame(const can_frame& cf, msghdr& msg, std::uint32_t& last_drop, TransportStats& st_);
 
 SocketCanTransport::SocketCanTransport(const std::string& iface, const std::vector<CanFilterSpec>& filters) : iface_(iface) {
   if (iface.empty() || iface.size() >= IFNAMSIZ) throw SocketCanError("socketcan: bad interface name '" + iface + "'");
@@ -43,6 +46,10 @@ SocketCanTransport::SocketCanTransport(const std::string& iface, const std::vect
   const int one = 1;
   if (::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one) < 0) fail("socketcan: SO_TIMESTAMPNS");
   if (::setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one) < 0) fail("socketcan: SO_RXQ_OVFL");
+  // A deep receive queue (1 MiB, as root beyond rmem_max): a descheduled task must not lose frames.
+  const int rcvbuf = 1 << 20;
+  if (::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &rcvbuf, sizeof rcvbuf) < 0)
+    (void)::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
   sockaddr_can addr{};
   addr.can_family = AF_CAN;
   addr.can_ifindex = ifindex_;
@@ -55,6 +62,10 @@ SocketCanTransport::~SocketCanTransport() {
 }
 
 bool SocketCanTransport::send(const CanFrame& f) {
+  if (corked_) {
+    out_.push_back(f);
+    return !st_.link_down;  // the result is known at flush(); a link known to be down refuses at once
+  }
   can_frame cf{};
   cf.can_id = f.id | (f.ext ? CAN_EFF_FLAG : 0) | (f.rtr ? CAN_RTR_FLAG : 0);
   cf.can_dlc = f.dlc > 8 ? 8 : f.dlc;
@@ -71,25 +82,72 @@ bool SocketCanTransport::send(const CanFrame& f) {
   return false;
 }
 
-bool SocketCanTransport::receive(CanFrame& f) {
-  can_frame cf{};
-  iovec iov{&cf, sizeof cf};
-  alignas(cmsghdr) char ctrl[CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t))];
-  msghdr msg{};
-  msg.msg_iov = &iov;
-  msg.msg_iovlen = 1;
-  msg.msg_control = ctrl;
-  msg.msg_controllen = sizeof ctrl;
-  const ssize_t n = ::recvmsg(fd_, &msg, MSG_DONTWAIT);
-  if (n < 0) {
-    if (errno != EAGAIN && errno != EWOULDBLOCK) {
+void SocketCanTransport::flush() {
+  corked_ = false;
+  constexpr std::size_t kMax = 64;
+  std::size_t at = 0;
+  while (at < out_.size()) {
+    const std::size_t n = std::min(kMax, out_.size() - at);
+    can_frame cf[kMax] = {};
+    iovec iov[kMax];
+    mmsghdr mm[kMax] = {};
+    for (std::size_t k = 0; k < n; ++k) {
+      const CanFrame& f = out_[at + k];
+      cf[k].can_id = f.id | (f.ext ? CAN_EFF_FLAG : 0) | (f.rtr ? CAN_RTR_FLAG : 0);
+      cf[k].can_dlc = f.dlc > 8 ? 8 : f.dlc;
+      std::memcpy(cf[k].data, f.data.data(), 8);
+      iov[k] = iovec{&cf[k], sizeof(can_frame)};
+      mm[k].msg_hdr.msg_iov = &iov[k];
+      mm[k].msg_hdr.msg_iovlen = 1;
+    }
+    const int sent = ::sendmmsg(fd_, mm, static_cast<unsigned>(n), MSG_DONTWAIT);
+    if (sent <= 0) {  // the first frame failed: count it, try the rest
+      ++st_.send_errors;
+      st_.last_errno = errno;
+      if (link_error(errno)) st_.link_down = true;
+      ++at;
+      continue;
+    }
+    st_.sent += static_cast<std::uint64_t>(sent);
+    st_.link_down = false;
+    at += static_cast<std::size_t>(sent);
+  }
+  out_.clear();
+}
+
+bool SocketCanTransport::fetch() {
+  constexpr std::size_t kMax = 64;
+  constexpr std::size_t kCtrl = CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t));
+  can_frame cf[kMax];
+  iovec iov[kMax];
+  alignas(cmsghdr) char ctrl[kMax][kCtrl];
+  mmsghdr mm[kMax] = {};
+  for (std::size_t k = 0; k < kMax; ++k) {
+    iov[k] = iovec{&cf[k], sizeof(can_frame)};
+    mm[k].msg_hdr.msg_iov = &iov[k];
+    mm[k].msg_hdr.msg_iovlen = 1;
+    mm[k].msg_hdr.msg_control = ctrl[k];
+    mm[k].msg_hdr.msg_controllen = kCtrl;
+  }
+  const int n = ::recvmmsg(fd_, mm, kMax, MSG_DONTWAIT, nullptr);
+  if (n <= 0) {
+    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) {
       st_.last_errno = errno;
       if (link_error(errno)) st_.link_down = true;
     }
     return false;
   }
-  if (n != static_cast<ssize_t>(sizeof cf)) return false;
-  f = CanFrame{};
+  in_.clear();
+  in_pos_ = 0;
+  for (int k = 0; k < n; ++k) {
+    if (mm[k].msg_len != sizeof(can_frame)) continue;
+    in_.push_back(decode_frame(cf[k], mm[k].msg_hdr, last_drop_count_, st_));
+  }
+  return !in_.empty();
+}
+
+CanFrame decode_frame(const can_frame& cf, msghdr& msg, std::uint32_t& last_drop, TransportStats& st_) {
+  CanFrame f{};
   f.err = (cf.can_id & CAN_ERR_FLAG) != 0;
   f.ext = (cf.can_id & CAN_EFF_FLAG) != 0;
   f.rtr = (cf.can_id & CAN_RTR_FLAG) != 0;
@@ -105,16 +163,23 @@ bool SocketCanTransport::receive(CanFrame& f) {
     } else if (c->cmsg_type == SO_RXQ_OVFL) {
       std::uint32_t drops;
       std::memcpy(&drops, CMSG_DATA(c), sizeof drops);
-      st_.rx_dropped += drops - last_drop_count_;  // the kernel's counter is cumulative per socket
-      last_drop_count_ = drops;
+      st_.rx_dropped += drops - last_drop;  // the kernel's counter is cumulative per socket
+      last_drop = drops;
     }
   }
+  return f;
+}
+
+bool SocketCanTransport::receive(CanFrame& f) {
+  if (in_pos_ >= in_.size() && !fetch()) return false;
+  f = in_[in_pos_++];
   ++st_.received;
   if (f.err) ++st_.error_frames;
   return true;
 }
 
 bool SocketCanTransport::wait(std::int64_t timeout_ns) {
+  if (in_pos_ < in_.size()) return true;
   pollfd p{fd_, POLLIN, 0};
   const int ms = timeout_ns <= 0 ? 0 : static_cast<int>((timeout_ns + 999'999) / 1'000'000);
   return ::poll(&p, 1, ms) > 0 && (p.revents & POLLIN);

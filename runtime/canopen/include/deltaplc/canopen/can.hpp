@@ -51,6 +51,22 @@ class Transport {
   /// Block until a frame is readable or timeout_ns passed; true if one is readable.
   virtual bool wait(std::int64_t timeout_ns) = 0;
   [[nodiscard]] virtual TransportStats stats() const = 0;
+  /// Between cork() and flush() sends may be queued and handed to the kernel in one system call
+  /// (SocketCAN: sendmmsg), so the receivers wake once per burst; flush() reports failures per frame.
+  virtual void cork() {}
+  virtual void flush() {}
+};
+
+/// cork() … flush() for a scope.
+class BatchScope {
+ public:
+  explicit BatchScope(Transport& t) : t_(t) { t_.cork(); }
+  ~BatchScope() { t_.flush(); }
+  BatchScope(const BatchScope&) = delete;
+  BatchScope& operator=(const BatchScope&) = delete;
+
+ private:
+  Transport& t_;
 };
 
 class InProcessEndpoint;

@@ -50,7 +50,7 @@ struct MasterConfig {
   std::uint16_t heartbeat_producer_ms = 50;        ///< written to each node's 0x1017
   std::int64_t heartbeat_timeout_ns = 200'000'000; ///< consumer: no heartbeat this long → 0x8130
   int tpdo_missing_limit = 10;                     ///< consecutive cycles without the sync TPDOs → 0x8100
-  std::int64_t sdo_timeout_ns = 100'000'000;
+  std::int64_t sdo_timeout_ns = 500'000'000;  // generous: a loaded host stalls a VM for 100 ms
   std::int64_t mode_check_timeout_ns = 1'000'000'000;  ///< 0x6061 must show 10 within this after NMT start
   std::vector<PdoConfig> tpdos;                    ///< default_tpdos()
   std::vector<PdoConfig> rpdos;                    ///< default_rpdos()

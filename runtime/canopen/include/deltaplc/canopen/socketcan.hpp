@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ class SocketCanTransport final : public Transport {
   bool receive(CanFrame& f) override;
   bool wait(std::int64_t timeout_ns) override;
   TransportStats stats() const override { return st_; }
+  void cork() override { corked_ = true; }
+  void flush() override;
 
   /// Cyclic SYNC (COB-ID 0x080, DLC 0) by CAN_BCM TX_SETUP every period_ns; throws on failure.
   void start_bcm_sync(std::int64_t period_ns);
@@ -48,6 +51,11 @@ class SocketCanTransport final : public Transport {
   int bcm_fd_ = -1;
   int ifindex_ = 0;
   std::uint32_t last_drop_count_ = 0;
+  bool corked_ = false;
+  std::vector<CanFrame> out_;      // corked sends
+  std::vector<CanFrame> in_;       // received by one recvmmsg, served by receive()
+  std::size_t in_pos_ = 0;
+  bool fetch();
   TransportStats st_;
 };
 

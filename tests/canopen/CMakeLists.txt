@@ -1,0 +1,9 @@
+# tests/canopen: the CANopen master, transports and drive simulator (runtime/canopen, sim/drive_sim).
+add_executable(test_canopen test_canopen.cpp)
+target_link_libraries(test_canopen PRIVATE deltaplc_canopen deltaplc_drive_sim GTest::gtest_main)
+target_compile_definitions(test_canopen PRIVATE DELTAPLC_EDS_FILE="${PROJECT_SOURCE_DIR}/sim/drive_sim/deltaplc_drive.eds")
+gtest_discover_tests(test_canopen TEST_PREFIX "canopen." DISCOVERY_TIMEOUT 60)
+
+# The whole robot through the CANopen stack in one process gives the same run as --io sim.
+add_test(NAME canopen.inprocess_robot_equals_sim
+  COMMAND ${CMAKE_COMMAND} -E env python3 ${CMAKE_CURRENT_SOURCE_DIR}/inprocess_robot.py $<TARGET_FILE:deltaplc-runtime>)
