@@ -116,6 +116,7 @@ class DeltaApplication final : public HostedApplication {
   // For tests and tools.
   const DeltaOptions& options() const noexcept { return opt_; }
   PlantIo* plant_io() noexcept { return io_.get(); }  // nullptr with --io none (until io_driver())
+  canopen::BusIo* bus_io() noexcept { return bus_.get(); }  // --io socketcan:IFACE / canopen-sim, else nullptr
   HostStep host_step() const noexcept { return step_.load(); }
   const GroupStatus& status() const noexcept { return st_; }
   const DeltaMetrics& metrics() const noexcept { return m_; }

@@ -26,7 +26,7 @@ std::int64_t wall_ns() {
 int usage(const std::string& why) {
   std::fprintf(stderr,
                "deltaplc-drive-sim: %s\n"
-               "usage: deltaplc-drive-sim --can IFACE [--nodes 1,2,3] [--sync-period 1ms] [--friction on|off]\n"
+               "usage: deltaplc-drive-sim --can IFACE [--nodes 1,2,3] [--sync-period 1ms] [--friction on|off] [--initial-joints A,B,C]\n"
                "                          [--inject T:silent:NODE] [--inject T:fault:NODE:CODE] [--inject T:talk:NODE]\n"
                "                          [--json] [--write-eds FILE]\n",
                why.c_str());
@@ -83,6 +83,12 @@ int main(int argc, char** argv) {
     } else if (a == "--friction") {
       if (!value(v) || (v != "on" && v != "off")) return usage("--friction must be on or off");
       cfg.plant = sim::plant::plant_config(sim::plant::ParameterSet::robot, v == "on");
+    } else if (a == "--initial-joints") {
+      if (!value(v)) return usage("--initial-joints needs A,B,C");
+      double q[3];
+      char tail = 0;
+      if (std::sscanf(v.c_str(), "%lf,%lf,%lf%c", &q[0], &q[1], &q[2], &tail) != 3) return usage("--initial-joints: '" + v + "' is not A,B,C (rad)");
+      cfg.plant.initial_q = Eigen::Vector3d(q[0], q[1], q[2]);
     } else if (a == "--inject") {
       if (!value(v)) return usage("--inject needs T:KIND:NODE[:CODE]");
       std::vector<std::string> p;

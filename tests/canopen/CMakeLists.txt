@@ -7,3 +7,8 @@ gtest_discover_tests(test_canopen TEST_PREFIX "canopen." DISCOVERY_TIMEOUT 60)
 # The whole robot through the CANopen stack in one process gives the same run as --io sim.
 add_test(NAME canopen.inprocess_robot_equals_sim
   COMMAND ${CMAKE_COMMAND} -E env python3 ${CMAKE_CURRENT_SOURCE_DIR}/inprocess_robot.py $<TARGET_FILE:deltaplc-runtime>)
+
+# Bus faults with the whole controller (plc/ on the in-process bus).
+add_executable(test_bus_faults test_bus_faults.cpp)
+target_link_libraries(test_bus_faults PRIVATE deltaplc_runtime_cli deltaplc_plc deltaplc_canopen deltaplc_drive_sim GTest::gtest_main)
+gtest_discover_tests(test_bus_faults TEST_PREFIX "canopen." DISCOVERY_TIMEOUT 60)

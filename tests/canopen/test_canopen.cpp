@@ -458,3 +458,38 @@ TEST(Eds, CommittedFileIsTheSimulatorsObjectDictionary) {
   EXPECT_NE(eds.find("[1A00sub1]"), std::string::npos);
   EXPECT_NE(eds.find("DefaultValue=$NODEID+0x80000180"), std::string::npos);
 }
+
+TEST(Master, OverloadThatLosesTpdosFaultsWithCanOverrunAndRecovers) {
+  // A saturated bus: more frames arrive than the master's receive queue holds, ahead of the drives'
+  // answers, so TPDOs are lost (counted as dropped) — after tpdo_missing_limit cycles: 0x8110.
+  InProcessBus bus;
+  auto m = bus.attach(64), s = bus.attach(), flood = bus.attach();
+  drive_sim::DriveSim sim{*s};
+  bool flooding = false;
+  m->set_wait_hook([&] {
+    if (flooding)
+      for (int j = 0; j < 100; ++j) flood->send(make_frame(0x001, {0, 0, 0, 0, 0, 0, 0, 0}));
+    sim.pump(0);
+  });
+  CanopenIoOptions o;
+  o.lockstep_wait_ns = 20'000'000;
+  CanopenIo io(*m, o);
+  runtime::IoImage image{97, 48, 0};
+  auto cycle = [&] { io.read_inputs(image); io.write_outputs(image); io.advance(1'000'000); };
+  ASSERT_TRUE(io.start());
+  for (int k = 0; k < 20; ++k) cycle();
+  ASSERT_EQ(io.master().node(0).comm_fault, 0);
+  flooding = true;
+  int n = 0;
+  while (io.master().node(0).comm_fault == 0 && n < 50) { cycle(); ++n; }
+  EXPECT_LE(n, o.master.tpdo_missing_limit + 2);
+  EXPECT_EQ(io.master().node(0).comm_fault, emcy::kCanOverrun);
+  EXPECT_GT(m->stats().rx_dropped, 0u);
+  io.read_inputs(image);
+  EXPECT_EQ(image.data(runtime::IoArea::Input)[0], 0x08);  // reads as Fault
+  flooding = false;
+  for (int k = 0; k < 5; ++k) cycle();
+  for (int d = 0; d < 3; ++d) image.data(runtime::IoArea::Output)[16 * d] = 0x80;  // fault reset edge
+  cycle();
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(io.master().node(d).comm_fault, 0) << d;
+}

@@ -41,9 +41,8 @@ bool CanopenIo::start() {
 }
 
 void CanopenIo::read_inputs(runtime::IoImage& image) {
-  master_.poll(now_);
   if (opt_.lockstep_wait_ns > 0 && !master_.wait_sync_answers(now_, opt_.lockstep_wait_ns)) ++lockstep_timeouts_;
-  if (opt_.lockstep_wait_ns > 0) master_.poll(now_);
+  master_.poll(now_);
   std::uint8_t* in = image.data(runtime::IoArea::Input);
   const std::size_t n = image.size(runtime::IoArea::Input);
   for (std::size_t d = 0; d < master_.node_count() && d < 3; ++d) {

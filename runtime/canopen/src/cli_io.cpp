@@ -61,6 +61,7 @@ class SocketCanBusIo final : public BusIo {
   ~SocketCanBusIo() override { can_.stop_bcm_sync(); }
   void set_estop_pressed(bool p) override { io_.set_estop_pressed(p); }
   std::string summary_json() const override { return io_.summary_json(); }
+  CanopenIo& canopen_io() override { return io_; }
 
  private:
   BusCliOptions opt_;
@@ -93,6 +94,9 @@ class InProcessBusIo final : public BusIo {
     s.pop_back();
     return s + ", \"drive_sim\": " + sim_.summary_json() + "}";
   }
+  CanopenIo& canopen_io() override { return io_; }
+  InProcessBus* inprocess_bus() override { return &bus_; }
+  drive_sim::DriveSim* simulator() override { return &sim_; }
 
  private:
   static drive_sim::DriveSimConfig sim_config(const BusCliOptions& o) {

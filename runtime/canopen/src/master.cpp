@@ -288,7 +288,8 @@ void Master::poll(std::int64_t now) {
 
 bool Master::wait_sync_answers(std::int64_t now, std::int64_t wall_timeout_ns) {
   if (st_.syncs == 0) return true;
-  const std::int64_t end = wall_ns() + wall_timeout_ns;
+  const std::uint64_t drops = bus_.stats().rx_dropped;
+  std::int64_t end = -1;  // the clock is read only when a wait is needed (a system call in a VM)
   for (;;) {
     CanFrame f;
     while (bus_.receive(f)) handle(f, now);
@@ -303,6 +304,9 @@ bool Master::wait_sync_answers(std::int64_t now, std::int64_t wall_timeout_ns) {
       if (n.st.missed_cycles < 2) { awaited = true; if (!n.answered) all = false; }
     }
     if (!alive || (awaited ? all : any)) return true;
+    const TransportStats ts = bus_.stats();
+    if (ts.link_down || ts.rx_dropped != drops) return false;  // the answers may be lost: do not wait for them
+    if (end < 0) end = wall_ns() + wall_timeout_ns;
     const std::int64_t left = end - wall_ns();
     if (left <= 0) return false;
     bus_.wait(left);

@@ -13,7 +13,12 @@
 
 #include "deltaplc/runtime/io.hpp"
 
+namespace deltaplc::drive_sim { class DriveSim; }
+
 namespace deltaplc::canopen {
+
+class CanopenIo;
+class InProcessBus;
 
 struct BusCliOptions {
   std::vector<std::uint8_t> nodes{1, 2, 3};
@@ -33,6 +38,10 @@ class BusIo {
   virtual void start(bool simulated_clock) = 0;
   virtual void set_estop_pressed(bool pressed) = 0;
   virtual std::string summary_json() const = 0;
+  virtual CanopenIo& canopen_io() = 0;
+  /// canopen-sim only (tests inject bus and drive faults): the bus and the simulator; else nullptr.
+  virtual InProcessBus* inprocess_bus() { return nullptr; }
+  virtual drive_sim::DriveSim* simulator() { return nullptr; }
 };
 
 /// "socketcan:IFACE" or "canopen-sim".
