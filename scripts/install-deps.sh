@@ -12,6 +12,7 @@ PKGS=(
   libxml2-utils                       # xmllint: PLCopen XML validation
   python3                             # test drivers
   rt-tests                            # cyclictest: bench/runtime compares release jitter with it
+  user-mode-linux can-utils busybox-static  # tests/canopen/uml: a real kernel with SocketCAN/vcan, candump, insmod
 )
 
 missing=()

@@ -12,3 +12,11 @@ add_test(NAME canopen.inprocess_robot_equals_sim
 add_executable(test_bus_faults test_bus_faults.cpp)
 target_link_libraries(test_bus_faults PRIVATE deltaplc_runtime_cli deltaplc_plc deltaplc_canopen deltaplc_drive_sim GTest::gtest_main)
 gtest_discover_tests(test_bus_faults TEST_PREFIX "canopen." DISCOVERY_TIMEOUT 60)
+
+# SocketCAN in a real kernel (user-mode Linux, hostfs root, vcan0): one boot runs the whole robot as
+# two processes with a candump capture, the bus faults, and the python-canopen cross-checks
+# (tests/canopen/uml/README.md). Needs user-mode-linux, can-utils, busybox-static (install-deps.sh)
+# and the venv's canopen/python-can (requirements.txt).
+add_test(NAME canopen.uml_socketcan
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/uml/uml_test.py ${CMAKE_BINARY_DIR} --timeout 540)
+set_tests_properties(canopen.uml_socketcan PROPERTIES TIMEOUT 600 PROCESSORS 2)

@@ -1,0 +1,226 @@
+#!/usr/bin/env python3
+"""SocketCAN in a real kernel: boots user-mode Linux (Debian's user-mode-linux, the host's file system
+as root) once, runs the scenarios of guest.sh in it (runtime and drive simulator as two processes on
+vcan0, candump captures, python-canopen cross-checks), then checks what they wrote.
+
+usage: uml_test.py BUILD_DIR [--scenarios a,b,...] [--out DIR] [--timeout S]"""
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SRC = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
+ALL = "robot,heartbeat,drivefault,garbage,linkdown,pymaster,pyslaves"
+FAILS = []
+
+
+def check(cond, what):
+    print(("  ok   " if cond else "  FAIL ") + what, flush=True)
+    if not cond:
+        FAILS.append(what)
+    return cond
+
+
+def load(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        check(False, f"{path}: {e}")
+        return None
+
+
+def rc_of(d):
+    try:
+        rc, ms = open(os.path.join(d, "rc")).read().split()
+        return int(rc), int(ms)
+    except (OSError, ValueError):
+        return None, None
+
+
+LINE = re.compile(r"^\((\d+\.\d+)\)\s+\S+\s+([0-9A-Fa-f]+)#(R|[0-9A-Fa-f]*)")
+
+
+def capture(path):
+    frames = []
+    for line in open(path):
+        m = LINE.match(line)
+        if m:
+            data = m.group(3)
+            frames.append((float(m.group(1)), int(m.group(2), 16), len(m.group(2)) > 3,
+                           0 if data == "R" else len(data) // 2, data))
+    return frames
+
+
+def rt_summary(d, scenario):
+    rc, ms = rc_of(d)
+    print(f"{scenario}: runtime exit {rc}, {ms} ms wall in the VM", flush=True)
+    j = load(os.path.join(d, "rt.json"))
+    if j is None:
+        print(open(os.path.join(d, "rt.err")).read()[-2000:] if os.path.exists(os.path.join(d, "rt.err")) else "")
+        return None
+    return j["application_summary"]
+
+
+def check_robot(d):
+    a = rt_summary(d, "robot")
+    if a is None:
+        return
+    bus = a["bus"]
+    check(a["picks_completed"] == 10, f"10 pick-and-place round trips over the bus (got {a['picks_completed']})")
+    check(a["faults"]["error_stops"] == 0 and not a["command_errors"], f"no error stop, no command error ({a['faults']})")
+    check(a["group_state"] == "GroupDisabled" and a["host_step"] == "off", f"stopped and powered off ({a['group_state']}, {a['host_step']})")
+    t = bus["transport"]
+    check(bus["malformed"] == 0 and bus["unknown_cob_id"] == 0 and bus["error_frames"] == 0, "no malformed / unknown / error frames at the master")
+    check(t["rx_dropped"] == 0 and t["send_errors"] == 0, f"no frame dropped or refused ({t})")
+    for n in bus["nodes"]:
+        check(n["phase"] == "operational" and n["mode_confirmed"] and n["comm_faults_raised"] == 0,
+              f"node {n['id']}: operational, 0x6061 = 10 confirmed, no communication fault")
+    sim = load(os.path.join(d, "sim.json"))
+    if sim:
+        check(sim["syncs"] == bus["syncs"], f"the drive simulator saw every SYNC ({sim['syncs']} of {bus['syncs']})")
+        check(sim["transport"]["rx_dropped"] == 0, "the drive simulator dropped nothing")
+    frames = capture(os.path.join(d, "candump.log"))
+    drops = open(os.path.join(d, "candump.log.err")).read() if os.path.exists(os.path.join(d, "candump.log.err")) else ""
+    check("DROPCOUNT" not in drops and "DROPCOUNT" not in open(os.path.join(d, "candump.log")).read(), "candump lost no frame")
+    allowed = {0x000, 0x080}
+    for n in (1, 2, 3):
+        allowed |= {0x80 + n, 0x180 + n, 0x280 + n, 0x380 + n, 0x480 + n, 0x200 + n, 0x300 + n, 0x580 + n, 0x600 + n, 0x700 + n}
+    ids = {f[1] for f in frames if not f[2]}
+    check(all(not f[2] for f in frames), "no error frames (or 29-bit frames) in the capture")
+    check(ids <= allowed, f"only the COB-IDs of the configured connection set ({sorted(hex(i) for i in ids - allowed)} extra)")
+    syncs = [i for i, f in enumerate(frames) if f[1] == 0x080]
+    check(len(syncs) == bus["syncs"], f"capture holds every SYNC ({len(syncs)} of {bus['syncs']})")
+    check(all(frames[i][3] == 0 for i in syncs), "SYNC frames carry no data (no counter configured)")
+    # Every SYNC answered by all three drives' synchronous TPDOs (TPDO1 statusword/position/torque,
+    # TPDO2 velocity) before the next SYNC.
+    want = {0x181, 0x182, 0x183, 0x281, 0x282, 0x283}
+    unanswered = 0
+    for k, i in enumerate(syncs):
+        end = syncs[k + 1] if k + 1 < len(syncs) else len(frames)
+        got = [f[1] for f in frames[i + 1:end] if f[1] in want]
+        if sorted(got) != sorted(want):
+            unanswered += 1
+    check(unanswered == 0, f"every SYNC answered by TPDO1+TPDO2 of all three drives exactly once ({unanswered} not)")
+    # SYNC period: one SYNC per MotionTask cycle (task time 1 ms; on the simulated clock the bus is
+    # lock-stepped, so wall-clock intervals in the VM say nothing about the period).
+    check(abs(bus["syncs"] - a["motion_cycles"]) <= 2, f"one SYNC per 1 ms task cycle ({bus['syncs']} SYNCs, {a['motion_cycles']} cycles)")
+    # Bus load at 1 Mbit/s if these frames per cycle came every 1 ms (47 + 8·DLC bits, no stuffing).
+    cyc = frames[syncs[0]:syncs[-1]] if len(syncs) > 1 else []
+    bits = sum(47 + 8 * f[3] for f in cyc)
+    load_pct = 100.0 * bits / (1000.0 * (len(syncs) - 1)) if len(syncs) > 1 else 0.0
+    print(f"  info bus load at 1 kHz, 1 Mbit/s: {load_pct:.1f} % ({bits / max(len(syncs) - 1, 1):.0f} bits per cycle)")
+    with open(os.path.join(d, "busload.json"), "w") as f:
+        json.dump({"bus_load_percent_1khz_1mbit": load_pct, "bits_per_cycle": bits / max(len(syncs) - 1, 1)}, f)
+
+
+def first_error_t(a):
+    return min((c["t_s"] for c in a["command_errors"]), default=None)
+
+
+def check_heartbeat(d):
+    a = rt_summary(d, "heartbeat")
+    if a is None:
+        return
+    n2 = a["bus"]["nodes"][1]
+    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"GroupErrorStop, ErrDriveFault ({a['group_state']}, {a['error_id']})")
+    check(n2["comm_fault"] == 0x8130, f"node 2 raised 0x8130 heartbeat error (got {n2['comm_fault']:#x})")
+    t = first_error_t(a)
+    check(t is not None and 1.2 <= t <= 1.2 + 0.200 + 0.050 + 0.005,
+          f"error stop within the 200 ms consumer time (+ one 50 ms heartbeat period) of the loss at 1.2 s (at {t} s)")
+
+
+def check_drivefault(d):
+    a = rt_summary(d, "drivefault")
+    if a is None:
+        return
+    n1 = a["bus"]["nodes"][0]
+    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"GroupErrorStop, ErrDriveFault ({a['group_state']}, {a['error_id']})")
+    check(n1["last_emcy"] == 0x2310 and n1["comm_fault"] == 0, f"EMCY 0x2310 from node 1, not a bus fault ({n1['last_emcy']:#x})")
+    t = first_error_t(a)
+    check(t is not None and 1.2 <= t <= 1.2 + 0.005, f"error stop within 5 ms of the drive fault at 1.2 s (at {t} s)")
+    check(n1["emcy_count"] >= 1, f"EMCY received ({n1['emcy_count']})")
+
+
+def check_garbage(d):
+    a = rt_summary(d, "garbage")
+    if a is None:
+        return
+    b = a["bus"]
+    check(a["faults"]["error_stops"] == 0 and not a["command_errors"], "garbage does not stop the robot")
+    check(b["unknown_cob_id"] >= 100 and b["malformed"] >= 100, f"garbage counted (unknown COB-ID {b['unknown_cob_id']}, malformed {b['malformed']})")
+    check(all(n["comm_fault"] == 0 for n in b["nodes"]), "no node faulted by the garbage")
+
+
+def check_linkdown(d):
+    a = rt_summary(d, "linkdown")
+    if a is None:
+        return
+    b = a["bus"]
+    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"interface down: GroupErrorStop ({a['group_state']}, {a['error_id']})")
+    check(all(n["comm_fault"] == 0x8140 for n in b["nodes"]), f"every node raised 0x8140 ({[hex(n['comm_fault']) for n in b['nodes']]})")
+    check(b["transport"]["send_errors"] > 0, f"sends refused while down ({b['transport']['send_errors']})")
+
+
+def check_pymaster(d):
+    rc, ms = rc_of(d)
+    out = open(os.path.join(d, "out.txt")).read() if os.path.exists(os.path.join(d, "out.txt")) else ""
+    print(out[-3000:])
+    check(rc == 0 and "PYMASTER-OK" in out, f"python-canopen as master of the drive simulator (exit {rc}, {ms} ms)")
+
+
+def check_pyslaves(d):
+    a = rt_summary(d, "pyslaves")
+    out = open(os.path.join(d, "slaves.txt")).read() if os.path.exists(os.path.join(d, "slaves.txt")) else ""
+    print(out[-3000:])
+    if a is None:
+        return
+    b = a["bus"]
+    for n in b["nodes"]:
+        check(n["phase"] == "operational" and n["mode_confirmed"] and n["comm_fault"] == 0 and n["tpdo_received"] > 0,
+              f"our master configured and runs python-canopen LocalNode {n['id']} ({n['phase']}, TPDOs {n['tpdo_received']})")
+    check("PYSLAVES-OK" in out, "the LocalNodes saw their PDO mapping and the RPDOs")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("build")
+    ap.add_argument("--scenarios", default=ALL)
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--timeout", type=float, default=600)
+    args = ap.parse_args()
+    build = os.path.abspath(args.build)
+    out = os.path.abspath(args.out or os.path.join(build, "tests", "canopen", "uml"))
+    uml = shutil.which("linux.uml") or "/usr/bin/linux.uml"
+    if not os.path.exists(uml):
+        print("uml_test: linux.uml not found: run scripts/install-deps.sh (user-mode-linux)")
+        return 1
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(out)
+    py = os.path.join(build, "venv", "bin", "python")
+    cmd = [uml, "mem=768M", "rootfstype=hostfs", "rw", f"init={HERE}/guest.sh", "quiet", "con=null", "con0=fd:0,fd:1",
+           f"DELTAPLC_BUILD={build}", f"DELTAPLC_SRC={SRC}", f"DELTAPLC_OUT={out}", f"DELTAPLC_PY={py}",
+           f"DELTAPLC_SCENARIOS={args.scenarios}"]
+    t0 = time.time()
+    with open(os.path.join(out, "console.log"), "w") as log:
+        p = subprocess.run(cmd, stdin=subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT, timeout=args.timeout, cwd="/")
+    console = open(os.path.join(out, "console.log"), errors="replace").read()
+    print(f"uml: exit {p.returncode}, {time.time() - t0:.1f} s wall (boot and every scenario)")
+    if not check("DELTAPLC-UML-DONE" in console, "the VM ran every scenario"):
+        print(console[-3000:])
+    for line in console.splitlines():
+        if line.startswith("DELTAPLC-UML:") and "scenario" not in line:
+            check(False, line)
+    for s in args.scenarios.split(","):
+        globals()["check_" + s](os.path.join(out, s))
+    print("uml_test: " + ("all checks passed" if not FAILS else f"{len(FAILS)} check(s) failed"))
+    return 1 if FAILS else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
