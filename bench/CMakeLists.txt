@@ -7,7 +7,7 @@ function(deltaplc_add_benchmark name)
   set_property(GLOBAL APPEND PROPERTY DELTAPLC_BENCHMARKS ${name})
 endfunction()
 
-foreach(area codegen sim st_lib plc runtime st_lib_control st_lib_planning closed_loop)
+foreach(area codegen sim st_lib plc runtime st_lib_control st_lib_planning closed_loop canopen)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

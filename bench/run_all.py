@@ -26,6 +26,9 @@ RATIOS = [
     # issue 6: release jitter of the runtime's 1 ms task vs cyclictest run the same way (bench/runtime)
     ("BM_RuntimeJitter1ms_p99", "BM_CyclictestJitter1ms_p99", 1.2),
     ("BM_RuntimeJitter1ms_max", "BM_CyclictestJitter1ms_max", 1.2),
+    # issue 10: CANopen SYNC period jitter (task / CAN_BCM) vs cyclictest in the same user-mode Linux
+    ("BM_CanSyncJitterTask_p99", "BM_CyclictestUml_p99", 1.2),
+    ("BM_CanSyncJitterBcm_p99", "BM_CyclictestUml_p99", 1.2),
 ]
 
 # (benchmark, goal in ns of CPU time per iteration): absolute goals the issues set. One iteration of a
@@ -39,6 +42,9 @@ GOALS = [
     ("BM_RuntimeClosedLoop1ms", 2000.0),
     # issue 6: the motion program's full scan (I/O, FK, trajectory, CTC, safety) in auto mode (bench/plc)
     ("BM_PlcMotionScan", 5000.0),
+    # issue 10: bus load of the configured PDO mapping at 1 kHz with three drives, % of 1 Mbit/s (the
+    # value is stored as "ns": 70 % -> 70), from the capture of bench/canopen
+    ("BM_CanBusLoad1kHzTask_percent", 70.0),
 ]
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 

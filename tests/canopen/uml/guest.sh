@@ -21,7 +21,10 @@ ip link add dev vcan0 type vcan && ip link set vcan0 txqueuelen 1000 && ip link 
 # candump with every error class: vcan0,0:0 all frames, #FFFFFFFF error frames.
 # Written to tmpfs (hostfs writes are slow in the VM) with a 64 MiB receive buffer; -d reports drops.
 capture_start() { CAPFILE=$1; candump -d -r 67108864 -L "vcan0,0:0,#FFFFFFFF" > /run/capture.log 2>/run/capture.err & CAPTURE=$!; sleep 0.2; }
-capture_stop() { sleep 0.2; kill -INT $CAPTURE 2>/dev/null; wait $CAPTURE 2>/dev/null; cp /run/capture.log "$CAPFILE"; cp /run/capture.err "$CAPFILE.err"; rm -f /run/capture.log; }
+# candump lags behind in the VM: stop it only when its output stopped growing (queue drained).
+capture_stop() {
+  local a b=-1; for i in $(seq 1 600); do a=$(stat -c %s /run/capture.log); [ "$a" = "$b" ] && break; b=$a; sleep 0.5; done
+  kill -INT $CAPTURE 2>/dev/null; wait $CAPTURE 2>/dev/null; cp /run/capture.log "$CAPFILE"; cp /run/capture.err "$CAPFILE.err"; rm -f /run/capture.log; }
 sim_start() { "$SIM" --can vcan0 --nodes 1,2,3 --json "$@" > "$D/sim.json" 2> "$D/sim.err" & SIMPID=$!; sleep 0.3; }
 sim_stop() { kill -INT $SIMPID 2>/dev/null; wait $SIMPID 2>/dev/null; }
 timed() { local t0 t1; t0=$(date +%s%N); "$@"; local rc=$?; t1=$(date +%s%N); echo "$rc $(( (t1 - t0) / 1000000 ))" > "$D/rc"; }
