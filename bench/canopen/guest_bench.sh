@@ -9,12 +9,15 @@ echo 134217728 > /proc/sys/net/core/rmem_max
 ip link add dev vcan0 type vcan && ip link set vcan0 txqueuelen 1000 && ip link set up vcan0
 B=$DELTAPLC_BUILD; O=$DELTAPLC_OUT; N=${DELTAPLC_CYCLES:-10000}
 : > "$O/bench.jsonl"
-for mode in task bcm; do
-  "$B/sim/drive_sim/deltaplc-drive-sim" --can vcan0 --nodes 1,2,3 > /dev/null 2>&1 & SIM=$!
-  sleep 0.3
-  "$B/bench/canopen/deltaplc-canopen-probe" --can vcan0 --mode $mode --cycles "$N" >> "$O/bench.jsonl" 2>> "$O/bench.err"
-  kill -INT $SIM; wait $SIM
-done
+"$B/sim/drive_sim/deltaplc-drive-sim" --can vcan0 --nodes 1,2,3 > /dev/null 2>&1 & SIM=$!
+sleep 0.3
+"$B/bench/canopen/deltaplc-canopen-probe" --can vcan0 --mode both --cycles "$N" >> "$O/bench.jsonl" 2>> "$O/bench.err"
+kill -INT $SIM; wait $SIM
+# The compact mapping (velocity derived by the master): its bus load.
+"$B/sim/drive_sim/deltaplc-drive-sim" --can vcan0 --nodes 1,2,3 > /dev/null 2>&1 & SIM=$!
+sleep 0.3
+"$B/bench/canopen/deltaplc-canopen-probe" --can vcan0 --mode task --mapping compact --cycles 2000 | sed 's/"mode": "task"/"mode": "compact"/' >> "$O/bench.jsonl" 2>> "$O/bench.err"
+kill -INT $SIM; wait $SIM
 "$B/bench/canopen/deltaplc-canopen-probe" --cyclictest "$N" >> "$O/bench.jsonl" 2>> "$O/bench.err"
 echo DELTAPLC-BENCH-DONE
 busybox poweroff -f

@@ -49,19 +49,13 @@ std::string json(const Stats& s) {
   return b;
 }
 
-std::string run_bus(const std::string& iface, bool bcm, int cycles) {
-  SocketCanTransport bus(iface), cap(iface);
-  MasterConfig cfg;
-  cfg.sync_from_task = !bcm;
-  cfg.heartbeat_timeout_ns = 1'000'000'000;  // the VM stalls; this measures timing, not faults
-  cfg.tpdo_missing_limit = 1 << 30;
-  Master m(bus, cfg);
-  std::int64_t now = 0;
-  if (!m.run_startup(now, 10'000'000'000)) return "{\"error\": \"start-up failed\"}";
+std::string run_bus(SocketCanTransport& bus, SocketCanTransport& cap, Master& m, std::int64_t& now, bool bcm, int cycles,
+                    std::size_t sync_tpdos) {
   sched_param sp{};
   sp.sched_priority = 80;
   const bool fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
   const std::int64_t period = 1'000'000;
+  m.set_sync_from_task(!bcm);
   if (bcm) bus.start_bcm_sync(period);
   std::vector<std::pair<std::int64_t, std::uint32_t>> frames;  // kernel timestamp, id
   std::vector<int> dlcs;
@@ -96,9 +90,9 @@ std::string run_bus(const std::string& iface, bool bcm, int cycles) {
     int seen = 0;
     for (std::size_t i = syncs[k] + 1; i < syncs[k + 1]; ++i) {
       const std::uint32_t id = frames[i].second;
-      if ((id >= 0x181 && id <= 0x183) || (id >= 0x281 && id <= 0x283)) { ++seen; last = frames[i].first; }
+      if ((id >= 0x181 && id <= 0x183) || (sync_tpdos > 1 && id >= 0x281 && id <= 0x283)) { ++seen; last = frames[i].first; }
     }
-    if (seen == 6) latency.push_back(static_cast<double>(last - frames[syncs[k]].first) * 1e-3);
+    if (seen == static_cast<int>(3 * sync_tpdos)) latency.push_back(static_cast<double>(last - frames[syncs[k]].first) * 1e-3);
     else ++unanswered;
     for (std::size_t i = syncs[k]; i < syncs[k + 1]; ++i) bits += 47 + 8 * dlcs[i];
   }
@@ -134,7 +128,7 @@ std::string run_cyclictest(int loops) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string iface = "vcan0", mode = "task";
+  std::string iface = "vcan0", mode = "task", mapping = "full";
   int cycles = 10000, ct = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -142,11 +136,36 @@ int main(int argc, char** argv) {
     else if (a == "--mode") mode = v;
     else if (a == "--cycles") cycles = std::atoi(v.c_str());
     else if (a == "--cyclictest") ct = std::atoi(v.c_str());
+    else if (a == "--mapping") mapping = v;
   }
   mlockall(MCL_CURRENT | MCL_FUTURE);
   try {
     if (ct > 0) std::printf("{\"cyclictest\": %s}\n", run_cyclictest(ct).c_str());
-    else std::printf("%s\n", run_bus(iface, mode == "bcm", cycles).c_str());
+    else {
+      // One start-up, then every mode asked for (task, bcm or both) against the same drives.
+      SocketCanTransport bus(iface), cap(iface);
+      MasterConfig cfg;
+      cfg.heartbeat_timeout_ns = 2'000'000'000;  // the VM stalls; this measures timing, not faults
+      cfg.tpdo_missing_limit = 1 << 30;
+      cfg.derive_velocity = mapping == "compact";
+      Master m(bus, cfg);
+      std::int64_t now = 0;
+      if (!m.run_startup(now, 20'000'000'000)) {
+        std::string why;
+        for (std::size_t i = 0; i < m.node_count(); ++i) why += std::string(" node ") + std::to_string(m.node(i).id) + ": " + to_string(m.node(i).phase) + " " + m.node(i).startup_error;
+        std::printf("{\"error\": \"start-up failed:%s\"}\n", why.c_str());
+        return 1;
+      }
+      std::size_t sync_tpdos = 0;
+      for (const PdoConfig& p : m.config().tpdos) sync_tpdos += p.synchronous();
+      for (const char* md : {"task", "bcm"}) {
+        if (mode != "both" && mode != md) continue;
+        std::string r = run_bus(bus, cap, m, now, std::string(md) == "bcm", cycles, sync_tpdos);
+        r.pop_back();
+        std::printf("%s, \"mapping\": \"%s\"}\n", r.c_str(), mapping.c_str());
+        std::fflush(stdout);
+      }
+    }
   } catch (const std::exception& e) {
     std::printf("{\"error\": \"%s\"}\n", e.what());
     return 1;

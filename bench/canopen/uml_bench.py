@@ -45,7 +45,7 @@ def main():
         print(f"  {name:40s} {value:10.1f} {unit}")
 
     for mode in ("task", "bcm"):
-        r = res[mode]
+        r = res.get(mode, {"error": "no result: " + json.dumps(rows)[:300]})
         if "error" in r:
             print(f"  {mode}: {r['error']}")
             continue
@@ -58,6 +58,8 @@ def main():
         add(f"BM_CanBusLoad1kHz{m}_percent", r["bus_load_percent_1mbit"], "ns")
         print(f"  {mode}: {r['syncs']} SYNCs, {r['unanswered_syncs']} not fully answered, task overruns {r['task_overruns']}, "
               f"SCHED_FIFO {r['sched_fifo']}")
+    if "compact" in res and "bus_load_percent_1mbit" in res["compact"]:
+        add("BM_CanBusLoad1kHzCompact_percent", res["compact"]["bus_load_percent_1mbit"], "ns")
     for k in ("p50", "p99", "max"):
         add(f"BM_CyclictestUml_{k}", ct[k + "_us"])
     for mode in ("task", "bcm"):

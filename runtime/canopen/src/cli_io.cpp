@@ -40,6 +40,7 @@ CanopenIoOptions io_options(const BusCliOptions& o) {
   io.master.heartbeat_timeout_ns = o.heartbeat_timeout_ns;
   io.master.heartbeat_producer_ms = o.heartbeat_ms;
   io.master.tpdo_missing_limit = o.tpdo_missing_limit;
+  io.master.derive_velocity = o.compact_mapping;
   return io;
 }
 
@@ -148,6 +149,12 @@ void add_bus_options(const AddOption& add, BusCliOptions& o) {
   add("can-tpdo-missing", "N", "cycles without a drive's TPDOs before it is faulted (default 10)", [&o](const std::string& v) {
     o.tpdo_missing_limit = static_cast<int>(parse_int(v, "--can-tpdo-missing", 1, 100000));
   });
+  add("can-mapping", "full|compact", "full: 0x606C in TPDO2 (default); compact: one TPDO per drive and SYNC, velocity from 0x6064",
+      [&o](const std::string& v) {
+        if (v == "full") o.compact_mapping = false;
+        else if (v == "compact") o.compact_mapping = true;
+        else throw std::invalid_argument("--can-mapping must be full or compact, not '" + v + "'");
+      });
   add("can-wait", "T", "wait this long for the drives' answer to each SYNC (default 200ms on the simulated clock, 0 on real time)",
       [&o](const std::string& v) { o.lockstep_wait_ns = parse_duration_ns(v, "--can-wait"); });
 }

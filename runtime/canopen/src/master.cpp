@@ -2,6 +2,7 @@
 #include "deltaplc/canopen/master.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace deltaplc::canopen {
@@ -62,6 +63,12 @@ std::vector<PdoConfig> default_tpdos() {
   };
 }
 
+std::vector<PdoConfig> compact_tpdos() {
+  std::vector<PdoConfig> t = default_tpdos();
+  t.erase(t.begin() + 1);  // TPDO2 (0x606C)
+  return t;
+}
+
 std::vector<PdoConfig> default_rpdos() {
   using O = OutputObject;
   return {
@@ -81,7 +88,7 @@ std::vector<SdoStep> scaling_checks() {
 }
 
 Master::Master(Transport& bus, MasterConfig config) : bus_(bus), cfg_(std::move(config)) {
-  if (cfg_.tpdos.empty()) cfg_.tpdos = default_tpdos();
+  if (cfg_.tpdos.empty()) cfg_.tpdos = cfg_.derive_velocity ? compact_tpdos() : default_tpdos();
   if (cfg_.rpdos.empty()) cfg_.rpdos = default_rpdos();
   for (std::uint8_t id : cfg_.nodes) nodes_.emplace_back(bus_, id, cfg_.sdo_timeout_ns);
   out_.assign(nodes_.size(), {});
@@ -263,6 +270,20 @@ void Master::handle(const CanFrame& f, std::int64_t now) {
     ++n->st.tpdo_received;
     for (std::size_t k = 0; k < p.entries.size(); ++k)
       if (int s = input_slot(p.entries[k]); s >= 0) n->st.inputs[s] = v[k];
+    if (cfg_.derive_velocity) {
+      for (std::size_t k = 0; k < p.entries.size(); ++k) {
+        if (p.entries[k].index != 0x6064) continue;
+        const std::uint64_t periods = st_.syncs - n->last_pos_sync;
+        if (n->have_pos && periods > 0) {
+          const auto d = static_cast<std::int32_t>(static_cast<std::uint32_t>(v[k]) - static_cast<std::uint32_t>(n->last_pos));
+          const double cps = static_cast<double>(d) * 1e9 / (static_cast<double>(periods) * static_cast<double>(cfg_.sync_period_ns));
+          n->st.inputs[static_cast<std::size_t>(InputObject::velocity)] = static_cast<std::int64_t>(std::llround(cps));
+        }
+        n->last_pos = v[k];
+        n->last_pos_sync = st_.syncs;
+        n->have_pos = true;
+      }
+    }
     if (p.synchronous()) {
       n->tpdo_seen |= 1u << p.number;
       if ((n->tpdo_seen & sync_mask_) == sync_mask_) n->answered = true;

@@ -26,6 +26,7 @@ struct BusCliOptions {
   std::int64_t heartbeat_timeout_ns = 200'000'000;
   std::uint16_t heartbeat_ms = 50;
   int tpdo_missing_limit = 10;
+  bool compact_mapping = false;                ///< --can-mapping compact: no TPDO2, velocity derived
   std::int64_t lockstep_wait_ns = -1;          ///< -1: 50 ms on the simulated clock, 0 on real time
 };
 

@@ -56,11 +56,16 @@ struct MasterConfig {
   std::vector<PdoConfig> rpdos;                    ///< default_rpdos()
   std::vector<SdoStep> extra_steps;                ///< appended to the start-up (before NMT start)
   bool check_scaling = true;                       ///< read 0x608F, 0x6091, 0x6076 and compare
+  /// Compact mapping (the bus-load goal): 0x606C is not mapped (no TPDO2); the master derives the
+  /// velocity from consecutive 0x6064 over the SYNC period (counts/s, wrap-safe).
+  bool derive_velocity = false;
 };
 
 /// TPDO1 0x6041 + 0x6064 + 0x6077 (8 bytes, every SYNC); TPDO2 0x606C (every SYNC); TPDO3 0x60FD +
 /// 0x60B9 + 0x6061 and TPDO4 0x60BA + 0x603F on change (type 254, event timer 100 ms).
 [[nodiscard]] std::vector<PdoConfig> default_tpdos();
+/// default_tpdos() without TPDO2 (velocity derived by the master): one 8-byte TPDO per SYNC.
+[[nodiscard]] std::vector<PdoConfig> compact_tpdos();
 /// RPDO1 0x6040 + 0x6071 (every SYNC); RPDO2 0x60B8 on change.
 [[nodiscard]] std::vector<PdoConfig> default_rpdos();
 /// The scaling the PLC's ST_AxisScaling assumes (plc/README.md): 131072 counts per motor revolution
@@ -120,6 +125,8 @@ class Master {
   bool all_operational() const;
   const MasterStats& stats() const { return st_; }
   const MasterConfig& config() const { return cfg_; }
+  /// Switch the SYNC source (CAN_BCM started/stopped by the caller).
+  void set_sync_from_task(bool on) { cfg_.sync_from_task = on; }
   Transport& bus() { return bus_; }
   /// NMT command to one node (0: all).
   void nmt(NmtCommand c, std::uint8_t node);
@@ -137,6 +144,9 @@ class Master {
     std::int64_t last_probe_fn = -1;
     std::int64_t last_async_rpdo_ns = 0;
     std::uint64_t malformed_at_fault = 0;
+    std::int64_t last_pos = 0;        // derive_velocity: 0x6064 at the last TPDO and its SYNC count
+    std::uint64_t last_pos_sync = 0;
+    bool have_pos = false;
     Node(Transport& bus, std::uint8_t id, std::int64_t t) : sdo(bus, id, t) { st.id = id; }
   };
   void handle(const CanFrame& f, std::int64_t now);
