@@ -34,6 +34,9 @@ RATIOS = [
     # issue 15: the motion task with the LCM bridge at 1 kHz + gateway + browser vs without (bench/hmi)
     ("BM_HmiMotionExecP99_WithHmi", "BM_HmiMotionExecP99_NoHmi", 1.05),
     ("BM_HmiMotionJitterP99_WithHmi", "BM_HmiMotionJitterP99_NoHmi", 1.05),
+    # issue 10: CANopen SYNC period jitter (task / CAN_BCM) vs cyclictest in the same user-mode Linux
+    ("BM_CanSyncJitterTask_p99", "BM_CyclictestUml_p99", 1.2),
+    ("BM_CanSyncJitterBcm_p99", "BM_CyclictestUml_p99", 1.2),
 ]
 
 # (benchmark, goal in ns of CPU time per iteration): absolute goals the issues set. One iteration of a
@@ -50,6 +53,9 @@ GOALS = [
     # issue 15 (bench/hmi): status at 1 kHz for 60 s, none lost (a count), runtime -> browser p99 <= 50 ms
     ("BM_HmiStatusLost", 0.0),
     ("BM_HmiLatencyP99", 50e6),
+    # issue 10: bus load of the configured PDO mapping at 1 kHz with three drives, % of 1 Mbit/s (the
+    # value is stored as "ns": 70 % -> 70), from the capture of bench/canopen
+    ("BM_CanBusLoad1kHzTask_percent", 70.0),
 ]
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 

@@ -45,9 +45,10 @@ add_library(deltaplc_runtime_cli STATIC
   cli/summary.cpp
   cli/terminal.cpp)
 target_include_directories(deltaplc_runtime_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime deltaplc_runtime_plant_io deltaplc_runtime_loader PRIVATE runtime_fixture deltaplc_plc)
+target_link_libraries(deltaplc_runtime_cli PUBLIC deltaplc_runtime deltaplc_runtime_plant_io deltaplc_runtime_loader deltaplc_canopen_cli PRIVATE runtime_fixture deltaplc_plc)
 # The LCM bridge for host programs and the web HMI (issue 15): --lcm URL.
 add_subdirectory(lcm_bridge)
 
 add_executable(deltaplc-runtime cli/main.cpp)
 target_link_libraries(deltaplc-runtime PRIVATE deltaplc_runtime_cli)
+add_subdirectory(canopen)

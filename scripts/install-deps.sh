@@ -13,6 +13,7 @@ PKGS=(
   python3                             # test drivers
   rt-tests                            # cyclictest: bench/runtime compares release jitter with it
   libglib2.0-0 python3-venv nodejs chromium iproute2  # issue 15: PyPI lcm needs GLib; host_ui venv, front end; browser tests; ip in tests/hmi netns
+  user-mode-linux can-utils busybox-static  # tests/canopen/uml: a real kernel with SocketCAN/vcan, candump, insmod
 )
 command -v npm >/dev/null || PKGS+=(npm)  # issue 15: Debian's npm, unless nodejs already brings one
 
