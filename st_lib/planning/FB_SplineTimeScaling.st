@@ -1,0 +1,383 @@
+(* ===========================================================================
+   FB_SplineTimeScaling - a torque-rate limited, near time-optimal C2 time
+   scaling of the elliptical pick-and-place path (issue 12, beyond the
+   thesis): the quintic B-spline S(u) of F_SplineProfile.st and the smallest
+   T for which every joint keeps |tau| <= TorqueMax, |qd| <= VelMax,
+   |qdd| <= AccMax (Limits, derated by Limits.Margin at the samples, as
+   FB_TimeOptimalPickPlace) and |dtau/dt| <= TorqueRateMax.  Frictionless
+   model (the friction parameters of Mass are not used).
+
+   Method: T(S) is the largest required T over 201 samples of u
+   (F_SplineObjectiveAt, closed form per sample).  Its p-norm mean is
+   minimised over the ten free coefficients by BFGS with forward-difference
+   gradients and a backtracking line search, for P = 20, 80, 300 in turn
+   (continuation: a smooth stand-in that approaches the maximum); the best
+   shape by the exact maximum seen is kept.  T is then recomputed on 1001
+   samples (between the planner's samples the bounds hold to ~1e-4, which
+   the margin covers), and the peaks at that T.
+
+   Background task use: each call does at most StepsPerCall steps (one
+   step = one path node, the basis table, or one evaluation of a shape:
+   201 samples); StepsPerCall <= 0 runs to the end in one call.
+
+   PLCopen conventions as FB_TimeOptimalPickPlace: the rising edge of
+   Execute latches the inputs and starts; Busy while working; then Done or
+   Error (ErrorID), held while Execute stays TRUE and for one call after.
+   =========================================================================== *)
+FUNCTION_BLOCK FB_SplineTimeScaling
+VAR_INPUT
+    Execute       : BOOL;              (* rising edge: latch the inputs and start *)
+    P1            : ST_Vec3;           (* pick point, m *)
+    P2            : ST_Vec3;           (* place point, m *)
+    Height        : LREAL;             (* lift delta of the ellipse, m *)
+    Geo           : ST_DeltaGeometry;  (* robot geometry *)
+    Mass          : ST_DeltaMass;      (* mass parameters (friction not used) *)
+    Limits        : ST_PlanLimits;     (* bounds of eq. 3-65 (N*m, rad/s, rad/s^2) and margin *)
+    TorqueRateMax : LREAL := 2000.0;   (* bound of |dtau/dt| per joint, N*m/s *)
+    StepsPerCall  : INT;               (* work per call (<= 0: all) *)
+END_VAR
+VAR_OUTPUT
+    Done        : BOOL;              (* the time scaling is available *)
+    Busy        : BOOL;              (* working *)
+    Error       : BOOL;              (* failed, see ErrorID *)
+    ErrorID     : E_PlanError;       (* PlanOk, BadInput, PathUnreachable, PathSingular, Infeasible *)
+    Progress    : LREAL;             (* fraction of the work done, 0..1 *)
+    MotionTime  : LREAL;             (* T, s *)
+    Profile     : ST_SplineProfile;  (* the time scaling S(u), for FB_PickPlaceTrajectory *)
+    PeakTorque  : T_Joint3;          (* max |tau| per joint at T (1001 samples), N*m *)
+    PeakTorqueRate : T_Joint3;       (* max |dtau/dt| per joint at T, N*m/s *)
+    Evaluations : INT;               (* shape evaluations (201 samples each) *)
+END_VAR
+VAR CONSTANT
+    GC_PlanNodes : INT := 32;        (* table size, see PlanTypes.st *)
+    GC_SplineSamples : INT := 200;   (* intervals of the planner's samples *)
+    GC_SplineFine : INT := 1000;     (* intervals of the final check *)
+    MaxIter : INT := 30;             (* BFGS iterations per stage at most *)
+    HFd : LREAL := 1.0E-6;           (* forward-difference step, - *)
+    FirstStep : LREAL := 0.02;       (* length of the first step in coefficient space, - *)
+END_VAR
+VAR
+    Trig    : R_TRIG;
+    State   : INT;                   (* 0 idle, 1 path table, 2 basis, 3 stage start, 4 gradient,
+                                        5 line search, 6 final T, 7 peaks, 8 done, 9 error *)
+    ShownLow : BOOL;
+    Path    : ST_EllipsePath;
+    LGeo    : ST_DeltaGeometry;
+    LMass   : ST_DeltaMass;
+    Lim     : ST_PlanLimits;
+    Model   : ST_PlanModel;
+    RateLim : LREAL;
+    Tab     : ST_PlanPathTable;
+    Coef    : ST_PlanPathCoef;
+    Bt      : ST_SplineBasisTable;
+    Basis   : ST_SplineBasis;
+    Smp     : ST_SplineSample;
+    Obj     : ST_SplineObjective;
+    Shape   : ST_SplineProfile;
+    Xv, Xt, Xold, Gv, Gold, Dv, Sv, Yv, Hy, BestX : T_SplineFree;
+    H       : ARRAY[1..10, 1..10] OF LREAL;  (* inverse Hessian estimate *)
+    PStage  : INT;                   (* 1..3: P = 20, 80, 300 *)
+    PExp    : LREAL;
+    F0, Ft, FPrev, Slope, Alpha, BestT, Sy, Yy, YHy, Gn, TFine, U, Xinv : LREAL;
+    Kg, Iter, I, J, K : INT;
+    StepsDone : INT;
+    Budget  : INT;
+    Finish  : E_PlanError;
+    Ok      : BOOL;
+    NextStage : BOOL;
+END_VAR
+
+Trig(CLK := Execute);
+IF Trig.Q THEN
+    LGeo := Geo;  LMass := Mass;  Lim := Limits;  RateLim := TorqueRateMax;
+    Done := FALSE;  Error := FALSE;  ErrorID := PlanOk;  ShownLow := FALSE;
+    MotionTime := 0.0;  Evaluations := 0;  Progress := 0.0;  StepsDone := 0;
+    FOR I := 1 TO 3 DO
+        PeakTorque[I] := 0.0;
+        PeakTorqueRate[I] := 0.0;
+    END_FOR;
+    Tab.Filled := 0;
+    Path := F_EllipsePathMake(P1, P2, Height);
+    Ok := (Path.Error = PlanOk)
+          AND F_IsFiniteBounded(Lim.TorqueMax, 1.0E6) AND (Lim.TorqueMax > 0.0)
+          AND F_IsFiniteBounded(Lim.VelMax, 1.0E6) AND (Lim.VelMax > 0.0)
+          AND F_IsFiniteBounded(Lim.AccMax, 1.0E9) AND (Lim.AccMax > 0.0)
+          AND (Lim.Margin >= 0.0) AND (Lim.Margin < 0.5)
+          AND F_IsFiniteBounded(RateLim, 1.0E9) AND (RateLim > 0.0)
+          AND F_IsFiniteBounded(LMass.MotorInertia, 1.0E6) AND (LMass.MotorInertia >= 0.0)
+          AND F_IsFiniteBounded(LMass.GearRatio, 1.0E6)
+          AND F_IsFiniteBounded(LMass.ArmMass, 1.0E6) AND (LMass.ArmMass >= 0.0)
+          AND F_IsFiniteBounded(LMass.ElbowMass, 1.0E6) AND (LMass.ElbowMass >= 0.0)
+          AND F_IsFiniteBounded(LMass.RodMass, 1.0E6) AND (LMass.RodMass >= 0.0)
+          AND F_IsFiniteBounded(LMass.PlatformMass, 1.0E6) AND (LMass.PlatformMass >= 0.0)
+          AND F_IsFiniteBounded(LMass.Gravity, 1.0E6);
+    IF Ok THEN
+        LMass.ViscousFriction := 0.0;
+        LMass.CoulombFriction := 0.0;
+        Model.Viscous := 0.0;
+        Model.Coulomb := 0.0;
+        Model.Eps := 0.0;
+        Model.TauLim := Lim.TorqueMax * (1.0 - Lim.Margin);
+        Model.VelLim := Lim.VelMax * (1.0 - Lim.Margin);
+        Model.AccLim := Lim.AccMax * (1.0 - Lim.Margin);
+        RateLim := RateLim * (1.0 - Lim.Margin);
+        State := 1;
+        Busy := TRUE;
+    ELSE
+        State := 9;
+        Busy := FALSE;
+        Error := TRUE;
+        ErrorID := BadInput;
+        ShownLow := NOT Execute;
+        RETURN;
+    END_IF;
+ELSIF (State = 8) OR (State = 9) THEN
+    IF NOT Execute THEN
+        IF ShownLow THEN
+            Done := FALSE;
+            Error := FALSE;
+            State := 0;
+        ELSE
+            ShownLow := TRUE;
+        END_IF;
+    END_IF;
+    RETURN;
+ELSIF State = 0 THEN
+    RETURN;
+END_IF;
+
+IF StepsPerCall > 0 THEN
+    Budget := StepsPerCall;
+ELSE
+    Budget := 32767;
+END_IF;
+Finish := PlanOk;
+
+WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
+    Budget := Budget - 1;
+    StepsDone := StepsDone + 1;
+    NextStage := FALSE;
+    CASE State OF
+    1:  (* one node of the path table *)
+        Coef := F_PlanPathCoefAt(LGeo, LMass, Path, INT_TO_LREAL(Tab.Filled) / INT_TO_LREAL(GC_PlanNodes));
+        IF Coef.Error <> PlanOk THEN
+            Finish := Coef.Error;
+            State := 9;
+        ELSE
+            F_PlanTableSetNode(Tab := Tab, J := Tab.Filled, Coef := Coef);
+            Tab.Filled := Tab.Filled + 1;
+            IF Tab.Filled > GC_PlanNodes THEN
+                F_PlanTableFinish(Tab := Tab);
+                State := 2;
+            END_IF;
+        END_IF;
+    2:  (* basis at the samples; the start shape: the smoothstep of degree 7 at the Greville abscissae *)
+        FOR K := 0 TO GC_SplineSamples DO
+            Bt.B[K] := F_SplineBasisAt(INT_TO_LREAL(K) / INT_TO_LREAL(GC_SplineSamples));
+        END_FOR;
+        FOR K := 1 TO 10 DO
+            U := 0.0;
+            FOR J := K + 3 TO K + 7 DO
+                U := U + F_SplineKnot(J);
+            END_FOR;
+            U := U / 5.0;
+            Xv[K] := U * U * U * U * (35.0 + U * (-84.0 + U * (70.0 - 20.0 * U)));
+        END_FOR;
+        BestX := Xv;
+        BestT := 1.0E30;
+        PStage := 1;
+        State := 3;
+    3:  (* start of a stage: the objective at the current point *)
+        IF PStage = 1 THEN
+            PExp := 20.0;
+        ELSIF PStage = 2 THEN
+            PExp := 80.0;
+        ELSE
+            PExp := 300.0;
+        END_IF;
+        Shape := F_SplineFromFree(Xv);
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Model := Model, RateLim := RateLim, P := PExp);
+        Evaluations := Evaluations + 1;
+        IF Obj.Infeasible THEN
+            Finish := Infeasible;
+            State := 9;
+        ELSE
+            IF Obj.TMax < BestT THEN
+                BestT := Obj.TMax;
+                BestX := Xv;
+            END_IF;
+            F0 := Obj.Smooth;
+            Iter := 0;
+            Kg := 1;
+            State := 4;
+        END_IF;
+    4:  (* one component of the forward-difference gradient *)
+        Xt := Xv;
+        Xt[Kg] := Xt[Kg] + HFd;
+        Shape := F_SplineFromFree(Xt);
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Model := Model, RateLim := RateLim, P := PExp);
+        Evaluations := Evaluations + 1;
+        Gv[Kg] := (Obj.Smooth - F0) / HFd;
+        Kg := Kg + 1;
+        IF Kg > 10 THEN
+            (* BFGS update of the inverse Hessian, then the direction *)
+            Gn := 0.0;
+            FOR I := 1 TO 10 DO
+                Gn := Gn + Gv[I] * Gv[I];
+            END_FOR;
+            Gn := SQRT(Gn);
+            Sy := 0.0;
+            Yy := 0.0;
+            IF Iter > 0 THEN
+                FOR I := 1 TO 10 DO
+                    Sv[I] := Xv[I] - Xold[I];
+                    Yv[I] := Gv[I] - Gold[I];
+                    Sy := Sy + Sv[I] * Yv[I];
+                    Yy := Yy + Yv[I] * Yv[I];
+                END_FOR;
+            END_IF;
+            IF (Iter = 0) OR (Gn <= 0.0) THEN
+                FOR I := 1 TO 10 DO
+                    FOR J := 1 TO 10 DO
+                        H[I, J] := 0.0;
+                    END_FOR;
+                    IF Gn > 0.0 THEN
+                        H[I, I] := FirstStep / Gn;
+                    END_IF;
+                END_FOR;
+            ELSIF (Sy > 1.0E-300) AND (Yy > 0.0) THEN
+                IF Iter = 1 THEN
+                    FOR I := 1 TO 10 DO
+                        FOR J := 1 TO 10 DO
+                            H[I, J] := 0.0;
+                        END_FOR;
+                        H[I, I] := Sy / Yy;  (* Shanno-Phua scaling *)
+                    END_FOR;
+                END_IF;
+                YHy := 0.0;
+                FOR I := 1 TO 10 DO
+                    Hy[I] := 0.0;
+                    FOR J := 1 TO 10 DO
+                        Hy[I] := Hy[I] + H[I, J] * Yv[J];
+                    END_FOR;
+                    YHy := YHy + Yv[I] * Hy[I];
+                END_FOR;
+                FOR I := 1 TO 10 DO
+                    FOR J := 1 TO 10 DO
+                        H[I, J] := H[I, J] + (Sy + YHy) * Sv[I] * Sv[J] / (Sy * Sy)
+                                   - (Hy[I] * Sv[J] + Sv[I] * Hy[J]) / Sy;
+                    END_FOR;
+                END_FOR;
+            END_IF;
+            Slope := 0.0;
+            FOR I := 1 TO 10 DO
+                Dv[I] := 0.0;
+                FOR J := 1 TO 10 DO
+                    Dv[I] := Dv[I] - H[I, J] * Gv[J];
+                END_FOR;
+                Slope := Slope + Gv[I] * Dv[I];
+            END_FOR;
+            IF NOT (Slope < 0.0) THEN
+                (* not a descent direction: restart from the scaled gradient *)
+                Slope := 0.0;
+                FOR I := 1 TO 10 DO
+                    IF Gn > 0.0 THEN
+                        Dv[I] := -FirstStep * Gv[I] / Gn;
+                    ELSE
+                        Dv[I] := 0.0;
+                    END_IF;
+                    Slope := Slope + Gv[I] * Dv[I];
+                END_FOR;
+                Iter := 0;
+            END_IF;
+            IF NOT (Slope < 0.0) THEN
+                NextStage := TRUE;  (* zero gradient *)
+            ELSE
+                Alpha := 1.0;
+                State := 5;
+            END_IF;
+        END_IF;
+    5:  (* one trial of the backtracking (Armijo) line search *)
+        FOR I := 1 TO 10 DO
+            Xt[I] := Xv[I] + Alpha * Dv[I];
+        END_FOR;
+        Shape := F_SplineFromFree(Xt);
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Model := Model, RateLim := RateLim, P := PExp);
+        Evaluations := Evaluations + 1;
+        Ft := Obj.Smooth;
+        IF (NOT Obj.Infeasible) AND (Obj.TMax < BestT) THEN
+            BestT := Obj.TMax;
+            BestX := Xt;
+        END_IF;
+        IF (NOT Obj.Infeasible) AND (Ft <= F0 + 1.0E-4 * Alpha * Slope) THEN
+            Xold := Xv;
+            Gold := Gv;
+            Xv := Xt;
+            FPrev := F0;
+            F0 := Ft;
+            Iter := Iter + 1;
+            Kg := 1;
+            State := 4;
+            IF (Iter >= MaxIter) OR (FPrev - F0 < 1.0E-9 * F0) THEN
+                NextStage := TRUE;
+            END_IF;
+        ELSE
+            Alpha := 0.5 * Alpha;
+            IF Alpha < 1.0E-6 THEN
+                NextStage := TRUE;
+            END_IF;
+        END_IF;
+    6:  (* T on the fine grid with the best shape *)
+        Shape := F_SplineFromFree(BestX);
+        TFine := 0.0;
+        FOR K := 0 TO GC_SplineFine DO
+            Basis := F_SplineBasisAt(INT_TO_LREAL(K) / INT_TO_LREAL(GC_SplineFine));
+            Smp := F_SplineSampleAt(Tab := Tab, Basis := Basis, Prof := Shape, Model := Model, RateLim := RateLim, X := 0.0);
+            TFine := MAX(TFine, Smp.TReq);
+        END_FOR;
+        IF NOT (TFine > 0.0) THEN
+            Finish := Infeasible;
+            State := 9;
+        ELSE
+            State := 7;
+        END_IF;
+    7:  (* peaks at T *)
+        Xinv := 1.0 / TFine;
+        FOR K := 0 TO GC_SplineFine DO
+            Basis := F_SplineBasisAt(INT_TO_LREAL(K) / INT_TO_LREAL(GC_SplineFine));
+            Smp := F_SplineSampleAt(Tab := Tab, Basis := Basis, Prof := Shape, Model := Model, RateLim := RateLim, X := Xinv);
+            FOR I := 1 TO 3 DO
+                PeakTorque[I] := MAX(PeakTorque[I], Smp.Tau[I]);
+                PeakTorqueRate[I] := MAX(PeakTorqueRate[I], Smp.Rate[I]);
+            END_FOR;
+        END_FOR;
+        MotionTime := TFine;
+        Profile := Shape;
+        State := 8;
+    END_CASE;
+    IF NextStage THEN
+        IF PStage >= 3 THEN
+            State := 6;
+        ELSE
+            PStage := PStage + 1;
+            Xv := BestX;
+            State := 3;
+        END_IF;
+    END_IF;
+END_WHILE;
+
+IF State = 8 THEN
+    Busy := FALSE;
+    Done := TRUE;
+    Progress := 1.0;
+    ShownLow := NOT Execute;
+ELSIF State = 9 THEN
+    Busy := FALSE;
+    Error := TRUE;
+    ErrorID := Finish;
+    ShownLow := NOT Execute;
+ELSE
+    (* about GC_PlanNodes + 1 node steps and three stages of up to MaxIter * 12 evaluations *)
+    Progress := MIN(0.99, INT_TO_LREAL(StepsDone) / INT_TO_LREAL(GC_PlanNodes + 700));
+END_IF;
+END_FUNCTION_BLOCK

@@ -1,0 +1,224 @@
+(* ===========================================================================
+   F_SplineProfile.st - a C2 (in fact C4) time scaling s(u) of a path as a
+   clamped quintic B-spline with 16 coefficients on uniform knots (beyond the
+   thesis, issue 12; the motion laws of section 2.2 are F_MotionLaws.st).
+
+   u = t/T in [0, 1]; knots 0 (x6), 1/11, ..., 10/11, 1 (x6); S(u) is the sum
+   of Coef[k]*N_k(u).  Coef[0..2] = 0 and Coef[13..15] = 1 give S = 0, 1 and
+   dS/du = d2S/du2 = 0 at both ends: rest to rest, the acceleration (and so
+   the torque) continuous at the start and the end.  The planner is
+   FB_SplineTimeScaling (F_PlanSpline.st).
+   =========================================================================== *)
+
+TYPE
+    (* Which time scaling FB_PickPlaceTrajectory uses along its path *)
+    E_TimeProfile :
+    (
+        ProfileLaw,     (* the motion law of input Law (default: the thesis's profiles) *)
+        ProfileSpline   (* the B-spline time scaling of input Spline (issue 12) *)
+    );
+
+    (* A quintic B-spline time scaling, 16 coefficients on uniform knots *)
+    ST_SplineProfile :
+    STRUCT
+        Coef : ARRAY[0..15] OF LREAL;  (* B-spline coefficients (values of s), - *)
+    END_STRUCT;
+
+    (* The six non-zero basis functions at one u and their first three
+       derivatives: N_(Span-5+J)^(K)(u) = D[K, J] *)
+    ST_SplineBasis :
+    STRUCT
+        Span : INT;                      (* knot span, 5..15 *)
+        D    : ARRAY[0..3, 0..5] OF LREAL; (* basis values (K = 0) and derivatives (K = 1..3), - *)
+    END_STRUCT;
+END_TYPE
+
+(* F_SplineKnot - knot J (0..21) of the clamped uniform knot vector *)
+FUNCTION F_SplineKnot : LREAL
+VAR_INPUT
+    J : INT;  (* knot index, 0..21 *)
+END_VAR
+IF J <= 5 THEN
+    F_SplineKnot := 0.0;
+ELSIF J >= 16 THEN
+    F_SplineKnot := 1.0;
+ELSE
+    F_SplineKnot := INT_TO_LREAL(J - 5) / 11.0;
+END_IF;
+END_FUNCTION
+
+(* F_SplineBasisAt - the non-zero basis functions of degree 5 and their first
+   three derivatives at u (Piegl & Tiller, The NURBS Book, algorithm A2.3);
+   u is clamped to [0, 1] *)
+FUNCTION F_SplineBasisAt : ST_SplineBasis
+VAR_INPUT
+    U : LREAL;  (* normalised time t/T, - *)
+END_VAR
+VAR
+    Res : ST_SplineBasis;
+    X : LREAL;
+    Ndu : ARRAY[0..5, 0..5] OF LREAL;
+    Lft : ARRAY[0..5] OF LREAL;
+    Rgt : ARRAY[0..5] OF LREAL;
+    Aw : ARRAY[0..1, 0..5] OF LREAL;
+    J, R, K, S1, S2, Rk, Pk, J1, J2, Tmp : INT;
+    Sp : DINT;
+    Saved, Temp, Dsum, Fac : LREAL;
+END_VAR
+IF U > 0.0 THEN
+    X := U;
+ELSE
+    X := 0.0;  (* also a NaN *)
+END_IF;
+IF X > 1.0 THEN
+    X := 1.0;
+END_IF;
+Sp := TRUNC(X * 11.0);
+IF Sp > 10 THEN
+    Sp := 10;
+END_IF;
+Res.Span := 5 + DINT_TO_INT(Sp);
+Ndu[0, 0] := 1.0;
+FOR J := 1 TO 5 DO
+    Lft[J] := X - F_SplineKnot(Res.Span + 1 - J);
+    Rgt[J] := F_SplineKnot(Res.Span + J) - X;
+    Saved := 0.0;
+    FOR R := 0 TO J - 1 DO
+        Ndu[J, R] := Rgt[R + 1] + Lft[J - R];
+        Temp := Ndu[R, J - 1] / Ndu[J, R];
+        Ndu[R, J] := Saved + Rgt[R + 1] * Temp;
+        Saved := Lft[J - R] * Temp;
+    END_FOR;
+    Ndu[J, J] := Saved;
+END_FOR;
+FOR J := 0 TO 5 DO
+    Res.D[0, J] := Ndu[J, 5];
+END_FOR;
+FOR R := 0 TO 5 DO
+    S1 := 0;
+    S2 := 1;
+    Aw[0, 0] := 1.0;
+    FOR K := 1 TO 3 DO
+        Dsum := 0.0;
+        Rk := R - K;
+        Pk := 5 - K;
+        IF R >= K THEN
+            Aw[S2, 0] := Aw[S1, 0] / Ndu[Pk + 1, Rk];
+            Dsum := Aw[S2, 0] * Ndu[Rk, Pk];
+        END_IF;
+        IF Rk >= -1 THEN
+            J1 := 1;
+        ELSE
+            J1 := -Rk;
+        END_IF;
+        IF R - 1 <= Pk THEN
+            J2 := K - 1;
+        ELSE
+            J2 := 5 - R;
+        END_IF;
+        FOR J := J1 TO J2 DO
+            Aw[S2, J] := (Aw[S1, J] - Aw[S1, J - 1]) / Ndu[Pk + 1, Rk + J];
+            Dsum := Dsum + Aw[S2, J] * Ndu[Rk + J, Pk];
+        END_FOR;
+        IF R <= Pk THEN
+            Aw[S2, K] := -Aw[S1, K - 1] / Ndu[Pk + 1, R];
+            Dsum := Dsum + Aw[S2, K] * Ndu[R, Pk];
+        END_IF;
+        Res.D[K, R] := Dsum;
+        Tmp := S1;
+        S1 := S2;
+        S2 := Tmp;
+    END_FOR;
+END_FOR;
+Fac := 5.0;
+FOR K := 1 TO 3 DO
+    FOR J := 0 TO 5 DO
+        Res.D[K, J] := Res.D[K, J] * Fac;
+    END_FOR;
+    Fac := Fac * INT_TO_LREAL(5 - K);
+END_FOR;
+F_SplineBasisAt := Res;
+END_FUNCTION
+
+(* F_SplineCombine - S, dS/du, d2S/du2, d3S/du3 of the coefficients on a basis *)
+FUNCTION F_SplineCombine : ST_ProfilePoint
+VAR_IN_OUT
+    Basis : ST_SplineBasis;   (* from F_SplineBasisAt *)
+    Prof  : ST_SplineProfile; (* coefficients *)
+END_VAR
+VAR
+    Res : ST_ProfilePoint;
+    J : INT;
+    C : LREAL;
+END_VAR
+FOR J := 0 TO 5 DO
+    C := Prof.Coef[Basis.Span - 5 + J];
+    Res.S := Res.S + Basis.D[0, J] * C;
+    Res.V := Res.V + Basis.D[1, J] * C;
+    Res.A := Res.A + Basis.D[2, J] * C;
+    Res.J := Res.J + Basis.D[3, J] * C;
+END_FOR;
+F_SplineCombine := Res;
+END_FUNCTION
+
+(* F_SplineProfileAt - the time scaling at u = t/T (derivatives with respect
+   to u); outside [0, 1] (or for a NaN u) at rest at the nearest end *)
+FUNCTION F_SplineProfileAt : ST_ProfilePoint
+VAR_INPUT
+    Prof : ST_SplineProfile;  (* coefficients (from FB_SplineTimeScaling) *)
+    U    : LREAL;             (* normalised time t/T, - *)
+END_VAR
+VAR
+    Basis : ST_SplineBasis;
+    Res : ST_ProfilePoint;
+    P : ST_SplineProfile;
+END_VAR
+IF U >= 1.0 THEN
+    Res.S := Prof.Coef[15];
+ELSIF U > 0.0 THEN
+    Basis := F_SplineBasisAt(U);
+    P := Prof;
+    Res := F_SplineCombine(Basis := Basis, Prof := P);
+ELSE
+    Res.S := Prof.Coef[0];
+END_IF;
+F_SplineProfileAt := Res;
+END_FUNCTION
+
+(* F_SplineProfileValid - TRUE when the coefficients are finite, rest to rest
+   from 0 to 1 (Coef[0..2] = 0, Coef[13..15] = 1) and non-decreasing (then
+   s(u) is non-decreasing too) *)
+FUNCTION F_SplineProfileValid : BOOL
+VAR_INPUT
+    Prof : ST_SplineProfile;  (* coefficients *)
+END_VAR
+VAR
+    K : INT;
+    Ok : BOOL;
+END_VAR
+Ok := (Prof.Coef[0] = 0.0) AND (Prof.Coef[1] = 0.0) AND (Prof.Coef[2] = 0.0)
+      AND (Prof.Coef[13] = 1.0) AND (Prof.Coef[14] = 1.0) AND (Prof.Coef[15] = 1.0);
+FOR K := 1 TO 15 DO
+    Ok := Ok AND F_IsFiniteBounded(Prof.Coef[K], 2.0) AND (Prof.Coef[K] >= Prof.Coef[K - 1] - 1.0E-12);
+END_FOR;
+F_SplineProfileValid := Ok;
+END_FUNCTION
+
+(* F_EllipseAtTimeSpline - the ellipse timed by a B-spline time scaling of
+   duration T: s = S(t/T), sd = V/T, sdd = A/T^2 *)
+FUNCTION F_EllipseAtTimeSpline : ST_TrajPoint
+VAR_INPUT
+    Path : ST_EllipsePath;    (* from F_EllipsePathMake *)
+    Prof : ST_SplineProfile;  (* time scaling *)
+    T    : LREAL;             (* duration, s (> 0) *)
+    Tnow : LREAL;             (* time since P1, s *)
+END_VAR
+VAR
+    Pt  : ST_ProfilePoint;
+    Res : ST_TrajPoint;
+END_VAR
+Pt := F_SplineProfileAt(Prof, Tnow / T);
+Res := F_PlanChain(F_EllipsePoint(Path, Pt.S), Pt.V / T, Pt.A / (T * T));
+Res.U := F_PlanClampU(Tnow / T);
+F_EllipseAtTimeSpline := Res;
+END_FUNCTION
