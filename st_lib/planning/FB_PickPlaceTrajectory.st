@@ -1,7 +1,9 @@
 (* ===========================================================================
    FB_PickPlaceTrajectory - samples a pick-and-place motion every cycle
    (thesis sections 2.2, 3.4.1, 5.3): the elliptical path (eq. 3-38) or the
-   rectangle comparison path, timed by a motion law of duration Duration.
+   rectangle comparison path, timed by a motion law of duration Duration,
+   or (Profile = ProfileSpline, ellipse only) by the B-spline time scaling
+   Spline of FB_SplineTimeScaling (issue 12).
 
    Call it once per task cycle.  The rising edge of Execute latches every
    input and outputs the first point (t = 0, at P1); every later call
@@ -20,6 +22,8 @@ VAR_INPUT
     Height    : LREAL;            (* lift (ellipse: delta; rectangle: top leg above the higher end), m *)
     PathKind  : E_PickPlacePath;  (* PathEllipse or PathRectangle *)
     Law       : E_MotionLaw;      (* motion law along the path *)
+    Profile   : E_TimeProfile;    (* ProfileLaw (default: Law) or ProfileSpline (Spline, ellipse only) *)
+    Spline    : ST_SplineProfile; (* B-spline time scaling when Profile = ProfileSpline, - *)
     A         : LREAL := 0.125;   (* jerk factor a (modified sine), - *)
     Af        : LREAL := 0.5;     (* asymmetry Af (modified sine), - *)
     Duration  : LREAL;            (* motion time T, s *)
@@ -40,6 +44,8 @@ VAR
     ShownLow : BOOL;            (* Done/Error shown once with Execute FALSE *)
     LKind    : E_PickPlacePath;
     LLaw     : E_MotionLaw;
+    LProfile : E_TimeProfile;
+    LSpline  : ST_SplineProfile;
     LA, LAf, LDur, LCycle : LREAL;
     Ell      : ST_EllipsePath;
     Rect     : ST_RectPath;
@@ -50,11 +56,13 @@ END_VAR
 
 Trig(CLK := Execute);
 IF Trig.Q THEN
-    LKind := PathKind;  LLaw := Law;  LA := A;  LAf := Af;  LDur := Duration;  LCycle := CycleTime;
+    LKind := PathKind;  LLaw := Law;  LProfile := Profile;  LSpline := Spline;  LA := A;  LAf := Af;  LDur := Duration;  LCycle := CycleTime;
     Done := FALSE;  Error := FALSE;  ErrorID := E_PlanError#PlanOk;  ShownLow := FALSE;
     Ok := F_IsFiniteBounded(LDur, 1.0E3) AND (LDur > 0.0)
           AND F_IsFiniteBounded(LCycle, 1.0E3) AND (LCycle > 0.0);
-    IF LLaw = E_MotionLaw#LawModifiedSine THEN
+    IF LProfile = ProfileSpline THEN
+        Ok := Ok AND F_SplineProfileValid(LSpline) AND (LKind = PathEllipse);
+    ELSIF LLaw = E_MotionLaw#LawModifiedSine THEN
         Ok := Ok AND F_ModSineValid(LA, LAf);
     END_IF;
     IF LKind = E_PickPlacePath#PathRectangle THEN
@@ -90,7 +98,9 @@ ELSE
     RETURN;
 END_IF;
 
-IF LKind = E_PickPlacePath#PathRectangle THEN
+IF LProfile = ProfileSpline THEN
+    Pt := F_EllipseAtTimeSpline(Ell, LSpline, LDur, Elapsed);
+ELSIF LKind = E_PickPlacePath#PathRectangle THEN
     Pt := F_RectAtTime(Rect, LLaw, LA, LAf, LDur, Elapsed);
 ELSE
     Pt := F_EllipseAtTime(Ell, LLaw, LA, LAf, LDur, Elapsed);

@@ -7,10 +7,10 @@
    FB_TimeOptimalPickPlace) and |dtau/dt| <= TorqueRateMax.  Frictionless
    model (the friction parameters of Mass are not used).
 
-   Method: T(S) is the largest required T over 201 samples of u
+   Method: T(S) is the largest required T over 301 samples of u
    (F_SplineObjectiveAt, closed form per sample).  Its p-norm mean is
-   minimised over the ten free coefficients by BFGS with forward-difference
-   gradients and a backtracking line search, for P = 20, 80, 300 in turn
+   minimised over the 26 free coefficients by BFGS with its exact gradient
+   and a backtracking line search, for P = 20, 80, 300, 1000, 3000 in turn
    (continuation: a smooth stand-in that approaches the maximum); the best
    shape by the exact maximum seen is kept.  T is then recomputed on 1001
    samples (between the planner's samples the bounds hold to ~1e-4, which
@@ -18,7 +18,7 @@
 
    Background task use: each call does at most StepsPerCall steps (one
    step = one path node, the basis table, or one evaluation of a shape:
-   201 samples); StepsPerCall <= 0 runs to the end in one call.
+   301 samples, with its gradient); StepsPerCall <= 0 runs to the end in one call.
 
    PLCopen conventions as FB_TimeOptimalPickPlace: the rising edge of
    Execute latches the inputs and starts; Busy while working; then Done or
@@ -46,19 +46,18 @@ VAR_OUTPUT
     Profile     : ST_SplineProfile;  (* the time scaling S(u), for FB_PickPlaceTrajectory *)
     PeakTorque  : T_Joint3;          (* max |tau| per joint at T (1001 samples), N*m *)
     PeakTorqueRate : T_Joint3;       (* max |dtau/dt| per joint at T, N*m/s *)
-    Evaluations : INT;               (* shape evaluations (201 samples each) *)
+    Evaluations : INT;               (* shape evaluations (301 samples each) *)
 END_VAR
 VAR CONSTANT
     GC_PlanNodes : INT := 32;        (* table size, see PlanTypes.st *)
-    GC_SplineSamples : INT := 200;   (* intervals of the planner's samples *)
+    GC_SplineSamples : INT := 300;   (* intervals of the planner's samples *)
     GC_SplineFine : INT := 1000;     (* intervals of the final check *)
-    MaxIter : INT := 30;             (* BFGS iterations per stage at most *)
-    HFd : LREAL := 1.0E-6;           (* forward-difference step, - *)
+    MaxIter : INT := 400;            (* BFGS iterations per stage at most *)
     FirstStep : LREAL := 0.02;       (* length of the first step in coefficient space, - *)
 END_VAR
 VAR
     Trig    : R_TRIG;
-    State   : INT;                   (* 0 idle, 1 path table, 2 basis, 3 stage start, 4 gradient,
+    State   : INT;                   (* 0 idle, 1 path table, 2 basis, 3 stage start,
                                         5 line search, 6 final T, 7 peaks, 8 done, 9 error *)
     ShownLow : BOOL;
     Path    : ST_EllipsePath;
@@ -74,12 +73,16 @@ VAR
     Smp     : ST_SplineSample;
     Obj     : ST_SplineObjective;
     Shape   : ST_SplineProfile;
-    Xv, Xt, Xold, Gv, Gold, Dv, Sv, Yv, Hy, BestX : T_SplineFree;
-    H       : ARRAY[1..10, 1..10] OF LREAL;  (* inverse Hessian estimate *)
-    PStage  : INT;                   (* 1..3: P = 20, 80, 300 *)
-    PExp    : LREAL;
-    F0, Ft, FPrev, Slope, Alpha, BestT, Sy, Yy, YHy, Gn, TFine, U, Xinv : LREAL;
-    Kg, Iter, I, J, K : INT;
+    Xv, Xt, Xold, Gv, Gold, Gt, Dv, BestX, XCand, GCand : T_SplineFree;
+    FCand, Dd : LREAL;               (* line search: best longer step so far, slope at the trial *)
+    HaveCand, Reduced : BOOL;
+    Accept  : INT;                   (* 0 go on, 1 the trial, 2 the candidate *)
+    H       : T_SplineHess;          (* inverse Hessian estimate *)
+    PStage  : INT;                   (* 1..5: P = 20, 80, 300, 1000, 3000 *)
+    PExp    : INT;                   (* exponent of the p-norm *)
+    TRef    : LREAL;                 (* its scale, s *)
+    F0, Ft, FPrev, Slope, Alpha, BestT, TFine, U, Xinv : LREAL;
+    Iter, I, J, K : INT;
     StepsDone : INT;
     Budget  : INT;
     Finish  : E_PlanError;
@@ -175,7 +178,7 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         FOR K := 0 TO GC_SplineSamples DO
             Bt.B[K] := F_SplineBasisAt(INT_TO_LREAL(K) / INT_TO_LREAL(GC_SplineSamples));
         END_FOR;
-        FOR K := 1 TO 10 DO
+        FOR K := 1 TO 26 DO
             U := 0.0;
             FOR J := K + 3 TO K + 7 DO
                 U := U + F_SplineKnot(J);
@@ -187,16 +190,28 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         BestT := 1.0E30;
         PStage := 1;
         State := 3;
-    3:  (* start of a stage: the objective at the current point *)
+    3:  (* start of a stage: objective and gradient at the current point, first direction *)
         IF PStage = 1 THEN
-            PExp := 20.0;
+            PExp := 20;
         ELSIF PStage = 2 THEN
-            PExp := 80.0;
+            PExp := 80;
+        ELSIF PStage = 3 THEN
+            PExp := 300;
+        ELSIF PStage = 4 THEN
+            PExp := 1000;
         ELSE
-            PExp := 300.0;
+            PExp := 3000;
         END_IF;
         Shape := F_SplineFromFree(Xv);
-        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Model := Model, RateLim := RateLim, P := PExp);
+        IF PStage = 1 THEN
+            Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Model := Model,
+                                       RateLim := RateLim, PInt := 1, TRef := 1.0);
+            TRef := Obj.TMax;
+        ELSE
+            TRef := BestT;
+        END_IF;
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Model := Model,
+                                   RateLim := RateLim, PInt := PExp, TRef := TRef);
         Evaluations := Evaluations + 1;
         IF Obj.Infeasible THEN
             Finish := Infeasible;
@@ -208,123 +223,79 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             END_IF;
             F0 := Obj.Smooth;
             Iter := 0;
-            Kg := 1;
-            State := 4;
-        END_IF;
-    4:  (* one component of the forward-difference gradient *)
-        Xt := Xv;
-        Xt[Kg] := Xt[Kg] + HFd;
-        Shape := F_SplineFromFree(Xt);
-        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Model := Model, RateLim := RateLim, P := PExp);
-        Evaluations := Evaluations + 1;
-        Gv[Kg] := (Obj.Smooth - F0) / HFd;
-        Kg := Kg + 1;
-        IF Kg > 10 THEN
-            (* BFGS update of the inverse Hessian, then the direction *)
-            Gn := 0.0;
-            FOR I := 1 TO 10 DO
-                Gn := Gn + Gv[I] * Gv[I];
-            END_FOR;
-            Gn := SQRT(Gn);
-            Sy := 0.0;
-            Yy := 0.0;
-            IF Iter > 0 THEN
-                FOR I := 1 TO 10 DO
-                    Sv[I] := Xv[I] - Xold[I];
-                    Yv[I] := Gv[I] - Gold[I];
-                    Sy := Sy + Sv[I] * Yv[I];
-                    Yy := Yy + Yv[I] * Yv[I];
-                END_FOR;
-            END_IF;
-            IF (Iter = 0) OR (Gn <= 0.0) THEN
-                FOR I := 1 TO 10 DO
-                    FOR J := 1 TO 10 DO
-                        H[I, J] := 0.0;
-                    END_FOR;
-                    IF Gn > 0.0 THEN
-                        H[I, I] := FirstStep / Gn;
-                    END_IF;
-                END_FOR;
-            ELSIF (Sy > 1.0E-300) AND (Yy > 0.0) THEN
-                IF Iter = 1 THEN
-                    FOR I := 1 TO 10 DO
-                        FOR J := 1 TO 10 DO
-                            H[I, J] := 0.0;
-                        END_FOR;
-                        H[I, I] := Sy / Yy;  (* Shanno-Phua scaling *)
-                    END_FOR;
-                END_IF;
-                YHy := 0.0;
-                FOR I := 1 TO 10 DO
-                    Hy[I] := 0.0;
-                    FOR J := 1 TO 10 DO
-                        Hy[I] := Hy[I] + H[I, J] * Yv[J];
-                    END_FOR;
-                    YHy := YHy + Yv[I] * Hy[I];
-                END_FOR;
-                FOR I := 1 TO 10 DO
-                    FOR J := 1 TO 10 DO
-                        H[I, J] := H[I, J] + (Sy + YHy) * Sv[I] * Sv[J] / (Sy * Sy)
-                                   - (Hy[I] * Sv[J] + Sv[I] * Hy[J]) / Sy;
-                    END_FOR;
-                END_FOR;
-            END_IF;
-            Slope := 0.0;
-            FOR I := 1 TO 10 DO
-                Dv[I] := 0.0;
-                FOR J := 1 TO 10 DO
-                    Dv[I] := Dv[I] - H[I, J] * Gv[J];
-                END_FOR;
-                Slope := Slope + Gv[I] * Dv[I];
-            END_FOR;
-            IF NOT (Slope < 0.0) THEN
-                (* not a descent direction: restart from the scaled gradient *)
-                Slope := 0.0;
-                FOR I := 1 TO 10 DO
-                    IF Gn > 0.0 THEN
-                        Dv[I] := -FirstStep * Gv[I] / Gn;
-                    ELSE
-                        Dv[I] := 0.0;
-                    END_IF;
-                    Slope := Slope + Gv[I] * Dv[I];
-                END_FOR;
-                Iter := 0;
-            END_IF;
+            Slope := F_SplineBfgsDir(H := H, Xv := Xv, Xold := Xold, Gv := Gv, Gold := Gold, Dv := Dv,
+                                     Iter := Iter, FirstStep := FirstStep);
             IF NOT (Slope < 0.0) THEN
                 NextStage := TRUE;  (* zero gradient *)
             ELSE
                 Alpha := 1.0;
+                HaveCand := FALSE;
+                Reduced := FALSE;
                 State := 5;
             END_IF;
         END_IF;
-    5:  (* one trial of the backtracking (Armijo) line search *)
-        FOR I := 1 TO 10 DO
+    5:  (* one trial of the line search: backtracking (Armijo) from Alpha = 1, or doubling
+           while the slope at the trial is still steep (weak Wolfe condition not met) *)
+        FOR I := 1 TO 26 DO
             Xt[I] := Xv[I] + Alpha * Dv[I];
         END_FOR;
         Shape := F_SplineFromFree(Xt);
-        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Model := Model, RateLim := RateLim, P := PExp);
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gt, Model := Model,
+                                   RateLim := RateLim, PInt := PExp, TRef := TRef);
         Evaluations := Evaluations + 1;
         Ft := Obj.Smooth;
         IF (NOT Obj.Infeasible) AND (Obj.TMax < BestT) THEN
             BestT := Obj.TMax;
             BestX := Xt;
         END_IF;
-        IF (NOT Obj.Infeasible) AND (Ft <= F0 + 1.0E-4 * Alpha * Slope) THEN
+        Accept := 0;
+        IF (NOT Obj.Infeasible) AND (Ft <= F0 + 1.0E-4 * Alpha * Slope) AND ((NOT HaveCand) OR (Ft < FCand)) THEN
+            Dd := 0.0;
+            FOR I := 1 TO 26 DO
+                Dd := Dd + Gt[I] * Dv[I];
+            END_FOR;
+            IF (Dd < 0.9 * Slope) AND (NOT Reduced) AND (Alpha < 1000.0) THEN
+                HaveCand := TRUE;
+                XCand := Xt;
+                GCand := Gt;
+                FCand := Ft;
+                Alpha := 2.0 * Alpha;
+            ELSE
+                Accept := 1;
+            END_IF;
+        ELSIF HaveCand THEN
+            Accept := 2;
+        ELSE
+            Alpha := 0.5 * Alpha;
+            Reduced := TRUE;
+            IF Alpha < 1.0E-6 THEN
+                NextStage := TRUE;
+            END_IF;
+        END_IF;
+        IF Accept > 0 THEN
+            IF Accept = 2 THEN
+                Xt := XCand;
+                Gt := GCand;
+                Ft := FCand;
+            END_IF;
             Xold := Xv;
             Gold := Gv;
             Xv := Xt;
+            Gv := Gt;
             FPrev := F0;
             F0 := Ft;
             Iter := Iter + 1;
-            Kg := 1;
-            State := 4;
+            Alpha := 1.0;
+            HaveCand := FALSE;
+            Reduced := FALSE;
             IF (Iter >= MaxIter) OR (FPrev - F0 < 1.0E-9 * F0) THEN
                 NextStage := TRUE;
-            END_IF;
-        ELSE
-            Alpha := 0.5 * Alpha;
-            IF Alpha < 1.0E-6 THEN
-                NextStage := TRUE;
+            ELSE
+                Slope := F_SplineBfgsDir(H := H, Xv := Xv, Xold := Xold, Gv := Gv, Gold := Gold, Dv := Dv,
+                                         Iter := Iter, FirstStep := FirstStep);
+                IF NOT (Slope < 0.0) THEN
+                    NextStage := TRUE;
+                END_IF;
             END_IF;
         END_IF;
     6:  (* T on the fine grid with the best shape *)
@@ -332,7 +303,8 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         TFine := 0.0;
         FOR K := 0 TO GC_SplineFine DO
             Basis := F_SplineBasisAt(INT_TO_LREAL(K) / INT_TO_LREAL(GC_SplineFine));
-            Smp := F_SplineSampleAt(Tab := Tab, Basis := Basis, Prof := Shape, Model := Model, RateLim := RateLim, X := 0.0);
+            Smp := F_SplineSampleAt(Tab := Tab, Basis := Basis, Prof := Shape, Model := Model, RateLim := RateLim,
+                                    X := 0.0, TRef := 0.0, PInt := 1);
             TFine := MAX(TFine, Smp.TReq);
         END_FOR;
         IF NOT (TFine > 0.0) THEN
@@ -345,7 +317,8 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         Xinv := 1.0 / TFine;
         FOR K := 0 TO GC_SplineFine DO
             Basis := F_SplineBasisAt(INT_TO_LREAL(K) / INT_TO_LREAL(GC_SplineFine));
-            Smp := F_SplineSampleAt(Tab := Tab, Basis := Basis, Prof := Shape, Model := Model, RateLim := RateLim, X := Xinv);
+            Smp := F_SplineSampleAt(Tab := Tab, Basis := Basis, Prof := Shape, Model := Model, RateLim := RateLim,
+                                    X := Xinv, TRef := 0.0, PInt := 1);
             FOR I := 1 TO 3 DO
                 PeakTorque[I] := MAX(PeakTorque[I], Smp.Tau[I]);
                 PeakTorqueRate[I] := MAX(PeakTorqueRate[I], Smp.Rate[I]);
@@ -356,7 +329,7 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         State := 8;
     END_CASE;
     IF NextStage THEN
-        IF PStage >= 3 THEN
+        IF PStage >= 5 THEN
             State := 6;
         ELSE
             PStage := PStage + 1;
@@ -377,7 +350,7 @@ ELSIF State = 9 THEN
     ErrorID := Finish;
     ShownLow := NOT Execute;
 ELSE
-    (* about GC_PlanNodes + 1 node steps and three stages of up to MaxIter * 12 evaluations *)
-    Progress := MIN(0.99, INT_TO_LREAL(StepsDone) / INT_TO_LREAL(GC_PlanNodes + 700));
+    (* about GC_PlanNodes + 1 node steps and some 200 evaluations *)
+    Progress := MIN(0.99, INT_TO_LREAL(StepsDone) / INT_TO_LREAL(GC_PlanNodes + 250));
 END_IF;
 END_FUNCTION_BLOCK

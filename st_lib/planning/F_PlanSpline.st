@@ -14,16 +14,26 @@
    the sum); the smallest T of a shape S is the largest over the samples.
    The path table is the one of the thesis's search (ST_PlanPathTable,
    32 cubic pieces in s); its cubics also give the derivatives in s.
+   The planner descends a smooth stand-in of that largest T, the p-norm
+   F = TRef*(SUM(((T_c/TRef)^P)/M)^(1/P) over every torque and torque-rate
+   bound c of every joint and sample (M = 301 samples, TRef a scale), with
+   its exact gradient in the free coefficients: dF/dT_c =
+   (F/SUM)*(T_c/TRef)^(P-1)/TRef, and dT_c/dCoef from the derivatives of the
+   bound in (S, S', S'', S''') times the basis.  Speed and acceleration are
+   far from binding on the thesis robot (<= 30 % of T): they enter TMax only.
    =========================================================================== *)
 
 TYPE
-    (* The ten free coefficients Coef[3..12] of a shape *)
-    T_SplineFree : ARRAY[1..10] OF LREAL;
+    (* The 26 free coefficients Coef[3..28] of a shape *)
+    T_SplineFree : ARRAY[1..26] OF LREAL;
 
-    (* Basis functions of the planner's samples u = K/200 (K = 0..200) *)
+    (* Inverse-Hessian estimate of the planner's BFGS *)
+    T_SplineHess : ARRAY[1..26, 1..26] OF LREAL;
+
+    (* Basis functions of the planner's samples u = K/300 (K = 0..300) *)
     ST_SplineBasisTable :
     STRUCT
-        B : ARRAY[0..200] OF ST_SplineBasis;  (* basis at sample K *)
+        B : ARRAY[0..300] OF ST_SplineBasis;  (* basis at sample K *)
     END_STRUCT;
 
     (* One sample of a shape: the smallest T it allows, and (at a given T)
@@ -35,6 +45,11 @@ TYPE
         Tau        : T_Joint3;  (* |tau| per joint at the given T, N*m *)
         Rate       : T_Joint3;  (* |dtau/dt| per joint at the given T, N*m/s *)
         Sd         : LREAL;     (* dS/du, - *)
+        PSum       : LREAL;     (* sum of (T_c/TRef)^P over the bounds c of the sample, - *)
+        GS         : LREAL;     (* sum of (T_c/TRef)^(P-1)/TRef*dT_c/dS, 1/s * s = - *)
+        G1         : LREAL;     (* the same for dT_c/dS', - *)
+        G2         : LREAL;     (* the same for dT_c/dS'', - *)
+        G3         : LREAL;     (* the same for dT_c/dS''', - *)
     END_STRUCT;
 
     (* Smooth and exact maximum of the required T over the samples *)
@@ -59,6 +74,8 @@ VAR_INPUT
     Model   : ST_PlanModel;  (* bounds of torque, speed, acceleration (friction unused) *)
     RateLim : LREAL;         (* bound of |dtau/dt|, N*m/s *)
     X       : LREAL;         (* > 0: also Tau and Rate at T = 1/X, 1/s *)
+    TRef    : LREAL;         (* > 0: also PSum and the G sums with this scale, s *)
+    PInt    : INT;           (* exponent P of the p-norm, 1..1000 *)
 END_VAR
 VAR CONSTANT
     GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
@@ -67,6 +84,7 @@ VAR
     Res : ST_SplineSample;
     Pt : ST_ProfilePoint;
     Y, Tl, S, S1, S2, S3, Ms, Cs, Ns, Q1, Q2, Dms, Dcs, Dns, Aq, Up, Dn, Tr, R3, R1, Tn, Fv, Dv : LREAL;
+    D2ms, D2cs, D2ns, Nl, Tc, Dq, Sg3, Sg1, Das, Wp, Wg, Cap : LREAL;
     B : DINT;
     I, It : INT;
 END_VAR
@@ -88,6 +106,8 @@ ELSIF B > INT_TO_DINT(GC_PlanNodes) - 2 THEN
     B := INT_TO_DINT(GC_PlanNodes) - 2;
 END_IF;
 Tl := Y - DINT_TO_LREAL(B);
+Nl := INT_TO_LREAL(GC_PlanNodes);
+Cap := 1.0 + 500.0 / INT_TO_LREAL(MAX(PInt, 1));  (* Cap^P < 1e217: no overflow *)
 FOR I := 1 TO 3 DO
     Ms := Tab.Row[B].Ms[I, 0] + Tl * (Tab.Row[B].Ms[I, 1] + Tl * (Tab.Row[B].Ms[I, 2] + Tl * Tab.Row[B].Ms[I, 3]));
     Cs := Tab.Row[B].Cs[I, 0] + Tl * (Tab.Row[B].Cs[I, 1] + Tl * (Tab.Row[B].Cs[I, 2] + Tl * Tab.Row[B].Cs[I, 3]));
@@ -98,30 +118,59 @@ FOR I := 1 TO 3 DO
     Dms := (Tab.Row[B].Ms[I, 1] + Tl * (2.0 * Tab.Row[B].Ms[I, 2] + 3.0 * Tl * Tab.Row[B].Ms[I, 3])) * INT_TO_LREAL(GC_PlanNodes);
     Dcs := (Tab.Row[B].Cs[I, 1] + Tl * (2.0 * Tab.Row[B].Cs[I, 2] + 3.0 * Tl * Tab.Row[B].Cs[I, 3])) * INT_TO_LREAL(GC_PlanNodes);
     Dns := (Tab.Row[B].Ns[I, 1] + Tl * (2.0 * Tab.Row[B].Ns[I, 2] + 3.0 * Tl * Tab.Row[B].Ns[I, 3])) * INT_TO_LREAL(GC_PlanNodes);
-    (* torque: Aq*x^2 + Ns within +-TauLim *)
+    D2ms := (2.0 * Tab.Row[B].Ms[I, 2] + 6.0 * Tl * Tab.Row[B].Ms[I, 3]) * Nl * Nl;
+    D2cs := (2.0 * Tab.Row[B].Cs[I, 2] + 6.0 * Tl * Tab.Row[B].Cs[I, 3]) * Nl * Nl;
+    D2ns := (2.0 * Tab.Row[B].Ns[I, 2] + 6.0 * Tl * Tab.Row[B].Ns[I, 3]) * Nl * Nl;
+    (* torque: Aq*x^2 + Ns within +-TauLim; T = SQRT(Aq/Up) or SQRT(-Aq/Dn) *)
     Aq := Ms * S2 + Cs * S1 * S1;
+    Das := Dms * S2 + Dcs * S1 * S1;  (* dAq/dS *)
     Up := Model.TauLim - Ns;
     Dn := Model.TauLim + Ns;
     IF (Up <= 0.0) OR (Dn <= 0.0) THEN
         Res.Infeasible := TRUE;
     ELSIF Aq > 0.0 THEN
-        Res.TReq := MAX(Res.TReq, SQRT(Aq / Up));
-    ELSE
-        Res.TReq := MAX(Res.TReq, SQRT(-Aq / Dn));
-    END_IF;
-    (* joint speed and acceleration *)
-    Res.TReq := MAX(Res.TReq, ABS(Q1 * S1) / Model.VelLim);
-    Res.TReq := MAX(Res.TReq, SQRT(ABS(Q1 * S2 + Q2 * S1 * S1) / Model.AccLim));
-    (* torque rate: RateLim*T^3 - R1*T^2 - R3 = 0, Newton from above (convex, increasing) *)
-    R3 := ABS(Dms * S1 * S2 + Ms * S3 + Dcs * S1 * S1 * S1 + 2.0 * Cs * S1 * S2);
-    R1 := ABS(Dns * S1);
-    IF R3 + R1 > 0.0 THEN
-        IF R3 > 0.0 THEN
-            Tn := EXP(LN(R3 / RateLim) / 3.0) + R1 / RateLim;
-        ELSE
-            Tn := R1 / RateLim;
+        Tc := SQRT(Aq / Up);
+        Res.TReq := MAX(Res.TReq, Tc);
+        IF TRef > 0.0 THEN
+            Wp := F_SplinePowInt(MIN(Tc / TRef, Cap), PInt - 1);
+            Res.PSum := Res.PSum + Wp * Tc / TRef;
+            Wg := Wp / (TRef * 2.0 * Tc);
+            Res.GS := Res.GS + Wg * (Das / Up + Aq * Dns / (Up * Up));
+            Res.G1 := Res.G1 + Wg * 2.0 * Cs * S1 / Up;
+            Res.G2 := Res.G2 + Wg * Ms / Up;
         END_IF;
-        FOR It := 1 TO 6 DO
+    ELSIF Aq < 0.0 THEN
+        Tc := SQRT(-Aq / Dn);
+        Res.TReq := MAX(Res.TReq, Tc);
+        IF TRef > 0.0 THEN
+            Wp := F_SplinePowInt(MIN(Tc / TRef, Cap), PInt - 1);
+            Res.PSum := Res.PSum + Wp * Tc / TRef;
+            Wg := Wp / (TRef * 2.0 * Tc);
+            Res.GS := Res.GS + Wg * (-Das / Dn + Aq * Dns / (Dn * Dn));
+            Res.G1 := Res.G1 - Wg * 2.0 * Cs * S1 / Dn;
+            Res.G2 := Res.G2 - Wg * Ms / Dn;
+        END_IF;
+    END_IF;
+    (* joint speed and acceleration (far from binding on the thesis robot: TReq only) *)
+    Res.TReq := MAX(Res.TReq, MAX(ABS(Q1 * S1) / Model.VelLim, SQRT(ABS(Q1 * S2 + Q2 * S1 * S1) / Model.AccLim)));
+    (* torque rate: RateLim*T^3 - |R1|*T^2 - |R3| = 0, Newton from above (convex, increasing) *)
+    R3 := Dms * S1 * S2 + Ms * S3 + Dcs * S1 * S1 * S1 + 2.0 * Cs * S1 * S2;
+    R1 := Dns * S1;
+    IF R3 >= 0.0 THEN
+        Sg3 := 1.0;
+    ELSE
+        Sg3 := -1.0;
+    END_IF;
+    IF R1 >= 0.0 THEN
+        Sg1 := 1.0;
+    ELSE
+        Sg1 := -1.0;
+    END_IF;
+    R3 := ABS(R3);
+    R1 := ABS(R1);
+    IF R3 > 0.0 THEN
+        Tn := EXP(LN(R3 / RateLim) / 3.0) + R1 / RateLim;
+        FOR It := 1 TO 3 DO
             Fv := (RateLim * Tn - R1) * Tn * Tn - R3;
             Dv := (3.0 * RateLim * Tn - 2.0 * R1) * Tn;
             IF Dv > 0.0 THEN
@@ -129,6 +178,17 @@ FOR I := 1 TO 3 DO
             END_IF;
         END_FOR;
         Res.TReq := MAX(Res.TReq, Tn);
+        IF (TRef > 0.0) AND (Dv > 0.0) THEN
+            (* implicit: dT = (dR3 + T^2*dR1)/(3*RateLim*T^2 - 2*R1*T) *)
+            Wp := F_SplinePowInt(MIN(Tn / TRef, Cap), PInt - 1);
+            Res.PSum := Res.PSum + Wp * Tn / TRef;
+            Dq := Wp / (TRef * Dv);
+            Res.GS := Res.GS + Dq * (Sg3 * (D2ms * S1 * S2 + Dms * S3 + D2cs * S1 * S1 * S1 + 2.0 * Dcs * S1 * S2)
+                                     + Tn * Tn * Sg1 * D2ns * S1);
+            Res.G1 := Res.G1 + Dq * (Sg3 * (Dms * S2 + 3.0 * Dcs * S1 * S1 + 2.0 * Cs * S2) + Tn * Tn * Sg1 * Dns);
+            Res.G2 := Res.G2 + Dq * Sg3 * (Dms * S1 + 2.0 * Cs * S1);
+            Res.G3 := Res.G3 + Dq * Sg3 * Ms;
+        END_IF;
     END_IF;
     IF X > 0.0 THEN
         Res.Tau[I] := ABS(Aq * X * X + Ns);
@@ -139,66 +199,192 @@ END_FOR;
 F_SplineSampleAt := Res;
 END_FUNCTION
 
-(* F_SplineObjectiveAt - over the 201 planner samples: the largest required T
-   and its p-norm mean (MEAN((T_k/TMax)^P))^(1/P)*TMax, a smooth stand-in
-   for the maximum that the planner descends *)
+(* F_SplineObjectiveAt - over the 301 planner samples: the largest required T
+   and the p-norm F = TRef*(SUM((T_c/TRef)^P)/301)^(1/P) over every torque
+   and torque-rate bound, a smooth stand-in for the maximum that the planner
+   descends, with its gradient in the free coefficients *)
 FUNCTION F_SplineObjectiveAt : ST_SplineObjective
 VAR_IN_OUT
     Tab   : ST_PlanPathTable;     (* finished path table *)
     Bt    : ST_SplineBasisTable;  (* basis at the samples *)
     Prof  : ST_SplineProfile;     (* shape *)
+    Grad  : T_SplineFree;         (* dF/dCoef[3..28], s *)
 END_VAR
 VAR_INPUT
-    Model   : ST_PlanModel;  (* bounds (derated) *)
-    RateLim : LREAL;         (* bound of |dtau/dt|, N*m/s *)
-    P       : LREAL;         (* exponent of the p-norm, - *)
+    Model    : ST_PlanModel;  (* bounds (derated) *)
+    RateLim  : LREAL;         (* bound of |dtau/dt|, N*m/s *)
+    PInt     : INT;           (* exponent of the p-norm, - *)
+    TRef     : LREAL;         (* scale (about the expected T), s *)
 END_VAR
 VAR CONSTANT
-    GC_SplineSamples : INT := 200;  (* intervals of the planner's samples *)
+    GC_SplineSamples : INT := 300;  (* intervals of the planner's samples *)
 END_VAR
 VAR
     Res : ST_SplineObjective;
-    Req : ARRAY[0..200] OF LREAL;
     Smp : ST_SplineSample;
-    K : INT;
-    Sum, Ratio : LREAL;
+    K, J, C : INT;
+    Sum, Gc, Fac : LREAL;
 END_VAR
+FOR K := 1 TO 26 DO
+    Grad[K] := 0.0;
+END_FOR;
+Sum := 0.0;
 FOR K := 0 TO GC_SplineSamples DO
-    Smp := F_SplineSampleAt(Tab := Tab, Basis := Bt.B[K], Prof := Prof, Model := Model, RateLim := RateLim, X := 0.0);
-    Req[K] := Smp.TReq;
+    Smp := F_SplineSampleAt(Tab := Tab, Basis := Bt.B[K], Prof := Prof, Model := Model, RateLim := RateLim,
+                            X := 0.0, TRef := TRef, PInt := PInt);
     Res.TMax := MAX(Res.TMax, Smp.TReq);
+    Sum := Sum + Smp.PSum;
     IF Smp.Infeasible THEN
         Res.Infeasible := TRUE;
     END_IF;
-END_FOR;
-Sum := 0.0;
-IF Res.TMax > 0.0 THEN
-    FOR K := 0 TO GC_SplineSamples DO
-        Ratio := Req[K] / Res.TMax;
-        IF Ratio > 0.02 THEN
-            Sum := Sum + EXP(P * LN(Ratio));
+    FOR J := 0 TO 5 DO
+        C := Bt.B[K].Span - 5 + J;
+        IF (C >= 3) AND (C <= 28) THEN
+            Gc := Smp.GS * Bt.B[K].D[0, J] + Smp.G1 * Bt.B[K].D[1, J]
+                  + Smp.G2 * Bt.B[K].D[2, J] + Smp.G3 * Bt.B[K].D[3, J];
+            Grad[C - 2] := Grad[C - 2] + Gc;
         END_IF;
     END_FOR;
-    Res.Smooth := Res.TMax * EXP(LN(Sum / INT_TO_LREAL(GC_SplineSamples + 1)) / P);
+END_FOR;
+IF Sum > 0.0 THEN
+    Res.Smooth := TRef * EXP(LN(Sum / INT_TO_LREAL(GC_SplineSamples + 1)) / INT_TO_LREAL(PInt));
+    Fac := Res.Smooth / Sum;
+    FOR K := 1 TO 26 DO
+        Grad[K] := Grad[K] * Fac;
+    END_FOR;
 END_IF;
 F_SplineObjectiveAt := Res;
 END_FUNCTION
 
-(* F_SplineFromFree - the coefficients of a shape from its ten free ones
-   (Coef[3..12]; the ends are fixed at rest) *)
+(* F_SplinePowInt - X^N for N >= 0 by repeated squaring *)
+FUNCTION F_SplinePowInt : LREAL
+VAR_INPUT
+    X : LREAL;  (* base, - *)
+    N : INT;    (* exponent, >= 0 *)
+END_VAR
+VAR
+    R, B : LREAL;
+    E : INT;
+END_VAR
+R := 1.0;
+B := X;
+E := N;
+WHILE E > 0 DO
+    IF (E MOD 2) = 1 THEN
+        R := R * B;
+    END_IF;
+    B := B * B;
+    E := E / 2;
+END_WHILE;
+F_SplinePowInt := R;
+END_FUNCTION
+
+(* F_SplineBfgsDir - BFGS: updates the inverse-Hessian estimate H with the
+   last step (Iter > 0) and returns the slope G.D of the new direction D =
+   -H*G; restarts from a scaled gradient step when that is not a descent
+   direction (the slope is 0 only for a zero gradient) *)
+FUNCTION F_SplineBfgsDir : LREAL
+VAR_IN_OUT
+    H    : T_SplineHess;  (* inverse-Hessian estimate *)
+    Xv   : T_SplineFree;  (* current point *)
+    Xold : T_SplineFree;  (* previous point *)
+    Gv   : T_SplineFree;  (* gradient at Xv *)
+    Gold : T_SplineFree;  (* gradient at Xold *)
+    Dv   : T_SplineFree;  (* direction (output) *)
+END_VAR
+VAR_INPUT
+    Iter      : INT;    (* accepted steps of this stage so far *)
+    FirstStep : LREAL;  (* length of a gradient step, - *)
+END_VAR
+VAR
+    Sv, Yv, Hy : T_SplineFree;
+    I, J : INT;
+    Gn, Sy, Yy, YHy, Slope : LREAL;
+END_VAR
+Gn := 0.0;
+FOR I := 1 TO 26 DO
+    Gn := Gn + Gv[I] * Gv[I];
+END_FOR;
+Gn := SQRT(Gn);
+Sy := 0.0;
+Yy := 0.0;
+IF Iter > 0 THEN
+    FOR I := 1 TO 26 DO
+        Sv[I] := Xv[I] - Xold[I];
+        Yv[I] := Gv[I] - Gold[I];
+        Sy := Sy + Sv[I] * Yv[I];
+        Yy := Yy + Yv[I] * Yv[I];
+    END_FOR;
+END_IF;
+IF (Iter = 0) OR (Gn <= 0.0) THEN
+    FOR I := 1 TO 26 DO
+        FOR J := 1 TO 26 DO
+            H[I, J] := 0.0;
+        END_FOR;
+        IF Gn > 0.0 THEN
+            H[I, I] := FirstStep / Gn;
+        END_IF;
+    END_FOR;
+ELSIF (Sy > 1.0E-300) AND (Yy > 0.0) THEN
+    IF Iter = 1 THEN
+        FOR I := 1 TO 26 DO
+            FOR J := 1 TO 26 DO
+                H[I, J] := 0.0;
+            END_FOR;
+            H[I, I] := Sy / Yy;  (* Shanno-Phua scaling *)
+        END_FOR;
+    END_IF;
+    YHy := 0.0;
+    FOR I := 1 TO 26 DO
+        Hy[I] := 0.0;
+        FOR J := 1 TO 26 DO
+            Hy[I] := Hy[I] + H[I, J] * Yv[J];
+        END_FOR;
+        YHy := YHy + Yv[I] * Hy[I];
+    END_FOR;
+    FOR I := 1 TO 26 DO
+        FOR J := 1 TO 26 DO
+            H[I, J] := H[I, J] + (Sy + YHy) * Sv[I] * Sv[J] / (Sy * Sy) - (Hy[I] * Sv[J] + Sv[I] * Hy[J]) / Sy;
+        END_FOR;
+    END_FOR;
+END_IF;
+Slope := 0.0;
+FOR I := 1 TO 26 DO
+    Dv[I] := 0.0;
+    FOR J := 1 TO 26 DO
+        Dv[I] := Dv[I] - H[I, J] * Gv[J];
+    END_FOR;
+    Slope := Slope + Gv[I] * Dv[I];
+END_FOR;
+IF NOT (Slope < 0.0) THEN
+    Slope := 0.0;
+    FOR I := 1 TO 26 DO
+        IF Gn > 0.0 THEN
+            Dv[I] := -FirstStep * Gv[I] / Gn;
+        ELSE
+            Dv[I] := 0.0;
+        END_IF;
+        Slope := Slope + Gv[I] * Dv[I];
+    END_FOR;
+END_IF;
+F_SplineBfgsDir := Slope;
+END_FUNCTION
+
+(* F_SplineFromFree - the coefficients of a shape from its 26 free ones
+   (Coef[3..28]; the ends are fixed at rest) *)
 FUNCTION F_SplineFromFree : ST_SplineProfile
 VAR_INPUT
-    Free : T_SplineFree;  (* Coef[3..12], - *)
+    Free : T_SplineFree;  (* Coef[3..28], - *)
 END_VAR
 VAR
     Res : ST_SplineProfile;
     K : INT;
 END_VAR
-FOR K := 1 TO 10 DO
+FOR K := 1 TO 26 DO
     Res.Coef[K + 2] := Free[K];
 END_FOR;
-Res.Coef[13] := 1.0;
-Res.Coef[14] := 1.0;
-Res.Coef[15] := 1.0;
+Res.Coef[29] := 1.0;
+Res.Coef[30] := 1.0;
+Res.Coef[31] := 1.0;
 F_SplineFromFree := Res;
 END_FUNCTION

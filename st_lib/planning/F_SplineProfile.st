@@ -1,10 +1,10 @@
 (* ===========================================================================
    F_SplineProfile.st - a C2 (in fact C4) time scaling s(u) of a path as a
-   clamped quintic B-spline with 16 coefficients on uniform knots (beyond the
-   thesis, issue 12; the motion laws of section 2.2 are F_MotionLaws.st).
+   clamped quintic B-spline with 32 coefficients on 27 uniform knot intervals
+   (beyond the thesis, issue 12; the motion laws of section 2.2 are F_MotionLaws.st).
 
-   u = t/T in [0, 1]; knots 0 (x6), 1/11, ..., 10/11, 1 (x6); S(u) is the sum
-   of Coef[k]*N_k(u).  Coef[0..2] = 0 and Coef[13..15] = 1 give S = 0, 1 and
+   u = t/T in [0, 1]; knots 0 (x6), 1/27, ..., 26/27, 1 (x6); S(u) is the sum
+   of Coef[k]*N_k(u).  Coef[0..2] = 0 and Coef[29..31] = 1 give S = 0, 1 and
    dS/du = d2S/du2 = 0 at both ends: rest to rest, the acceleration (and so
    the torque) continuous at the start and the end.  The planner is
    FB_SplineTimeScaling (F_PlanSpline.st).
@@ -18,32 +18,32 @@ TYPE
         ProfileSpline   (* the B-spline time scaling of input Spline (issue 12) *)
     );
 
-    (* A quintic B-spline time scaling, 16 coefficients on uniform knots *)
+    (* A quintic B-spline time scaling, 32 coefficients on uniform knots *)
     ST_SplineProfile :
     STRUCT
-        Coef : ARRAY[0..15] OF LREAL;  (* B-spline coefficients (values of s), - *)
+        Coef : ARRAY[0..31] OF LREAL;  (* B-spline coefficients (values of s), - *)
     END_STRUCT;
 
     (* The six non-zero basis functions at one u and their first three
        derivatives: N_(Span-5+J)^(K)(u) = D[K, J] *)
     ST_SplineBasis :
     STRUCT
-        Span : INT;                      (* knot span, 5..15 *)
+        Span : INT;                      (* knot span, 5..31 *)
         D    : ARRAY[0..3, 0..5] OF LREAL; (* basis values (K = 0) and derivatives (K = 1..3), - *)
     END_STRUCT;
 END_TYPE
 
-(* F_SplineKnot - knot J (0..21) of the clamped uniform knot vector *)
+(* F_SplineKnot - knot J (0..37) of the clamped uniform knot vector *)
 FUNCTION F_SplineKnot : LREAL
 VAR_INPUT
-    J : INT;  (* knot index, 0..21 *)
+    J : INT;  (* knot index, 0..37 *)
 END_VAR
 IF J <= 5 THEN
     F_SplineKnot := 0.0;
-ELSIF J >= 16 THEN
+ELSIF J >= 32 THEN
     F_SplineKnot := 1.0;
 ELSE
-    F_SplineKnot := INT_TO_LREAL(J - 5) / 11.0;
+    F_SplineKnot := INT_TO_LREAL(J - 5) / 27.0;
 END_IF;
 END_FUNCTION
 
@@ -73,9 +73,9 @@ END_IF;
 IF X > 1.0 THEN
     X := 1.0;
 END_IF;
-Sp := TRUNC(X * 11.0);
-IF Sp > 10 THEN
-    Sp := 10;
+Sp := TRUNC(X * 27.0);
+IF Sp > 26 THEN
+    Sp := 26;
 END_IF;
 Res.Span := 5 + DINT_TO_INT(Sp);
 Ndu[0, 0] := 1.0;
@@ -174,7 +174,7 @@ VAR
     P : ST_SplineProfile;
 END_VAR
 IF U >= 1.0 THEN
-    Res.S := Prof.Coef[15];
+    Res.S := Prof.Coef[31];
 ELSIF U > 0.0 THEN
     Basis := F_SplineBasisAt(U);
     P := Prof;
@@ -186,8 +186,7 @@ F_SplineProfileAt := Res;
 END_FUNCTION
 
 (* F_SplineProfileValid - TRUE when the coefficients are finite, rest to rest
-   from 0 to 1 (Coef[0..2] = 0, Coef[13..15] = 1) and non-decreasing (then
-   s(u) is non-decreasing too) *)
+   from 0 to 1 (Coef[0..2] = 0, Coef[29..31] = 1) and within [-0.5, 1.5] *)
 FUNCTION F_SplineProfileValid : BOOL
 VAR_INPUT
     Prof : ST_SplineProfile;  (* coefficients *)
@@ -197,9 +196,9 @@ VAR
     Ok : BOOL;
 END_VAR
 Ok := (Prof.Coef[0] = 0.0) AND (Prof.Coef[1] = 0.0) AND (Prof.Coef[2] = 0.0)
-      AND (Prof.Coef[13] = 1.0) AND (Prof.Coef[14] = 1.0) AND (Prof.Coef[15] = 1.0);
-FOR K := 1 TO 15 DO
-    Ok := Ok AND F_IsFiniteBounded(Prof.Coef[K], 2.0) AND (Prof.Coef[K] >= Prof.Coef[K - 1] - 1.0E-12);
+      AND (Prof.Coef[29] = 1.0) AND (Prof.Coef[30] = 1.0) AND (Prof.Coef[31] = 1.0);
+FOR K := 3 TO 28 DO
+    Ok := Ok AND F_IsFiniteBounded(Prof.Coef[K] - 0.5, 1.0);
 END_FOR;
 F_SplineProfileValid := Ok;
 END_FUNCTION
