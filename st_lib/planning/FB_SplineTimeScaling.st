@@ -10,7 +10,7 @@
    Method: T(S) is the largest required T over 301 samples of u
    (F_SplineObjectiveAt, closed form per sample).  Its p-norm mean is
    minimised over the 26 free coefficients by BFGS with its exact gradient
-   and a backtracking line search, for P = 20, 80, 300, 1000, 3000 in turn
+   and a backtracking line search, for P = 20, 80, 300, 1000, 3000, 10000 in turn
    (continuation: a smooth stand-in that approaches the maximum); the best
    shape by the exact maximum seen is kept.  T is then recomputed on 1001
    samples (between the planner's samples the bounds hold to ~1e-4, which
@@ -78,7 +78,7 @@ VAR
     HaveCand, Reduced : BOOL;
     Accept  : INT;                   (* 0 go on, 1 the trial, 2 the candidate *)
     H       : T_SplineHess;          (* inverse Hessian estimate *)
-    PStage  : INT;                   (* 1..5: P = 20, 80, 300, 1000, 3000 *)
+    PStage  : INT;                   (* 1..6: P = 20, 80, 300, 1000, 3000, 10000 *)
     PExp    : INT;                   (* exponent of the p-norm *)
     TRef    : LREAL;                 (* its scale, s *)
     F0, Ft, FPrev, Slope, Alpha, BestT, TFine, U, Xinv : LREAL;
@@ -199,8 +199,10 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             PExp := 300;
         ELSIF PStage = 4 THEN
             PExp := 1000;
-        ELSE
+        ELSIF PStage = 5 THEN
             PExp := 3000;
+        ELSE
+            PExp := 10000;
         END_IF;
         Shape := F_SplineFromFree(Xv);
         IF PStage = 1 THEN
@@ -329,7 +331,7 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         State := 8;
     END_CASE;
     IF NextStage THEN
-        IF PStage >= 5 THEN
+        IF PStage >= 6 THEN
             State := 6;
         ELSE
             PStage := PStage + 1;

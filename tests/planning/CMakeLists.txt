@@ -9,6 +9,13 @@ target_compile_options(test_planning PRIVATE -O2)
 gtest_discover_tests(test_planning TEST_PREFIX "planning." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300)
 
+# Issue 12: the B-spline time scaling (FB_SplineTimeScaling) against the goals, every limit checked on a
+# 4000-point grid with the independent model of sim/.
+add_executable(test_spline test_spline.cpp)
+target_link_libraries(test_spline PRIVATE deltaplc_st deltaplc_st_eigen deltaplc_sim GTest::gtest_main)
+target_compile_options(test_spline PRIVATE -O2)
+gtest_discover_tests(test_spline TEST_PREFIX "planning." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 # T / T_bound against TOPP-RA (PyPI toppra 0.6.x in a venv under the build folder, see
 # run_toppra.sh and requirements.txt); the coefficients come from `deltaplc plan --export-coef`.
 add_test(NAME planning.toppra_bound
