@@ -10,8 +10,8 @@
      qd = Q1*S'*x,  qdd = (Q1*S'' + Q2*S'^2)*x^2
    (Ms_s = dMs/ds, ...).  For one sample, the smallest T meeting each bound
    is closed form (torque, speed, acceleration) or the root of a monotone
-   cubic (torque rate, |R3|/T^3 + |R1|/T <= RateMax, a conservative bound of
-   the sum); the smallest T of a shape S is the largest over the samples.
+   cubic (torque rate); the smallest T of a shape S is the largest over the
+   samples.
    The path table is the one of the thesis's search (ST_PlanPathTable,
    32 cubic pieces in s); its cubics also give the derivatives in s.
    The planner descends a smooth stand-in of that largest T, the p-norm
@@ -153,7 +153,9 @@ FOR I := 1 TO 3 DO
     END_IF;
     (* joint speed and acceleration (far from binding on the thesis robot: TReq only) *)
     Res.TReq := MAX(Res.TReq, MAX(ABS(Q1 * S1) / Model.VelLim, SQRT(ABS(Q1 * S2 + Q2 * S1 * S1) / Model.AccLim)));
-    (* torque rate: RateLim*T^3 - |R1|*T^2 - |R3| = 0, Newton from above (convex, increasing) *)
+    (* torque rate |R3*x^3 + R1*x| <= RateLim: with Sg = SIGN(R3*R1), the smallest T on the growing
+       branch solves RateLim*T^3 - Sg*|R1|*T^2 - |R3| = 0 (Newton from above: convex, increasing;
+       the other branch would need |R1| comparable to RateLim, the gravity rate is far smaller) *)
     R3 := Dms * S1 * S2 + Ms * S3 + Dcs * S1 * S1 * S1 + 2.0 * Cs * S1 * S2;
     R1 := Dns * S1;
     IF R3 >= 0.0 THEN
@@ -161,33 +163,28 @@ FOR I := 1 TO 3 DO
     ELSE
         Sg3 := -1.0;
     END_IF;
-    IF R1 >= 0.0 THEN
-        Sg1 := 1.0;
-    ELSE
-        Sg1 := -1.0;
-    END_IF;
+    Sg1 := Sg3 * R1;  (* Sg*|R1| *)
     R3 := ABS(R3);
-    R1 := ABS(R1);
     IF R3 > 0.0 THEN
-        Tn := EXP(LN(R3 / RateLim) / 3.0) + R1 / RateLim;
+        Tn := EXP(LN(R3 / RateLim) / 3.0) + MAX(Sg1, 0.0) / RateLim;
         FOR It := 1 TO 3 DO
-            Fv := (RateLim * Tn - R1) * Tn * Tn - R3;
-            Dv := (3.0 * RateLim * Tn - 2.0 * R1) * Tn;
+            Fv := (RateLim * Tn - Sg1) * Tn * Tn - R3;
+            Dv := (3.0 * RateLim * Tn - 2.0 * Sg1) * Tn;
             IF Dv > 0.0 THEN
                 Tn := Tn - Fv / Dv;
             END_IF;
         END_FOR;
         Res.TReq := MAX(Res.TReq, Tn);
         IF (TRef > 0.0) AND (Dv > 0.0) THEN
-            (* implicit: dT = (dR3 + T^2*dR1)/(3*RateLim*T^2 - 2*R1*T) *)
+            (* implicit: dT = SIGN(R3)*(dR3 + T^2*dR1)/(3*RateLim*T^2 - 2*Sg*|R1|*T) *)
             Wp := F_SplinePowInt(MIN(Tn / TRef, Cap), PInt - 1);
             Res.PSum := Res.PSum + Wp * Tn / TRef;
-            Dq := Wp / (TRef * Dv);
-            Res.GS := Res.GS + Dq * (Sg3 * (D2ms * S1 * S2 + Dms * S3 + D2cs * S1 * S1 * S1 + 2.0 * Dcs * S1 * S2)
-                                     + Tn * Tn * Sg1 * D2ns * S1);
-            Res.G1 := Res.G1 + Dq * (Sg3 * (Dms * S2 + 3.0 * Dcs * S1 * S1 + 2.0 * Cs * S2) + Tn * Tn * Sg1 * Dns);
-            Res.G2 := Res.G2 + Dq * Sg3 * (Dms * S1 + 2.0 * Cs * S1);
-            Res.G3 := Res.G3 + Dq * Sg3 * Ms;
+            Dq := Sg3 * Wp / (TRef * Dv);
+            Res.GS := Res.GS + Dq * (D2ms * S1 * S2 + Dms * S3 + D2cs * S1 * S1 * S1 + 2.0 * Dcs * S1 * S2
+                                     + Tn * Tn * D2ns * S1);
+            Res.G1 := Res.G1 + Dq * (Dms * S2 + 3.0 * Dcs * S1 * S1 + 2.0 * Cs * S2 + Tn * Tn * Dns);
+            Res.G2 := Res.G2 + Dq * (Dms * S1 + 2.0 * Cs * S1);
+            Res.G3 := Res.G3 + Dq * Ms;
         END_IF;
     END_IF;
     IF X > 0.0 THEN
@@ -387,4 +384,22 @@ Res.Coef[29] := 1.0;
 Res.Coef[30] := 1.0;
 Res.Coef[31] := 1.0;
 F_SplineFromFree := Res;
+END_FUNCTION
+
+(* F_PlanLimitsSpline - the limits of section 3.4.2 (F_PlanLimitsThesis) for
+   FB_SplineTimeScaling: no margin, since its final T is set on 1001 samples
+   with the exact bounds and the bounds between them hold to ~2e-4 (tests/
+   planning measure it on 4000 points with the model of sim/) *)
+FUNCTION F_PlanLimitsSpline : ST_PlanLimits
+VAR_INPUT
+    TorqueFactor : LREAL;  (* torque bound as a multiple of the rated 36.358 N*m (the thesis: 1.5), - *)
+END_VAR
+VAR
+    Res : ST_PlanLimits;
+END_VAR
+Res.TorqueMax := TorqueFactor * 36.358;
+Res.VelMax := 39.27;
+Res.AccMax := 1937.5;
+Res.Margin := 0.0;
+F_PlanLimitsSpline := Res;
 END_FUNCTION

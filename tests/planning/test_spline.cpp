@@ -34,7 +34,7 @@ struct Case {
 // reaches 0.2463 s (0.1 % above, see st_lib/planning/README.md), so its bound here is that result's
 // neighbourhood, not the goal.
 const Case kCases[] = {
-    {"path1", 0.2, 0.2, -0.2, -0.2, 0.2465},
+    {"path1", 0.2, 0.2, -0.2, -0.2, 0.246},
     {"path2", -0.05, 0.2, 0.05, -0.2, 0.216},
     {"p25_305_25", 0.1525, 0.0, -0.1525, 0.0, 0.193},
 };
@@ -47,7 +47,7 @@ FB_SplineTimeScaling& plan(const Case& c, int steps_per_call = 0) {
   fb.Height = 0.025;
   fb.Geo = F_DeltaGeometryThesis();
   fb.Mass = F_DeltaMassRobot();
-  fb.Limits = F_PlanLimitsThesis();
+  fb.Limits = F_PlanLimitsSpline(1.5);
   fb.TorqueRateMax = kRateMax;
   fb.StepsPerCall = steps_per_call;
   fb.Execute = true;
