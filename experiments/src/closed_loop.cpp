@@ -45,7 +45,8 @@ MotionPlan::MotionPlan(const Stroke& go, const Stroke& back, int trips, double d
 }
 
 TaskPoint MotionPlan::sample(const Stroke& s, const Compiled& c, double tnow) {
-  const st::ST_TrajPoint p = s.path == PathKind::ellipse
+  const st::ST_TrajPoint p = s.spline ? st::F_EllipseAtTimeSpline(c.ellipse, s.spline_profile, s.T, tnow)
+                             : s.path == PathKind::ellipse
                                  ? st::F_EllipseAtTime(c.ellipse, s.law, s.a, s.af, s.T, tnow)
                                  : st::F_RectAtTime(c.rect, s.law, s.a, s.af, s.T, tnow);
   return {from_vec(p.Pos), from_vec(p.Vel), from_vec(p.Acc)};
@@ -80,6 +81,7 @@ struct ClosedLoop::Impl {
   RunResult res;
   double err_sum = 0.0, tot_sum = 0.0;
   std::vector<double> tot_history;  // last 8 totals (1 ms back), ring
+  std::vector<Vector3d> axis_history;  // last 8 motor torques (N·m), same ring
   int hist_head = 0;
   bool hist_full = false;
 
@@ -96,6 +98,7 @@ struct ClosedLoop::Impl {
 
   Impl(const MotionPlan& p, const RunConfig& c) : plan(p), cfg(c), plant(make_config(p, c)) {
     tot_history.assign(kDriveCyclesPerControl, 0.0);
+    axis_history.assign(kDriveCyclesPerControl, Vector3d::Zero());
     // Drives: Shutdown, then Switch on + Enable operation in CST, zero torque; Operation enabled once
     // the holding brakes have opened (the drives' 50 ms release delay = 400 cycles).
     bool enabled = false;
@@ -204,7 +207,9 @@ struct ClosedLoop::Impl {
       const Vector3d tau_pct = plant.state().motor_torque / kRatedTorque * 100.0;
       const double total = tau_pct.norm();
       const double before = tot_history[hist_head];
+      const Vector3d axis_before = axis_history[hist_head];
       tot_history[hist_head] = total;
+      axis_history[hist_head] = plant.state().motor_torque;
       hist_head = (hist_head + 1) % kDriveCyclesPerControl;
       if (hist_head == 0) hist_full = true;
       if (t <= plan.motion_start() + 1e-12) continue;
@@ -214,7 +219,12 @@ struct ClosedLoop::Impl {
       res.max_total_pct = std::max(res.max_total_pct, total);
       tot_sum += total;
       for (int i = 0; i < 3; ++i) res.peak_axis_pct[i] = std::max(res.peak_axis_pct[i], std::abs(tau_pct(i)));
-      if (hist_full) res.max_jump_pct_per_ms = std::max(res.max_jump_pct_per_ms, std::abs(total - before));
+      if (hist_full) {
+        res.max_jump_pct_per_ms = std::max(res.max_jump_pct_per_ms, std::abs(total - before));
+        for (int i = 0; i < 3; ++i)
+          res.peak_rate_Nm_s[i] = std::max(res.peak_rate_Nm_s[i],
+                                           std::abs(plant.state().motor_torque(i) - axis_before(i)) / kControlPeriod);
+      }
       ++res.samples;
       if (cfg.record_trace) {
         res.trace.t.push_back(t - plan.motion_start());

@@ -68,9 +68,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   bool all_ok = true;
-  for (const Study* s : {&r.control, &r.trajectory, &r.optimised, &r.mismatch})
+  for (const Study* s : {&r.control, &r.trajectory, &r.optimised, &r.mismatch, &r.spline})
     for (const Run& run : s->runs) all_ok = all_ok && run.result.ok;
   for (const PlannedPath& p : r.planned) all_ok = all_ok && p.ok;
+  for (const SplinePlanned& p : r.spline_plans) all_ok = all_ok && p.ok;
   std::fprintf(stderr, "deltaplc-experiments: wrote %s/report.md%s\n", out.c_str(), all_ok ? "" : " (some runs FAILED)");
   return all_ok ? 0 : 1;
 }

@@ -1,5 +1,6 @@
 #include "deltaplc/experiments/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -79,6 +80,7 @@ AllResults run_all_studies(const Options& o) {
   r.trajectory = study_trajectory(o);
   r.optimised = study_optimised(o, r.planned);
   r.mismatch = study_mismatch(o);
+  r.spline = study_spline(o, r.spline_plans);
   return r;
 }
 
@@ -257,12 +259,55 @@ std::string write_report(const std::string& dir, const AllResults& r, bool figur
     md += "\n";
   }
 
+  // ---------------- study S (issue 12)
+  {
+    const Study& s = r.spline;
+    md += "## S. " + s.title + "\n\n";
+    md += f("Each stroke is planned twice, frictionless, with the robot model and 1.5 × rated: by the thesis's search "
+            "(`FB_TimeOptimalPickPlace`, modified sine a = 0.125, optimised Af) and by `FB_SplineTimeScaling` (quintic "
+            "B-spline, 32 coefficients, |dτ/dt| ≤ %.0f N·m/s). Closed loop: CTC (Kp 8000, Kv 80, robot model without "
+            "friction) on the plant **without friction** (both plans leave no torque for friction: with Kv = 2.3 N·m·s/rad "
+            "the plant would need up to ≈ 30 N·m more), %d round trips with **zero dwell**; cycle time = T go + T back. "
+            "Torque rate measured = max |τ(t) − τ(t − 1 ms)| / 1 ms of the actual motor torques.\n\n",
+            kSplineTorqueRate, r.options.trips);
+    md += "| path | profile | T go (s) | T back (s) | cycle (s) | max err (mm) | mean err (mm) | peak |τ| axis (% rated) "
+          "| peak dτ/dt measured (N·m/s) | sat |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const SplinePlanned& p : r.spline_plans) {
+      if (!p.ok) {
+        md += "| " + p.name + " | planner failed | | | | | | | | |\n";
+        continue;
+      }
+      for (const std::string& label : s.labels) {
+        const Run* run = s.find(label, p.name);
+        if (!run) continue;
+        const RunResult& m = run->result;
+        const double peak = std::max({m.peak_axis_pct[0], m.peak_axis_pct[1], m.peak_axis_pct[2]});
+        const double rate = std::max({m.peak_rate_Nm_s[0], m.peak_rate_Nm_s[1], m.peak_rate_Nm_s[2]});
+        md += "| " + p.name + " | " + label + f(" | %.4f | %.4f | %.4f | ", run->T_go, run->T_back, run->T_go + run->T_back) +
+              (m.ok ? f("%.3f | %.3f | %.1f | %.0f", m.max_error_mm, m.mean_error_mm, peak, rate) : "FAILED: " + m.failure + " | | |") +
+              " | " + sat_cell(*run) + " |\n";
+      }
+    }
+    md += "\n";
+    for (const SplinePlanned& p : r.spline_plans) {
+      if (!p.ok) continue;
+      const double th = p.thesis_T_go + p.thesis_T_back, sp = p.spline_T_go + p.spline_T_back;
+      md += f("- %s: cycle %.4f s (spline) vs %.4f s (thesis profile): %.1f %% shorter; the spline plans' own peaks "
+              "%.2f N·m, %.0f N·m/s (ST, 1001 samples)%s\n",
+              p.name.c_str(), sp, th, 100.0 * (1.0 - sp / th), p.spline_peak_Nm, p.spline_peak_rate_Nm_s,
+              p.name == "25/305/25" ? f("; **round trip %.4f s (goal ≤ 0.386 s; thesis method %.4f s)**", sp, th).c_str() : "");
+    }
+    md += "\nThe ratio of each T to the TOPP-RA time-optimal bound (torque, speed, acceleration; no torque-rate limit) is "
+          "printed by `deltaplc plan --profile spline` and checked in tests/planning/test_toppra.py.\n\n";
+    if (figures) figure_links(md, write_figures(dir, s));
+  }
+
   // ---------------- torque limit
   md += "## Runs that reached the torque limit\n\n";
   md += "The controllers limit every joint to 1.5 × rated (the drives would clamp there too). Runs whose controller hit "
         "the limit, with the per-axis peak the plan itself needs under the model:\n\n";
   int n_sat = 0;
-  for (const Study* s : {&r.control, &r.trajectory, &r.optimised, &r.mismatch})
+  for (const Study* s : {&r.control, &r.trajectory, &r.optimised, &r.mismatch, &r.spline})
     for (const Run& run : s->runs)
       if (run.result.saturated_cycles > 0) {
         if (n_sat++ == 0) md += "| study | run | condition | saturated cycles | plan needs | asked by the experiment |\n|---|---|---|---|---|---|\n";
@@ -291,6 +336,51 @@ std::string write_report(const std::string& dir, const AllResults& r, bool figur
         "torque at the same T. Unlike the thesis (\"tracking error unchanged\"), the default profile at the planned T "
         "needs ≈ 190 % per axis here and is clipped at 150 %, so its error grows several-fold while the optimised one "
         "stays below 1 mm: the thesis's robot evidently delivered more than 1.5 × rated (table 5-6: up to 250 %).\n\n";
+  {
+    // study 2: error ratios rectangle / ellipse and what the rectangle's plan asks for
+    const Study& s = r.trajectory;
+    std::string ratios;
+    double plan_lo = 1e300, plan_hi = 0.0;
+    for (const std::string& key : s.keys) {
+      const Run* a = s.find("rectangle", key);
+      const Run* b = s.find("ellipse", key);
+      if (!a || !b) continue;
+      ratios += (ratios.empty() ? "" : ", ") + key + ": " + ratio(a->result.max_error_mm, b->result.max_error_mm) + " / " +
+                ratio(a->result.mean_error_mm, b->result.mean_error_mm);
+      plan_lo = std::min(plan_lo, a->planned_peak_pct);
+      plan_hi = std::max(plan_hi, a->planned_peak_pct);
+    }
+    md += "- **Study 2: rectangle / ellipse error ratios (max / mean) " + ratios +
+          ", vs the thesis's ≈ 1.5–1.8×.** Two causes, both measured above. (1) The rectangle + S-curve plan asks for " +
+          f("%.0f–%.0f %%", plan_lo, plan_hi) +
+          " of rated per axis (table \"Runs that reached the torque limit\"), beyond the 150 % the simulated drives "
+          "deliver, so CTC is clipped on every stroke and the error grows with the missing torque; the thesis's robot "
+          "evidently delivered more (its table 5-6 reports up to 250 %). (2) The ellipse's error is small here (the CTC "
+          "model is exact up to lag and quantisation), so the denominator of the ratio is small too. The ordering and "
+          "the torque jumps of the rectangle (C¹ path: curvature steps) are the thesis's.\n";
+  }
+  {
+    // study 3: the reduction of the peak total torque at the planned times
+    const Study& s = r.optimised;
+    std::string red;
+    for (const std::string& key : s.keys) {
+      if (key.find("planned") == std::string::npos) continue;
+      const Run* d = s.find("default", key);
+      const Run* o = s.find("optimised", key);
+      if (!d || !o) continue;
+      red += (red.empty() ? "" : ", ") + key + f(": %+.1f %% of rated", o->result.max_total_pct - d->result.max_total_pct);
+    }
+    md += "- **Study 3: smaller peak-torque reduction (" + red +
+          ", thesis −20 … −40 %).** At the planned T the default profile (Af = 0.5) needs more than 150 % per axis and is "
+          "clipped at the limit, so its measured peak cannot rise above it; the optimised profile is at the limit by "
+          "construction. The measured difference is therefore bounded by the clipping, not by the profiles; the plans "
+          "themselves differ by more (column \"plan needs\" of the torque-limit table), and the thesis's percentages "
+          "are not reproducible from the model (first point of this list).\n";
+  }
+  md += "- **Figures.** Drawn by matplotlib (tools/plot/deltaplc_plot.py) from the fig_*.csv / fig_*.json files beside "
+        "them. Error axes are logarithmic where the runs' maxima differ by more than 5× (study 1: CTC vs cascade); runs "
+        "whose error exceeds " + f("%.0f", kLostTrackingMm) + " mm lost tracking and are left out of the figure with the "
+        "reason written under it (their numbers stay in the tables).\n\n";
   md += "## Reproduce\n\n`make experiments` (or `build/experiments/deltaplc-experiments --out build/experiments`).\n";
 
   const std::string file = dir + "/report.md";
@@ -298,6 +388,10 @@ std::string write_report(const std::string& dir, const AllResults& r, bool figur
   if (!fp) return "cannot write " + file;
   const bool ok = std::fwrite(md.data(), 1, md.size(), fp) == md.size();
   if (std::fclose(fp) != 0 || !ok) return "cannot write " + file;
+  if (figures) {
+    const std::string err = render_figures();
+    if (!err.empty()) return "report written, but the figures were not drawn: " + err;
+  }
   return "";
 }
 

@@ -1,5 +1,6 @@
 #include "deltaplc/experiments/studies.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -29,7 +30,7 @@ st::ST_Vec3 vec(const Vector3d& v) { return st::F_Vec3(v(0), v(1), v(2)); }
 
 void add(Study& s, const std::string& label, const std::string& key, const Stroke& go, const Stroke& back,
          const RunConfig& cfg, const Options& o,
-         const st::ST_DeltaMass& plant_model = st::F_DeltaMassRobot()) {
+         const st::ST_DeltaMass& plant_model = st::F_DeltaMassRobot(), double dwell = 0.050) {
   Run r;
   r.label = label;
   r.key = key;
@@ -37,7 +38,7 @@ void add(Study& s, const std::string& label, const std::string& key, const Strok
   r.T_back = back.T;
   r.af_go = go.af;
   r.af_back = back.af;
-  const MotionPlan plan(go, back, o.trips);
+  const MotionPlan plan(go, back, o.trips, dwell);
   RunConfig c = cfg;
   c.record_trace = o.traces;
   r.result = run_experiment(plan, c);
@@ -184,6 +185,99 @@ Study study_mismatch(const Options& o) {
     add(s, "CTC, matched model", period_key(T), go, reversed(go), cfg, o, st::F_DeltaMassSimPlant());
     cfg.model = st::F_DeltaMassSimController();
     add(s, "CTC, section 3.3 model", period_key(T), go, reversed(go), cfg, o, st::F_DeltaMassSimPlant());
+  }
+  return s;
+}
+
+}  // namespace deltaplc::experiments
+
+namespace deltaplc::experiments {
+
+namespace {
+
+st::ST_DeltaMass frictionless(st::ST_DeltaMass m) {
+  m.ViscousFriction = 0.0;
+  m.CoulombFriction = 0.0;
+  return m;
+}
+
+}  // namespace
+
+Study study_spline(const Options& o, std::vector<SplinePlanned>& planned) {
+  Study s{"S", "Beyond the thesis (issue 12): thesis profile vs torque-rate limited B-spline, CTC, no friction",
+          {"thesis profile", "spline"}, {}, {}};
+  planned.clear();
+  const struct {
+    const char* name;
+    Vector3d P1, P2;
+  } paths[] = {{"path 1", {0.200, 0.200, 0.750}, {-0.200, -0.200, 0.750}},
+               {"path 2", {-0.050, 0.200, 0.750}, {0.050, -0.200, 0.750}},
+               {"25/305/25", {0.1525, 0.0, 0.750}, {-0.1525, 0.0, 0.750}}};
+  for (const auto& path : paths) {
+    SplinePlanned p;
+    p.name = path.name;
+    p.P1 = path.P1;
+    p.P2 = path.P2;
+    p.ok = true;
+    for (int dir = 0; dir < 2; ++dir) {
+      const Vector3d& a = dir == 0 ? p.P1 : p.P2;
+      const Vector3d& b = dir == 0 ? p.P2 : p.P1;
+      auto th = std::make_unique<st::FB_TimeOptimalPickPlace>();  // large tables: not on the stack
+      th->Execute = true;
+      th->P1 = vec(a);
+      th->P2 = vec(b);
+      th->Height = 0.025;
+      th->A = 0.125;
+      th->UseFriction = false;
+      th->Geo = st::F_DeltaGeometryThesis();
+      th->Mass = st::F_DeltaMassRobot();
+      th->Limits = st::F_PlanLimitsThesis();
+      th->StepsPerCall = 0;
+      th->body();
+      auto sp = std::make_unique<st::FB_SplineTimeScaling>();
+      sp->Execute = true;
+      sp->P1 = vec(a);
+      sp->P2 = vec(b);
+      sp->Height = 0.025;
+      sp->Geo = st::F_DeltaGeometryThesis();
+      sp->Mass = st::F_DeltaMassRobot();
+      sp->Limits = st::F_PlanLimitsSpline(1.5);
+      sp->TorqueRateMax = kSplineTorqueRate;
+      sp->StepsPerCall = 0;
+      sp->body();
+      p.ok = p.ok && th->Done && sp->Done;
+      (dir == 0 ? p.thesis_T_go : p.thesis_T_back) = th->MotionTime;
+      (dir == 0 ? p.thesis_af_go : p.thesis_af_back) = th->OptimalAf;
+      (dir == 0 ? p.spline_T_go : p.spline_T_back) = sp->MotionTime;
+      (dir == 0 ? p.spline_go : p.spline_back) = sp->Profile;
+      for (int i = 1; i <= 3; ++i) {
+        p.spline_peak_Nm = std::max(p.spline_peak_Nm, sp->PeakTorque[i]);
+        p.spline_peak_rate_Nm_s = std::max(p.spline_peak_rate_Nm_s, sp->PeakTorqueRate[i]);
+      }
+    }
+    planned.push_back(p);
+    if (!p.ok) continue;
+    const std::string key = p.name;
+    s.keys.push_back(key);
+    RunConfig cfg;  // CTC with the robot model, frictionless plant (the plans are frictionless)
+    cfg.friction = false;
+    cfg.model = frictionless(st::F_DeltaMassRobot());
+    Stroke go;
+    go.from = p.P1;
+    go.to = p.P2;
+    go.height = 0.025;
+    go.T = p.thesis_T_go;
+    go.af = p.thesis_af_go;
+    Stroke back = reversed(go);
+    back.T = p.thesis_T_back;
+    back.af = p.thesis_af_back;
+    add(s, "thesis profile", key, go, back, cfg, o, cfg.model, 0.0);
+    go.spline = back.spline = true;
+    go.T = p.spline_T_go;
+    go.spline_profile = p.spline_go;
+    back.T = p.spline_T_back;
+    back.spline_profile = p.spline_back;
+    add(s, "spline", key, go, back, cfg, o, cfg.model, 0.0);
   }
   return s;
 }

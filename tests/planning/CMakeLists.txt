@@ -16,10 +16,11 @@ target_link_libraries(test_spline PRIVATE deltaplc_st deltaplc_st_eigen deltaplc
 target_compile_options(test_spline PRIVATE -O2)
 gtest_discover_tests(test_spline TEST_PREFIX "planning." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
-# T / T_bound against TOPP-RA (PyPI toppra 0.6.x in a venv under the build folder, see
-# run_toppra.sh and requirements.txt); the coefficients come from `deltaplc plan --export-coef`.
+# T / T_bound against TOPP-RA (PyPI toppra, pinned in requirements.txt, the project venv of `make deps`);
+# the coefficients come from `deltaplc plan --export-coef`, the bound from tools/deltaplc/toppra_bound.py.
 add_test(NAME planning.toppra_bound
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_toppra.sh ${CMAKE_BINARY_DIR} $<TARGET_FILE:deltaplc>)
+         COMMAND ${DELTAPLC_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_toppra.py $<TARGET_FILE:deltaplc>
+                 ${CMAKE_BINARY_DIR}/planning_toppra)
 set_tests_properties(planning.toppra_bound PROPERTIES TIMEOUT 900)
 
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -10,10 +10,10 @@ import struct
 import subprocess
 import sys
 import tempfile
-import zlib
 
 D = sys.argv[1]
 PATH1 = ["--from", "0.2,0.2,0.75", "--to", "-0.2,-0.2,0.75", "--height", "0.025"]
+PATH1_NOFRICTION = PATH1
 passed = failed = 0
 
 
@@ -70,11 +70,29 @@ with tempfile.TemporaryDirectory() as tmp:
         png = f.read()
     check(png[:8] == b"\x89PNG\r\n\x1a\n", "PNG signature")
     w, h = struct.unpack(">II", png[16:24])
-    check((w, h) == (900, 500), "PNG size")
-    idat = png[png.index(b"IDAT") + 4:png.index(b"IEND") - 8]
-    raw = zlib.decompress(idat)
-    check(len(raw) == h * (1 + 3 * w), "PNG pixels decode")
-    check(len(set(raw[1:1 + 3 * w * h:3])) > 3, "PNG is not blank")
+    check(w >= 600 and h >= 400, f"PNG size {w} x {h}")
+    check(10_000 < len(png) < 300_000, f"PNG drawn and compressed ({len(png)} bytes)")
+
+# --profile spline (FB_SplineTimeScaling): T, peaks, the 32 coefficients (the TOPP-RA ratio is checked
+# by test_toppra.py; --no-bound keeps this test fast)
+r = plan(*PATH1_NOFRICTION, "--profile", "spline", "--torque-rate", "2000", "--no-bound", "--json")
+jj = json.loads(r.stdout)
+check(r.returncode == 0 and jj["ok"] and jj["profile"] == "spline", "spline: ok")
+check(0.2 < jj["T"] <= 0.246, f"spline: T = {jj['T']:.4f} s <= 0.246 s (issue 12)")
+check(max(jj["peak_torque"]) <= 54.537 * 1.0005 and max(jj["peak_torque_rate"]) <= 2000 * 1.0005, "spline: peaks")
+check(len(jj["coefficients"]) == 32 and jj["coefficients"][:3] == [0, 0, 0] and jj["coefficients"][-3:] == [1, 1, 1],
+      "spline: 32 coefficients, rest to rest")
+check(jj["T_bound"] is None and "no-bound" in jj["bound_message"], "spline: --no-bound")
+r = plan(*PATH1_NOFRICTION, "--profile", "spline", "--torque-rate", "1000", "--no-bound", "--json")
+check(json.loads(r.stdout)["T"] > jj["T"] * 1.05, "spline: a lower torque-rate bound gives a longer T")
+r = plan(*PATH1_NOFRICTION, "--profile", "spline", "--friction")
+check(r.returncode == 2 and "friction" in r.stderr, "spline + --friction: usage error")
+r = plan(*PATH1_NOFRICTION, "--profile", "bangbang")
+check(r.returncode == 2 and "--profile" in r.stderr, "unknown profile: usage error")
+r = plan(*PATH1_NOFRICTION, "--profile", "spline", "--torque-rate", "-5")
+check(r.returncode == 2, "negative torque rate: usage error")
+r = plan(*PATH1_NOFRICTION, "--torque-rate", "2000")
+check(r.returncode == 2, "--torque-rate without --profile spline: usage error")
 
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)

@@ -16,50 +16,31 @@ torque band is widened by that range, so the relaxed feasible set contains the t
 optimum stays a lower bound. sd_up starts from the joint-speed limit and is tightened by the
 relaxed solution itself (the time-optimal profile dominates every feasible profile pointwise).
 
-usage: test_toppra.py DELTAPLC [WORKDIR]
+Issue 12 adds the torque-rate limited spline plans (`deltaplc plan --profile spline`): their T against
+the same bound, the ratio the command prints, and the goals.
+
+usage: test_toppra.py DELTAPLC [WORKDIR]   (the interpreter of the project venv: toppra is pinned there)
 """
 import json
+import math
 import os
 import subprocess
 import sys
 import tempfile
 
-import numpy as np
-import toppra
-import toppra.algorithm
-import toppra.constraint
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "deltaplc"))
+import toppra_bound as toppra_bound_mod  # noqa: E402  (the bound itself: tools/deltaplc/toppra_bound.py)
 
-toppra.setup_logging("WARNING")
+toppra_bound = toppra_bound_mod.toppra_bound
 
 PATHS = {
     "path 1": ("0.2,0.2,0.75", "-0.2,-0.2,0.75"),
     "path 2": ("-0.05,0.2,0.75", "0.05,-0.2,0.75"),
 }
+SPLINE_PATHS = dict(PATHS, **{"25/305/25": ("0.1525,0,0.75", "-0.1525,0,0.75")})
+SPLINE_GOALS = {"path 1": 0.246, "path 2": 0.216, "25/305/25": 0.193}  # issue 12, s
 HEIGHT = "0.025"
 SAMPLES = 1000
-
-
-class Precomputed(toppra.constraint.LinearConstraint):
-    """A canonical linear constraint a*u + b*x + c = v, F*v <= g, with coefficients given on the grid."""
-
-    def __init__(self, a, b, c, F, g, xbound=None):
-        super().__init__()
-        self.a, self.b, self.c, self.F, self.g, self.xbound = a, b, c, F, g, xbound
-        self.identical = True
-        self.dof = a.shape[1] if a is not None else 0
-
-    def compute_constraint_params(self, path, gridpoints, *args, **kwargs):
-        assert len(gridpoints) == (len(self.a) if self.a is not None else len(self.xbound))
-        return self.a, self.b, self.c, self.F, self.g, None, self.xbound
-
-
-class SpeedBound(toppra.constraint.LinearConstraint):
-    def __init__(self, xbound):
-        super().__init__()
-        self.xbound = xbound
-
-    def compute_constraint_params(self, path, gridpoints, *args, **kwargs):
-        return None, None, None, None, None, None, self.xbound
 
 
 def run(cmd):
@@ -72,50 +53,7 @@ def load_coef(deltaplc, p1, p2, friction, workdir, tag):
     cmd = [deltaplc, "plan", "--from", p1, "--to", p2, "--height", HEIGHT, "--export-coef", fname,
            "--samples", str(SAMPLES), "--json"] + (["--friction"] if friction else [])
     run(cmd)
-    with open(fname) as f:
-        head = f.readline().lstrip("# ").split()
-        limits = {k: float(v) for k, v in (item.split("=") for item in head)}
-        names = f.readline().strip().split(",")
-        data = np.loadtxt(f, delimiter=",")
-    cols = {n: data[:, i] for i, n in enumerate(names)}
-    pick = lambda base: np.stack([cols[f"{base}{i}"] for i in (1, 2, 3)], axis=1)
-    return cols["s"], pick("q"), pick("dq"), pick("ddq"), pick("Ms"), pick("Cs"), pick("Ns"), pick("Ds"), limits
-
-
-def toppra_bound(s, q, dq, ddq, ms, cs, ns, ds, lim):
-    tau, qd_max, qdd_max = lim["tau_max_Nm"], lim["qd_max_rad_s"], lim["qdd_max_rad_s2"]
-    path = toppra.SplineInterpolator(s, q)
-    eye = np.vstack([np.eye(3), -np.eye(3)])
-    # joint speed: |q'| sd <= qd_max
-    with np.errstate(divide="ignore"):
-        x_up = np.min(np.where(np.abs(dq) > 1e-12, (qd_max / np.abs(dq)) ** 2, np.inf), axis=1)
-    x_up = np.minimum(x_up, 1e8)
-    acc = Precomputed(dq, ddq, np.zeros_like(dq), eye, np.full(6, qdd_max))
-    sd_up = np.sqrt(x_up)
-    t_bound = None
-    for _ in range(6):  # tighten the viscous relaxation with the relaxed optimum's own speeds
-        lo = np.minimum(0.0, ds * sd_up[:, None])
-        hi = np.maximum(0.0, ds * sd_up[:, None])
-        # F v <= g per grid point: v = Ms*u + Cs*x + Ns, with tau_min - hi <= v <= tau_max - lo
-        F = np.repeat(eye[None, :, :], len(s), axis=0)
-        g = np.hstack([tau - lo, tau + hi])
-        trq = Precomputed(ms, cs, ns, F, g)
-        trq.identical = False
-        spd = SpeedBound(np.stack([np.zeros_like(x_up), x_up], axis=1))
-        inst = toppra.algorithm.TOPPRA([spd, acc, trq], path, gridpoints=s, solver_wrapper="seidel")
-        inst.compute_parameterization(0.0, 0.0)
-        sd = inst.problem_data.sd_vec
-        if sd is None:
-            raise RuntimeError("TOPP-RA found no parameterisation: %s" % inst.problem_data.return_code)
-        sd = np.maximum(sd, 0.0)
-        t_new = float(np.sum(2.0 * np.diff(s) / (sd[:-1] + sd[1:])))
-        if not np.any(ds):
-            return t_new
-        if t_bound is not None and abs(t_new - t_bound) < 1e-9 * t_new:
-            break
-        t_bound = t_new
-        sd_up = np.minimum(sd_up, sd * (1.0 + 1e-9) + 1e-9)
-    return t_bound
+    return toppra_bound_mod.load_coef(fname)
 
 
 def main():
@@ -140,9 +78,30 @@ def main():
                 ok = r["T"] >= bound
                 failures += not ok
                 rows.append((name, "friction" if friction else "no friction", label, r["Af"], r["T"], bound, ratio, ok))
-    print(f"{'path':7} {'model':12} {'case':15} {'Af':>7} {'T (s)':>8} {'T_bound (s)':>11} {'T/T_bound':>9}")
-    for name, model, label, af, t, b, ratio, ok in rows:
-        print(f"{name:7} {model:12} {label:15} {af:7.4f} {t:8.4f} {b:11.4f} {ratio:9.4f}{'' if ok else '  FAIL: T < T_bound'}")
+    # issue 12: the torque-rate limited B-spline time scaling (frictionless): T >= the bound, the ratio
+    # that `deltaplc plan --profile spline` prints equals T / T_bound here, and T within the goal.
+    # The thesis profile's T (modified sine, optimised Af) is printed beside it.
+    for name, (p1, p2) in SPLINE_PATHS.items():
+        bound = toppra_bound(*load_coef(deltaplc, p1, p2, False, workdir, name.replace(" ", "").replace("/", "_")))
+        thesis = json.loads(run([deltaplc, "plan", "--from", p1, "--to", p2, "--height", HEIGHT, "--json"]))["T"]
+        r = json.loads(run([deltaplc, "plan", "--from", p1, "--to", p2, "--height", HEIGHT, "--profile", "spline",
+                            "--torque-rate", "2000", "--json"]))
+        ratio = r["T"] / bound
+        why = []
+        if not r["T"] >= bound:
+            why.append("T < T_bound")
+        if r["ratio_to_bound"] is None or abs(r["ratio_to_bound"] - ratio) > 1e-3 * ratio:
+            why.append(f"printed ratio {r['ratio_to_bound']} != {ratio:.4f}")
+        if r["T"] > SPLINE_GOALS[name]:
+            why.append(f"T > goal {SPLINE_GOALS[name]}")
+        failures += bool(why)
+        rows.append((name, "no friction", f"spline 2000 N·m/s (thesis {thesis:.3f} s)", math.nan, r["T"], bound, ratio,
+                     not why, "; ".join(why)))
+    print(f"{'path':11} {'model':12} {'case':34} {'Af':>7} {'T (s)':>8} {'T_bound (s)':>11} {'T/T_bound':>9}")
+    for row in rows:
+        name, model, label, af, t, b, ratio, ok = row[:8]
+        note = row[8] if len(row) > 8 else "T < T_bound"
+        print(f"{name:11} {model:12} {label:34} {af:7.4f} {t:8.4f} {b:11.4f} {ratio:9.4f}{'' if ok else '  FAIL: ' + note}")
     print(f"{len(rows) - failures} passed, {failures} failed")
     return 1 if failures else 0
 

@@ -3,7 +3,10 @@
 // the CSV and the torque plot sample the optimal motion with F_EllipseAtTime and evaluate the full
 // task-space dynamics F_DeltaDynTask at every sample; --export-coef writes the path coefficients of
 // eq. 3-52..3-55 (F_PlanPathCoefAt, F_DeltaJointFriction) for tools that check the plan
-// (tests/planning/test_toppra.py). The PNG comes from deltaplc_plot (tools/plot).
+// (tests/planning/test_toppra.py). --profile spline plans the torque-rate limited B-spline time
+// scaling instead (FB_SplineTimeScaling, issue 12) and compares its T with the TOPP-RA bound
+// (tools/deltaplc/toppra_bound.py). The PNG is drawn by matplotlib (tools/plot/deltaplc_plot.py)
+// from a CSV this command writes.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,7 +16,10 @@
 #include <vector>
 
 #include "args.hpp"
-#include "deltaplc/plot/png_plot.hpp"
+#include <cstdlib>
+#include <filesystem>
+
+#include "deltaplc/plot/python.hpp"
 #include "command.hpp"
 #include "output.hpp"
 #include "st_bridge.hpp"
@@ -34,20 +40,30 @@ void plan_help(std::FILE* out) {
       "and the smallest duration T (with the best asymmetry Af in [0.1, 0.9]) for which every joint\n"
       "keeps |tau| <= 1.5 x 36.358 N·m, |qd| <= 39.27 rad/s and |qdd| <= 1937.5 rad/s² (eq. 3-65).\n"
       "Computed by the compiled Structured Text block FB_TimeOptimalPickPlace of st_lib/planning.\n"
+      "  --profile P        modsine (default: the thesis's modified sine, above) or spline: the\n"
+      "                     torque-rate limited C2 time scaling of st_lib FB_SplineTimeScaling (a\n"
+      "                     quintic B-spline, 32 coefficients; frictionless; issue 12), printed with\n"
+      "                     T, peak |tau|, peak |dtau/dt| and T / the TOPP-RA bound (needs the\n"
+      "                     Python venv of `make deps`; --no-bound skips it)\n"
+      "  --torque-rate R    spline: bound of |dtau/dt| per joint, N·m/s (default 2000)\n"
       "  --a A              jerk factor of the modified sine (default 0.125)\n"
       "  --Af AF            fix the asymmetry and find T only\n"
       "  --friction         model with the joint friction Kv = 2.3, Fc = 1.3 (table 3-2)\n"
       "  --csv FILE         the optimal motion sampled every 1 ms: t, u, X, Xd, Xdd, q, qd, qdd and\n"
       "                     tau (full dynamics, F_DeltaDynTask)\n"
-      "  --png FILE         the three motor torques over the motion against the limit (fig. 3-11)\n"
+      "  --png FILE         the three motor torques over the motion against the limit (fig. 3-11),\n"
+      "                     and their rates (matplotlib, the venv of `make deps`)\n"
       "  --export-coef FILE the path coefficients of eq. 3-52..3-55 on --samples equal steps of s\n"
       "                     (default 1000): s, q, q', q'', Ms, Cs, Ns (gravity + Fc·sgn(q')),\n"
       "                     Ds (Kv·q', the viscous term per unit sd)\n"
       "  --json             one JSON object: a, Af, T, peak_torque, binding_constraint, ...\n"
+      "                     (spline: T, peak_torque, peak_torque_rate, T_bound, ratio_to_bound,\n"
+      "                     coefficients)\n"
       "\n"
       "exit status: 0 ok, 1 the planner answered an error (BadInput, PathUnreachable, PathSingular,\n"
       "             Infeasible), 2 malformed command line, 3 internal error\n"
-      "example: deltaplc plan --from 0.2,0.2,0.75 --to -0.2,-0.2,0.75 --height 0.025 --friction\n",
+      "example: deltaplc plan --from 0.2,0.2,0.75 --to -0.2,-0.2,0.75 --height 0.025 --friction\n"
+      "         deltaplc plan --from 0.2,0.2,0.75 --to -0.2,-0.2,0.75 --height 0.025 --profile spline\n",
       out);
 }
 
@@ -93,14 +109,16 @@ struct Sample {
 };
 
 std::vector<Sample> sample_motion(const deltaplc_st::ST_EllipsePath& path, const deltaplc_st::ST_DeltaMass& mass,
-                                  double a, double af, double t_total, double dt) {
+                                  double a, double af, double t_total, double dt,
+                                  const deltaplc_st::ST_SplineProfile* spline = nullptr) {
   const deltaplc_st::ST_DeltaGeometry geo = deltaplc_st::F_DeltaGeometryThesis();
   std::vector<Sample> out;
   const int n = int(std::ceil(t_total / dt - 1e-9));
   for (int k = 0; k <= n; ++k) {
     const double t = std::min(k * dt, t_total);
     Sample s{t, t / t_total, {}, {}};
-    s.tp = deltaplc_st::F_EllipseAtTime(path, deltaplc_st::E_MotionLaw::LawModifiedSine, a, af, t_total, t);
+    s.tp = spline ? deltaplc_st::F_EllipseAtTimeSpline(path, *spline, t_total, t)
+                  : deltaplc_st::F_EllipseAtTime(path, deltaplc_st::E_MotionLaw::LawModifiedSine, a, af, t_total, t);
     s.dyn = deltaplc_st::F_DeltaDynTask(geo, mass, s.tp.Pos, s.tp.Vel, s.tp.Acc);
     out.push_back(s);
   }
@@ -125,31 +143,62 @@ bool write_csv(const std::string& file, const std::vector<Sample>& v) {
   return std::fclose(f) == 0;
 }
 
-// fig. 3-11: the three torques against the +-limit (dashed)
-bool write_torque_png(const std::string& file, const std::vector<Sample>& v, double limit) {
-  plot::Axes ax;
-  ax.title = "time-optimal motion: joint torques (N*m) against the limit";
-  ax.ylabel = "torque (N*m)";
-  ax.xlabel = "time (s)";
-  const double y_max = std::ceil(limit * 1.15 / 10.0) * 10.0;
-  ax.ymin = -y_max;
-  ax.ymax = y_max;
+// fig. 3-11: the three torques against the +-limit, and their rates (central differences of the
+// 1 ms samples), drawn by tools/plot/deltaplc_plot.py from a CSV and a figure spec in a temporary folder.
+std::string write_torque_png(const std::string& file, const std::vector<Sample>& v, double limit, double rate_limit,
+                             const std::string& title) {
+  char tmpl[] = "/tmp/deltaplc-plan-XXXXXX";
+  if (!mkdtemp(tmpl)) return "cannot create a temporary folder";
+  const std::string dir = tmpl;
+  std::string err;
+  {
+    std::FILE* f = std::fopen((dir + "/motion.csv").c_str(), "w");
+    if (!f) return "cannot write " + dir + "/motion.csv";
+    std::fputs("t_s,tau1,tau2,tau3,rate1,rate2,rate3\n", f);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      std::fprintf(f, "%.6f", v[k].t);
+      for (int i = 1; i <= 3; ++i) std::fprintf(f, ",%.9g", v[k].dyn.Total[i]);
+      const std::size_t lo = k > 0 ? k - 1 : k, hi = k + 1 < v.size() ? k + 1 : k;
+      for (int i = 1; i <= 3; ++i)
+        std::fprintf(f, ",%.9g", hi > lo ? (v[hi].dyn.Total[i] - v[lo].dyn.Total[i]) / (v[hi].t - v[lo].t) : 0.0);
+      std::fputc('\n', f);
+    }
+    std::fclose(f);
+  }
+  JsonObject torque, rate;
+  std::string series_t, series_r;
   for (int i = 1; i <= 3; ++i) {
-    plot::Series s;
-    s.name = "joint " + std::to_string(i);
-    s.color = plot::kPalette[std::size_t(i - 1)];
-    for (const Sample& p : v) s.x.push_back(p.t), s.y.push_back(p.dyn.Total[i]);
-    ax.series.push_back(std::move(s));
+    JsonObject a, b;
+    a.add("column", "tau" + std::to_string(i)).add("label", "joint " + std::to_string(i));
+    b.add("column", "rate" + std::to_string(i)).add("label", "joint " + std::to_string(i));
+    series_t += (i > 1 ? "," : "") + a.str();
+    series_r += (i > 1 ? "," : "") + b.str();
   }
-  for (double sgn : {1.0, -1.0}) {
-    plot::Series s;
-    s.name = sgn > 0 ? "limit" : "";
-    s.color = plot::kRed;
-    s.dashed = true;
-    for (int k = 0; k <= 120; ++k) s.x.push_back(v.back().t * k / 120.0), s.y.push_back(sgn * limit);
-    ax.series.push_back(std::move(s));
+  JsonObject lim_hi, lim_lo, rate_hi, rate_lo;
+  lim_hi.add("y", limit).add("label", "limit");
+  lim_lo.add("y", -limit);
+  torque.add("ylabel", "torque (N·m)").add_raw("series", "[" + series_t + "]")
+      .add_raw("hlines", "[" + lim_hi.str() + "," + lim_lo.str() + "]");
+  std::string rate_lines = "[]";
+  if (rate_limit > 0) {
+    rate_hi.add("y", rate_limit).add("label", "torque-rate bound");
+    rate_lo.add("y", -rate_limit);
+    rate_lines = "[" + rate_hi.str() + "," + rate_lo.str() + "]";
   }
-  return plot::write_figure(file, {ax}, 900, 500);
+  rate.add("ylabel", "torque rate (N·m/s)").add_raw("series", "[" + series_r + "]").add_raw("hlines", rate_lines);
+  JsonObject spec;
+  spec.add("out", std::filesystem::absolute(file).string()).add("csv", "motion.csv").add("title", title)
+      .add("x", "t_s").add("xlabel", "time (s)").add_raw("panels", "[" + torque.str() + "," + rate.str() + "]");
+  {
+    std::FILE* f = std::fopen((dir + "/spec.json").c_str(), "w");
+    if (!f) return "cannot write " + dir + "/spec.json";
+    std::fprintf(f, "%s\n", spec.str().c_str());
+    std::fclose(f);
+  }
+  err = plot::run_plot({"figure", dir + "/spec.json"});
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  return err;
 }
 
 bool write_coef(const std::string& file, const deltaplc_st::ST_EllipsePath& path, const deltaplc_st::ST_DeltaMass& mass,
@@ -185,13 +234,133 @@ bool write_coef(const std::string& file, const deltaplc_st::ST_EllipsePath& path
   return std::fclose(f) == 0;
 }
 
+// --profile spline: FB_SplineTimeScaling, its peaks, and T against the TOPP-RA bound of the same path
+// (frictionless model, the planner's limits).
+int plan_spline(const ArgList& args, const Triple& p1, const Triple& p2, double height, double rate, bool json,
+                int samples) {
+  static deltaplc_st::FB_SplineTimeScaling fb;  // large tables: not on the stack
+  fb.Execute = true;
+  fb.P1 = to_vec(p1);
+  fb.P2 = to_vec(p2);
+  fb.Height = height;
+  fb.Geo = deltaplc_st::F_DeltaGeometryThesis();
+  fb.Mass = deltaplc_st::F_DeltaMassRobot();
+  fb.Limits = deltaplc_st::F_PlanLimitsSpline(1.5);
+  fb.TorqueRateMax = rate;
+  fb.StepsPerCall = 0;
+  fb.body();
+  std::string fault;
+  if (take_st_fault(fault)) {
+    std::fprintf(stderr, "deltaplc plan: internal error: IEC runtime fault in the ST code: %s\n", fault.c_str());
+    return kExitInternal;
+  }
+  E_PlanError error = fb.Error ? fb.ErrorID : E_PlanError::PlanOk;
+  if (!fb.Error && !fb.Done) error = E_PlanError::BadInput;  // cannot happen with StepsPerCall = 0
+  deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot();
+  mass.ViscousFriction = 0.0;
+  mass.CoulombFriction = 0.0;
+  const deltaplc_st::ST_EllipsePath path = deltaplc_st::F_EllipsePathMake(fb.P1, fb.P2, height);
+  const deltaplc_st::ST_PlanLimits lim = fb.Limits;
+  const deltaplc_st::ST_SplineProfile prof = fb.Profile;
+
+  if (args.option("--export-coef") && path.Error == E_PlanError::PlanOk) {
+    E_PlanError coef_error = E_PlanError::PlanOk;
+    if (!write_coef(*args.option("--export-coef"), path, mass, samples, lim, coef_error))
+      throw UsageError("plan: cannot write " + *args.option("--export-coef"));
+    if (error == E_PlanError::PlanOk) error = coef_error;
+  }
+  if (error != E_PlanError::PlanOk) {
+    if (json) {
+      JsonObject o;
+      o.add("command", "plan").add("ok", false).add("error", plan_error_name(error)).add("profile", "spline");
+      o.add("message", plan_error_text(error));
+      std::printf("%s\n", o.str().c_str());
+    } else {
+      std::fprintf(stderr, "deltaplc plan: %s: %s\n", plan_error_name(error), plan_error_text(error));
+    }
+    return kExitResult;
+  }
+  if (args.option("--csv") || args.option("--png")) {
+    const std::vector<Sample> motion = sample_motion(path, mass, 0.0, 0.0, fb.MotionTime, 0.001, &prof);
+    if (args.option("--csv") && !write_csv(*args.option("--csv"), motion))
+      throw UsageError("plan: cannot write " + *args.option("--csv"));
+    if (args.option("--png")) {
+      const std::string e = write_torque_png(*args.option("--png"), motion, lim.TorqueMax, rate,
+                                             "B-spline time scaling (torque-rate limited): joint torques and rates");
+      if (!e.empty()) {
+        std::fprintf(stderr, "deltaplc plan: cannot draw %s: %s\n", args.option("--png")->c_str(), e.c_str());
+        return kExitInternal;
+      }
+    }
+  }
+  // the TOPP-RA bound on the same path, model and limits (torque, speed, acceleration; no torque rate)
+  double bound = 0.0;
+  std::string bound_error = "skipped (--no-bound)";
+  if (!args.flag("--no-bound")) {
+    char tmpl[] = "/tmp/deltaplc-bound-XXXXXX";
+    if (!mkdtemp(tmpl)) {
+      bound_error = "cannot create a temporary folder";
+    } else {
+      const std::string coef = std::string(tmpl) + "/coef.csv";
+      E_PlanError coef_error = E_PlanError::PlanOk;
+      std::string out;
+      if (!write_coef(coef, path, mass, 1000, lim, coef_error) || coef_error != E_PlanError::PlanOk) {
+        bound_error = "cannot write the path coefficients";
+      } else {
+        bound_error = plot::run_python(plot::tools_script("deltaplc/toppra_bound.py"), {coef}, &out);
+        const std::size_t at = out.find("\"T_bound\":");
+        if (bound_error.empty() && at != std::string::npos) bound = std::strtod(out.c_str() + at + 10, nullptr);
+        if (bound_error.empty() && !(bound > 0.0)) bound_error = "toppra_bound.py gave no bound";
+      }
+      std::error_code ec;
+      std::filesystem::remove_all(tmpl, ec);
+    }
+  }
+  const bool have_bound = bound > 0.0 && bound_error.empty();
+  const Triple peak = from_joint(fb.PeakTorque), peak_rate = from_joint(fb.PeakTorqueRate);
+  if (json) {
+    JsonObject o;
+    o.add("command", "plan").add("ok", true).add("error", "Ok").add("profile", "spline");
+    o.add("from_m", p1).add("to_m", p2).add("height_m", height).add("friction", false);
+    o.add("T", fb.MotionTime).add("peak_torque", peak).add("peak_torque_rate", peak_rate);
+    o.add("torque_limit_Nm", lim.TorqueMax).add("torque_rate_limit_Nm_s", rate).add("evaluations", double(fb.Evaluations));
+    if (have_bound) {
+      o.add("T_bound", bound).add("ratio_to_bound", fb.MotionTime / bound);
+    } else {
+      o.add_raw("T_bound", "null").add_raw("ratio_to_bound", "null").add("bound_message", bound_error);
+    }
+    std::string c = "[";
+    char b[40];
+    for (int k = 0; k < 32; ++k) {
+      std::snprintf(b, sizeof b, "%s%.17g", k ? "," : "", prof.Coef[k]);
+      c += b;
+    }
+    o.add_raw("coefficients", c + "]");
+    std::printf("%s\n", o.str().c_str());
+  } else {
+    std::printf("torque-rate limited time scaling (ST FB_SplineTimeScaling, ellipse + quintic B-spline, "
+                "without friction)\n");
+    std::printf("  from %s m to %s m, height %.4f m\n", text_triple(p1, 4).c_str(), text_triple(p2, 4).c_str(), height);
+    std::printf("  T  = %.4f s\n", fb.MotionTime);
+    std::printf("  peak |tau|     %s N·m (limit %.3f)\n", text_triple(peak, 3).c_str(), lim.TorqueMax);
+    std::printf("  peak |dtau/dt| %s N·m/s (limit %.1f)\n", text_triple(peak_rate, 1).c_str(), rate);
+    if (have_bound)
+      std::printf("  TOPP-RA bound %.4f s: T / bound = %.4f\n", bound, fb.MotionTime / bound);
+    else
+      std::printf("  TOPP-RA bound: not computed (%s)\n", bound_error.c_str());
+    std::printf("  %d shape evaluations\n", fb.Evaluations);
+  }
+  return kExitOk;
+}
+
 int plan_run(const std::vector<std::string>& argv) {
   if (wants_help(argv)) {
     plan_help(stdout);
     return kExitOk;
   }
-  const ArgList args(argv, {"--json", "--friction"},
-                     {"--from", "--to", "--height", "--a", "--Af", "--csv", "--png", "--export-coef", "--samples"});
+  const ArgList args(argv, {"--json", "--friction", "--no-bound"},
+                     {"--from", "--to", "--height", "--a", "--Af", "--csv", "--png", "--export-coef", "--samples",
+                      "--profile", "--torque-rate"});
   if (!args.positional().empty()) throw UsageError("plan: unexpected argument '" + args.positional()[0] + "'");
   if (!args.option("--from") || !args.option("--to") || !args.option("--height"))
     throw UsageError("plan: --from, --to and --height are required");
@@ -209,6 +378,22 @@ int plan_run(const std::vector<std::string>& argv) {
     if (!(n >= 10 && n <= 100000 && n == std::floor(n))) throw UsageError("plan: --samples must be an integer in [10, 100000]");
     samples = int(n);
   }
+
+  const std::string profile = args.option("--profile") ? *args.option("--profile") : "modsine";
+  if (profile != "modsine" && profile != "spline")
+    throw UsageError("plan: --profile must be modsine or spline, not '" + profile + "'");
+  if (profile == "spline") {
+    if (friction) throw UsageError("plan: --profile spline plans without friction (drop --friction)");
+    if (args.option("--a") || fixed) throw UsageError("plan: --a and --Af belong to --profile modsine");
+    double rate = 2000.0;
+    if (args.option("--torque-rate")) {
+      rate = parse_number(*args.option("--torque-rate"), "plan: --torque-rate (N·m/s)");
+      if (!(rate > 0.0 && rate <= 1e7)) throw UsageError("plan: --torque-rate must be in (0, 1e7] N·m/s");
+    }
+    return plan_spline(args, p1, p2, height, rate, json, samples);
+  }
+  if (args.option("--torque-rate") || args.flag("--no-bound"))
+    throw UsageError("plan: --torque-rate and --no-bound belong to --profile spline");
 
   static deltaplc_st::FB_TimeOptimalPickPlace fb;  // large tables: not on the stack
   fb.Execute = true;
@@ -250,8 +435,14 @@ int plan_run(const std::vector<std::string>& argv) {
     motion = sample_motion(path, mass, a, fb.OptimalAf, fb.MotionTime, 0.001);
     if (args.option("--csv") && !write_csv(*args.option("--csv"), motion))
       throw UsageError("plan: cannot write " + *args.option("--csv"));
-    if (args.option("--png") && !write_torque_png(*args.option("--png"), motion, lim.TorqueMax))
-      throw UsageError("plan: cannot write " + *args.option("--png"));
+    if (args.option("--png")) {
+      const std::string e = write_torque_png(*args.option("--png"), motion, lim.TorqueMax, 0.0,
+                                             "time-optimal modified sine: joint torques against the limit");
+      if (!e.empty()) {
+        std::fprintf(stderr, "deltaplc plan: cannot draw %s: %s\n", args.option("--png")->c_str(), e.c_str());
+        return kExitInternal;
+      }
+    }
   }
 
   const Triple peak = from_joint(fb.PeakTorque);

@@ -41,6 +41,9 @@ struct Stroke {
   double height = 0.025;  ///< m, towards the base
   double a = 0.125, af = 0.5;
   double T = 0.30;  ///< s
+  /// Ellipse timed by a B-spline time scaling (FB_SplineTimeScaling, issue 12) instead of `law`.
+  bool spline = false;
+  deltaplc_st::ST_SplineProfile spline_profile{};
 };
 
 /// Desired platform motion at one instant.
@@ -108,6 +111,7 @@ struct RunResult {
   double max_total_pct = 0.0, mean_total_pct = 0.0;
   std::array<double, 3> peak_axis_pct{};  ///< max |τ| per motor, % of rated
   double max_jump_pct_per_ms = 0.0;  ///< max |total(t) − total(t − 1 ms)|
+  std::array<double, 3> peak_rate_Nm_s{};  ///< max |τi(t) − τi(t − 1 ms)| / 1 ms per motor (actual torque)
   int saturated_cycles = 0;          ///< control cycles in which the controller hit its torque limit
   long samples = 0;
   Trace trace;

@@ -7,7 +7,10 @@
 //  2  ellipse + modified sine vs rounded rectangle + S-curve, both under computed torque (table 5-3);
 //  3  time-optimised (FB_TimeOptimalPickPlace with friction, go and return planned separately) vs the
 //     default profile Af = 0.5 on paths 1 and 2 of table 5-4, computed torque (tables 5-5, 5-6);
-//  M  computed torque with the controller's parameter set of section 3.3 on the "plant" set.
+//  M  computed torque with the controller's parameter set of section 3.3 on the "plant" set;
+//  S  (issue 12, beyond the thesis) the thesis's time-optimal modified sine vs the torque-rate limited
+//     B-spline time scaling (FB_SplineTimeScaling, 2000 N·m/s) on paths 1, 2 and 25/305/25, both
+//     planned frictionless per stroke, CTC on the frictionless plant, round trips with zero dwell.
 // Every study is repeated for the periods T of Options (0.35, 0.30, 0.25 s), 50 ms dwell; study 3 also
 // at the planned times (the thesis's condition: "motion time = optimised time").
 #pragma once
@@ -66,6 +69,20 @@ struct PlannedPath {
 /// 3; `planned` receives the planner's results for paths 1 and 2.
 [[nodiscard]] Study study_optimised(const Options& o, std::vector<PlannedPath>& planned);
 [[nodiscard]] Study study_mismatch(const Options& o);     ///< M
+
+/// One path of study S: both strokes planned by the thesis's search and by the spline planner.
+struct SplinePlanned {
+  std::string name;  ///< "path 1", "path 2", "25/305/25"
+  Vector3d P1, P2;
+  bool ok = false;
+  double thesis_T_go = 0, thesis_T_back = 0, thesis_af_go = 0, thesis_af_back = 0;
+  double spline_T_go = 0, spline_T_back = 0;
+  deltaplc_st::ST_SplineProfile spline_go{}, spline_back{};
+  double spline_peak_Nm = 0, spline_peak_rate_Nm_s = 0;  ///< planner's own peaks, both strokes
+};
+constexpr double kSplineTorqueRate = 2000.0;  ///< N·m/s, study S
+/// S; `planned` receives the plans.
+[[nodiscard]] Study study_spline(const Options& o, std::vector<SplinePlanned>& planned);
 /// Plans both strokes of a path (friction, robot model, thesis limits) with the compiled ST.
 [[nodiscard]] PlannedPath plan_time_optimal(int path, const Vector3d& P1, const Vector3d& P2, double height);
 /// Peak |τ| per axis of a motion plan under a model of the plant (ST F_DeltaDynTask), % of rated.
