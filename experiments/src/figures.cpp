@@ -77,7 +77,10 @@ std::vector<std::string> write_figures(const std::string& dir, const Study& s) {
       if (why.empty()) runs.push_back(r);
       else notes.push_back("left out: " + legend(*r) + ": " + why);
     }
-    if (runs.empty()) continue;
+    if (runs.empty()) {  // nothing comparable to draw: say so in the report instead
+      for (const std::string& n : notes) files.push_back("note: " + key + ", no figure: " + n);
+      continue;
+    }
     const std::string base = "fig_study" + s.id + "_" + slug(key);
     // every second drive cycle (250 µs) is plenty at this width
     std::FILE* f = std::fopen((dir + "/" + base + ".csv").c_str(), "w");
@@ -101,10 +104,10 @@ std::vector<std::string> write_figures(const std::string& dir, const Study& s) {
       std::fputc('\n', f);
     }
     std::fclose(f);
-    // log scale for the error when the runs' errors differ by more than 5x (study 1: CTC vs cascade)
+    // log scale for the error when the runs' errors differ by more than 3x (study 1: CTC vs cascade)
     double lo = 1e300, hi = 0.0;
     for (const Run* r : runs) lo = std::min(lo, r->result.max_error_mm), hi = std::max(hi, r->result.max_error_mm);
-    const bool log_err = runs.size() > 1 && lo > 0.0 && hi / lo > 5.0;
+    const bool log_err = runs.size() > 1 && lo > 0.0 && hi / lo > 3.0;
     std::string err_series, tot_series;
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const std::string lbl = json_str(legend(*runs[i]));

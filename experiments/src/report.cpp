@@ -67,7 +67,8 @@ std::string ratio(double a, double b) { return b > 0.0 ? f("%.1f×", a / b) : "�
 
 void figure_links(std::string& md, const std::vector<std::string>& figs) {
   for (const std::string& fig : figs)
-    if (!fig.empty()) md += "![" + fig + "](" + fig + ")\n";
+    if (fig.rfind("note: ", 0) == 0) md += "*" + fig.substr(6) + "*\n\n";
+    else if (!fig.empty()) md += "![" + fig + "](" + fig + ")\n";
   md += "\n";
 }
 
@@ -378,7 +379,7 @@ std::string write_report(const std::string& dir, const AllResults& r, bool figur
           "are not reproducible from the model (first point of this list).\n";
   }
   md += "- **Figures.** Drawn by matplotlib (tools/plot/deltaplc_plot.py) from the fig_*.csv / fig_*.json files beside "
-        "them. Error axes are logarithmic where the runs' maxima differ by more than 5× (study 1: CTC vs cascade); runs "
+        "them. Error axes are logarithmic where the runs' maxima differ by more than 3× (study 1: CTC vs cascade); runs "
         "whose error exceeds " + f("%.0f", kLostTrackingMm) + " mm lost tracking and are left out of the figure with the "
         "reason written under it (their numbers stay in the tables).\n\n";
   md += "## Reproduce\n\n`make experiments` (or `build/experiments/deltaplc-experiments --out build/experiments`).\n";
