@@ -39,6 +39,8 @@ GOALS = [
     ("BM_RuntimeClosedLoop1ms", 2000.0),
     # issue 6: the motion program's full scan (I/O, FK, trajectory, CTC, safety) in auto mode (bench/plc)
     ("BM_PlcMotionScan", 5000.0),
+    # issue 12: one torque-rate limited spline plan (FB_SplineTimeScaling, path 1) within 5 ms of CPU
+    ("BM_Plan_Spline", 5.0e6),
 ]
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 

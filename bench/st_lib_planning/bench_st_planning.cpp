@@ -6,6 +6,10 @@
 //   BM_Plan_FixedAf                path 1, Af = 0.5 fixed (T only)
 //   BM_Plan_PathTable              the path table alone (33 dynamics calls)
 //   BM_Plan_EvalAf                 one evaluation of an Af (241 samples, closed-form T)
+//   BM_Plan_Spline                 issue 12: one FB_SplineTimeScaling plan (path 1, 2000 N·m/s, all in one
+//                                  call; goal <= 5 ms of CPU, declared in run_all.py's GOALS)
+//   BM_Plan_SplineEval             one shape evaluation of that planner (301 samples with the gradient;
+//                                  a plan makes some 700-900 of them)
 //   BM_Plan_Budget100us            a 100 us busy wait on the CPU clock: the goal as a benchmark, so
 //                                  that run_all.py can check BM_Plan_TimeOptimal_Friction /
 //                                  BM_Plan_Budget100us <= 1 as a ratio in the same run
@@ -110,6 +114,57 @@ void BM_Plan_EvalAf(benchmark::State& state) {
   }
 }
 
+void BM_Plan_Spline(benchmark::State& state) {
+  static FB_SplineTimeScaling fb;  // large tables: static, not on the stack
+  fb.P1 = F_Vec3(0.2, 0.2, 0.75);
+  fb.P2 = F_Vec3(-0.2, -0.2, 0.75);
+  fb.Height = 0.025;
+  fb.Geo = F_DeltaGeometryThesis();
+  fb.Mass = F_DeltaMassRobot();
+  fb.Limits = F_PlanLimitsSpline(1.5);
+  fb.TorqueRateMax = 2000.0;
+  fb.StepsPerCall = 0;
+  double sum = 0.0;
+  for (auto _ : state) {
+    fb.Execute = false;
+    fb.body();
+    fb.Execute = true;
+    fb.body();
+    sum += fb.MotionTime;
+    benchmark::DoNotOptimize(sum);
+  }
+  if (!fb.Done) state.SkipWithError("planner did not finish");
+  state.counters["T_s"] = fb.MotionTime;
+  state.counters["evaluations"] = fb.Evaluations;
+}
+
+void BM_Plan_SplineEval(benchmark::State& state) {
+  static ST_PlanPathTable tab;
+  static ST_SplineBasisTable bt;
+  const ST_EllipsePath path = F_EllipsePathMake(F_Vec3(0.2, 0.2, 0.75), F_Vec3(-0.2, -0.2, 0.75), 0.025);
+  ST_DeltaMass mass = F_DeltaMassRobot();
+  mass.ViscousFriction = 0.0;
+  mass.CoulombFriction = 0.0;
+  for (int j = 0; j <= GC_PlanNodes; ++j)
+    F_PlanTableSetNode(tab, j, F_PlanPathCoefAt(F_DeltaGeometryThesis(), mass, path, double(j) / GC_PlanNodes));
+  F_PlanTableFinish(tab);
+  constexpr int samples = static_cast<int>(decltype(ST_SplineBasisTable::B)::upper);
+  for (int k = 0; k <= samples; ++k) bt.B[k] = F_SplineBasisAt(double(k) / samples);
+  iec::Array<iec::LREAL, 1, 26> x, g;  // T_SplineFree
+  for (int k = 1; k <= 26; ++k) x[k] = double(k) / 27.0;
+  ST_PlanModel m{};
+  m.TauLim = 54.537;
+  m.VelLim = 39.27;
+  m.AccLim = 1937.5;
+  double sum = 0.0;
+  for (auto _ : state) {
+    ST_SplineProfile prof = F_SplineFromFree(x);
+    sum += F_SplineObjectiveAt(tab, bt, prof, g, m, 2000.0, 300, 0.25).Smooth;
+    x[13] += 1e-9;
+    benchmark::DoNotOptimize(sum);
+  }
+}
+
 double cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -129,6 +184,8 @@ BENCHMARK(BM_Plan_TimeOptimal_NoFriction)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_FixedAf)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_PathTable)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_EvalAf)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Plan_Spline)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Plan_SplineEval)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_Budget100us)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -11,7 +11,7 @@ A SPEC is a JSON object:
    "notes": ["one line per remark, printed under the panels (e.g. runs left out and why)"]}
 Paths are relative to the SPEC's folder. One column of the CSV is the x axis; empty cells are gaps.
 Conventions: the x axis starts at 0 (a 0 tick on time axes), legends sit right of the panels (they
-never cover the data or the axis labels), log panels drop values <= 0.
+never cover the data or the axis labels), log panels drop values <= 0 and show three decades.
 """
 import csv
 import json
@@ -59,6 +59,9 @@ def draw(spec_path):
             ax.axhline(h["y"], color="red", linestyle=":", linewidth=1.0, label=h.get("label"))
         if log:
             ax.set_yscale("log")
+            vals = [v for s in p["series"] for v in cols[s["column"]] if v > 0]
+            if vals:  # three decades below the largest value: start-up transients do not stretch the axis
+                ax.set_ylim(bottom=max(min(vals), 1e-3 * max(vals)))
         elif "ymin" in p:
             ax.set_ylim(bottom=p["ymin"])
         ax.set_ylabel(p["ylabel"])
