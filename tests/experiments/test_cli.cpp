@@ -43,8 +43,16 @@ TEST(Cli, QuickRunWritesTheReportAndFigures) {
     char sig[8] = {};
     f.read(sig, 8);
     EXPECT_EQ(std::string(sig + 1, 3), "PNG") << e.path();
+    // drawn by matplotlib from the data file beside it, and compressed (the hand-made writer's were 2.3 MB)
+    EXPECT_LT(std::filesystem::file_size(e.path()), 400000u) << e.path();
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(e.path()).replace_extension(".csv"))) << e.path();
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(e.path()).replace_extension(".json"))) << e.path();
   }
   EXPECT_GE(pngs, 3 * 3) << "one figure per study and T";
+  EXPECT_TRUE(std::filesystem::exists(out / "fig_studyS_25_305_25.png")) << "study S (issue 12)";
+  EXPECT_NE(md.find("round trip"), std::string::npos);
+  EXPECT_NE(md.find("left out") == std::string::npos ? md.find("no figure") : md.find("left out"), std::string::npos)
+      << "runs that lost tracking are named";
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // once (three round trips per run, ≈ 1 s) and the tests compare conditions of that same run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "deltaplc/experiments/report.hpp"
@@ -25,7 +26,8 @@ const experiments::Run& get(const Study& s, const std::string& label, const std:
 }
 
 TEST(Studies, EveryRunCompletes) {
-  for (const Study* s : {&results().control, &results().trajectory, &results().optimised, &results().mismatch}) {
+  for (const Study* s : {&results().control, &results().trajectory, &results().optimised, &results().mismatch,
+                         &results().spline}) {
     EXPECT_FALSE(s->runs.empty()) << s->id;
     for (const experiments::Run& r : s->runs) {
       EXPECT_TRUE(r.result.ok) << s->id << " " << r.key << " " << r.label << ": " << r.result.failure;
@@ -128,6 +130,31 @@ TEST(Studies, ComputedTorqueWithSection33MismatchTracksWithin5mm) {
   EXPECT_LT(off.result.max_error_mm, 5.0);
   EXPECT_GT(off.result.max_error_mm, on.result.max_error_mm) << "the mismatch must cost something";
   RecordProperty("mismatch_max_err_mm", std::to_string(off.result.max_error_mm));
+}
+
+// Study S (issue 12): the spline plans give shorter cycles than the thesis's profile on every path, the
+// 25/305/25 round trip within the goal (<= 0.386 s, zero dwell), CTC keeps tracking (< 2 mm, as the thesis
+// profile) and the measured torque rate stays near the planned bound (the feedback adds some).
+TEST(Studies, SplineProfileShortensEveryCycleAndStillTracks) {
+  const Study& s = results().spline;
+  ASSERT_EQ(results().spline_plans.size(), 3u);
+  for (const SplinePlanned& p : results().spline_plans) {
+    ASSERT_TRUE(p.ok) << p.name;
+    const double th = p.thesis_T_go + p.thesis_T_back, sp = p.spline_T_go + p.spline_T_back;
+    EXPECT_LT(sp, 0.85 * th) << p.name;
+    EXPECT_LE(p.spline_peak_rate_Nm_s, kSplineTorqueRate * 1.0005) << p.name;
+    if (p.name == "25/305/25") {
+      EXPECT_LE(sp, 0.386) << "round trip";
+      EXPECT_GT(th, 0.45) << "the thesis method's round trip";
+    }
+    const experiments::Run& a = get(s, "thesis profile", p.name);
+    const experiments::Run& b = get(s, "spline", p.name);
+    EXPECT_LT(b.result.max_error_mm, 2.0) << p.name;
+    EXPECT_LT(a.result.max_error_mm, 2.0) << p.name;
+    const double rate = std::max({b.result.peak_rate_Nm_s[0], b.result.peak_rate_Nm_s[1], b.result.peak_rate_Nm_s[2]});
+    EXPECT_GT(rate, 0.8 * kSplineTorqueRate) << p.name;
+    EXPECT_LT(rate, 1.5 * kSplineTorqueRate) << p.name;
+  }
 }
 
 }  // namespace
