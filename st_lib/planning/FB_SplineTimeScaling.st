@@ -48,13 +48,6 @@ VAR_OUTPUT
     PeakTorqueRate : T_Joint3;       (* max |dtau/dt| per joint at T, N*m/s *)
     Evaluations : INT;               (* shape evaluations (301 samples each) *)
 END_VAR
-VAR CONSTANT
-    GC_PlanNodes : INT := 32;        (* table size, see PlanTypes.st *)
-    GC_SplineSamples : INT := 300;   (* intervals of the planner's samples *)
-    GC_SplineFine : INT := 1000;     (* intervals of the final check *)
-    MaxIter : INT := 400;            (* BFGS iterations per stage at most *)
-    FirstStep : LREAL := 0.02;       (* length of the first step in coefficient space, - *)
-END_VAR
 VAR
     Trig    : R_TRIG;
     State   : INT;                   (* 0 idle, 1 path table, 2 basis, 3 stage start,
@@ -73,7 +66,7 @@ VAR
     Smp     : ST_SplineSample;
     Obj     : ST_SplineObjective;
     Shape   : ST_SplineProfile;
-    Xv, Xt, Xold, Gv, Gold, Gt, Dv, BestX, XCand, GCand : T_SplineFree;
+    Xv, Xt, Xold, Gv, Gold, GTrial, Dv, BestX, XCand, GCand : T_SplineFree;
     FCand, Dd : LREAL;               (* line search: best longer step so far, slope at the trial *)
     HaveCand, Reduced : BOOL;
     Accept  : INT;                   (* 0 go on, 1 the trial, 2 the candidate *)
@@ -88,6 +81,13 @@ VAR
     Finish  : E_PlanError;
     Ok      : BOOL;
     NextStage : BOOL;
+END_VAR
+VAR CONSTANT
+    GC_PlanNodes : INT := 32;        (* table size, see PlanTypes.st *)
+    GC_SplineSamples : INT := 300;   (* intervals of the planner's samples *)
+    GC_SplineFine : INT := 1000;     (* intervals of the final check *)
+    MaxIter : INT := 400;            (* BFGS iterations per stage at most *)
+    FirstStep : LREAL := 0.02;       (* length of the first step in coefficient space, - *)
 END_VAR
 
 Trig(CLK := Execute);
@@ -167,10 +167,10 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             Finish := Coef.Error;
             State := 9;
         ELSE
-            F_PlanTableSetNode(Tab := Tab, J := Tab.Filled, Coef := Coef);
+            Ok := F_PlanTableSetNode(Tab := Tab, J := Tab.Filled, Coef := Coef);
             Tab.Filled := Tab.Filled + 1;
             IF Tab.Filled > GC_PlanNodes THEN
-                F_PlanTableFinish(Tab := Tab);
+                Ok := F_PlanTableFinish(Tab := Tab);
                 State := 2;
             END_IF;
         END_IF;
@@ -242,7 +242,7 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             Xt[I] := Xv[I] + Alpha * Dv[I];
         END_FOR;
         Shape := F_SplineFromFree(Xt);
-        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gt, Model := Model,
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := GTrial, Model := Model,
                                    RateLim := RateLim, PInt := PExp, TRef := TRef);
         Evaluations := Evaluations + 1;
         Ft := Obj.Smooth;
@@ -254,12 +254,12 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         IF (NOT Obj.Infeasible) AND (Ft <= F0 + 1.0E-4 * Alpha * Slope) AND ((NOT HaveCand) OR (Ft < FCand)) THEN
             Dd := 0.0;
             FOR I := 1 TO 26 DO
-                Dd := Dd + Gt[I] * Dv[I];
+                Dd := Dd + GTrial[I] * Dv[I];
             END_FOR;
             IF (Dd < 0.9 * Slope) AND (NOT Reduced) AND (Alpha < 1000.0) THEN
                 HaveCand := TRUE;
                 XCand := Xt;
-                GCand := Gt;
+                GCand := GTrial;
                 FCand := Ft;
                 Alpha := 2.0 * Alpha;
             ELSE
@@ -277,13 +277,13 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         IF Accept > 0 THEN
             IF Accept = 2 THEN
                 Xt := XCand;
-                Gt := GCand;
+                GTrial := GCand;
                 Ft := FCand;
             END_IF;
             Xold := Xv;
             Gold := Gv;
             Xv := Xt;
-            Gv := Gt;
+            Gv := GTrial;
             FPrev := F0;
             F0 := Ft;
             Iter := Iter + 1;

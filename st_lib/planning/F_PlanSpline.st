@@ -61,6 +61,29 @@ TYPE
     END_STRUCT;
 END_TYPE
 
+(* F_SplinePowInt - X^N for N >= 0 by repeated squaring *)
+FUNCTION F_SplinePowInt : LREAL
+VAR_INPUT
+    X : LREAL;  (* base, - *)
+    N : INT;    (* exponent, >= 0 *)
+END_VAR
+VAR
+    R, B : LREAL;
+    E : INT;
+END_VAR
+R := 1.0;
+B := X;
+E := N;
+WHILE E > 0 DO
+    IF (E MOD 2) = 1 THEN
+        R := R * B;
+    END_IF;
+    B := B * B;
+    E := E / 2;
+END_WHILE;
+F_SplinePowInt := R;
+END_FUNCTION
+
 (* F_SplineSampleAt - the required T of the shape at one sample, and with
    X > 0 the torques and torque rates at T = 1/X.  Model holds the bounds
    (already derated by the margin), RateLim the torque-rate bound. *)
@@ -77,9 +100,6 @@ VAR_INPUT
     TRef    : LREAL;         (* > 0: also PSum and the G sums with this scale, s *)
     PInt    : INT;           (* exponent P of the p-norm, 1..1000 *)
 END_VAR
-VAR CONSTANT
-    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
-END_VAR
 VAR
     Res : ST_SplineSample;
     Pt : ST_ProfilePoint;
@@ -87,6 +107,9 @@ VAR
     D2ms, D2cs, D2ns, Nl, Tc, Dq, Sg3, Sg1, Das, Wp, Wg, Cap : LREAL;
     B : DINT;
     I, It : INT;
+END_VAR
+VAR CONSTANT
+    GC_PlanNodes : INT := 32;  (* table size, see PlanTypes.st *)
 END_VAR
 Pt := F_SplineCombine(Basis := Basis, Prof := Prof);
 S := Pt.S;
@@ -213,14 +236,14 @@ VAR_INPUT
     PInt     : INT;           (* exponent of the p-norm, - *)
     TRef     : LREAL;         (* scale (about the expected T), s *)
 END_VAR
-VAR CONSTANT
-    GC_SplineSamples : INT := 300;  (* intervals of the planner's samples *)
-END_VAR
 VAR
     Res : ST_SplineObjective;
     Smp : ST_SplineSample;
     K, J, C : INT;
     Sum, Gc, Fac : LREAL;
+END_VAR
+VAR CONSTANT
+    GC_SplineSamples : INT := 300;  (* intervals of the planner's samples *)
 END_VAR
 FOR K := 1 TO 26 DO
     Grad[K] := 0.0;
@@ -251,29 +274,6 @@ IF Sum > 0.0 THEN
     END_FOR;
 END_IF;
 F_SplineObjectiveAt := Res;
-END_FUNCTION
-
-(* F_SplinePowInt - X^N for N >= 0 by repeated squaring *)
-FUNCTION F_SplinePowInt : LREAL
-VAR_INPUT
-    X : LREAL;  (* base, - *)
-    N : INT;    (* exponent, >= 0 *)
-END_VAR
-VAR
-    R, B : LREAL;
-    E : INT;
-END_VAR
-R := 1.0;
-B := X;
-E := N;
-WHILE E > 0 DO
-    IF (E MOD 2) = 1 THEN
-        R := R * B;
-    END_IF;
-    B := B * B;
-    E := E / 2;
-END_WHILE;
-F_SplinePowInt := R;
 END_FUNCTION
 
 (* F_SplineBfgsDir - BFGS: updates the inverse-Hessian estimate H with the
@@ -322,7 +322,7 @@ IF (Iter = 0) OR (Gn <= 0.0) THEN
             H[I, I] := FirstStep / Gn;
         END_IF;
     END_FOR;
-ELSIF (Sy > 1.0E-300) AND (Yy > 0.0) THEN
+ELSIF (Sy > 1.0E-200) AND (Yy > 0.0) THEN
     IF Iter = 1 THEN
         FOR I := 1 TO 26 DO
             FOR J := 1 TO 26 DO
