@@ -266,11 +266,14 @@ std::string write_report(const std::string& dir, const AllResults& r, bool figur
     md += "## S. " + s.title + "\n\n";
     md += f("Each stroke is planned twice, frictionless, with the robot model and 1.5 × rated: by the thesis's search "
             "(`FB_TimeOptimalPickPlace`, modified sine a = 0.125, optimised Af) and by `FB_SplineTimeScaling` (quintic "
-            "B-spline, 32 coefficients, |dτ/dt| ≤ %.0f N·m/s). Closed loop: CTC (Kp 8000, Kv 80, robot model without "
-            "friction) on the plant **without friction** (both plans leave no torque for friction: with Kv = 2.3 N·m·s/rad "
-            "the plant would need up to ≈ 30 N·m more), %d round trips with **zero dwell**; cycle time = T go + T back. "
-            "Torque rate measured = max |τ(t) − τ(t − 1 ms)| / 1 ms of the actual motor torques.\n\n",
-            kSplineTorqueRate, r.options.trips);
+            "B-spline, 32 coefficients, |dτ/dt| ≤ %.0f N·m/s). ", kSplineTorqueRate);
+    md += "Closed loop: CTC (Kp 8000, Kv 80, robot model without friction) on the plant **without friction** (both "
+          "plans leave no torque for friction: with Kv = 2.3 N·m·s/rad the plant would need up to ≈ 30 N·m more), ";
+    md += f("%d round trips with **zero dwell**; cycle time = T go + T back. ", r.options.trips);
+    md += "Torque rate measured = max |τ(t) − τ(t − 1 ms)| / 1 ms of the actual motor torques: it includes the "
+          "feedback and the clipping at 1.5 × rated (both plans are at the limit by construction, so every correction "
+          "that asks for more is clipped — the \"sat\" column; the spline plan stays at the limit for longer stretches, "
+          "hence more clipped cycles and a measured rate above its planned 2000 N·m/s).\n\n";
     md += "| path | profile | T go (s) | T back (s) | cycle (s) | max err (mm) | mean err (mm) | peak |τ| axis (% rated) "
           "| peak dτ/dt measured (N·m/s) | sat |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SplinePlanned& p : r.spline_plans) {
