@@ -56,6 +56,8 @@ GOALS = [
     # issue 10: bus load of the configured PDO mapping at 1 kHz with three drives, % of 1 Mbit/s (the
     # value is stored as "ns": 70 % -> 70), from the capture of bench/canopen
     ("BM_CanBusLoad1kHzTask_percent", 70.0),
+    # issue 12: one torque-rate limited spline plan (FB_SplineTimeScaling, path 1) within 5 ms of CPU
+    ("BM_Plan_Spline", 5.0e6),
 ]
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
