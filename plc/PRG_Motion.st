@@ -149,7 +149,7 @@ G_HostStatus.MotionCycles := Cycles;
 G_HostStatus.HostAlive := G_HostAlive;
 
 (* 5. retained data: the parameters of an accepted automatic command, picks, operating time *)
-IF Move.Busy AND NOT MoveBusyPrev THEN
+IF MoveCmd.Busy AND NOT MoveBusyPrev THEN
     G_Retain.P1 := G_HostCmd.P1;
     G_Retain.P2 := G_HostCmd.P2;
     G_Retain.Height := G_HostCmd.Height;
@@ -158,7 +158,7 @@ IF Move.Busy AND NOT MoveBusyPrev THEN
     G_Retain.Cycles := G_HostCmd.Cycles;
     G_Retain.Taught := TRUE;
 END_IF;
-MoveBusyPrev := Move.Busy;
+MoveBusyPrev := MoveCmd.Busy;
 IF Group.CyclesDone > LastCyclesDone THEN
     G_Retain.TotalPicks := G_Retain.TotalPicks + DINT_TO_UDINT(Group.CyclesDone - LastCyclesDone);
 END_IF;
