@@ -13,7 +13,7 @@ target_link_libraries(stc_stage2_parser PUBLIC stc_stage1_lexer)
 
 add_library(stc_stage3_sema STATIC src/stage3_sema/types.cpp src/stage3_sema/sema.cpp
   src/stage3_sema/resolver.cpp src/stage3_sema/expressions.cpp src/stage3_sema/statements.cpp
-  src/stage3_sema/stdlib.cpp src/stage3_sema/config.cpp)
+  src/stage3_sema/stdlib.cpp src/stage3_sema/config.cpp src/stage3_sema/portable.cpp)
 target_link_libraries(stc_stage3_sema PUBLIC stc_stage2_parser)
 
 add_library(stc_stage4_cpp STATIC src/stage4_cpp/emitter.cpp)

@@ -1,11 +1,17 @@
-# stc_add_library(<name> SOURCES a.st b.st ... [NAMESPACE ns])
+# stc_add_library(<name> SOURCES a.st b.st ... [NAMESPACE ns] [PORTABLE])
 # Compiles the ST sources with stc into <build>/stc/<name>/<name>.hpp/.cpp whenever a source changes,
 # and makes a library target <name> that links the IEC support library. Compile errors point at the
 # .st files (stc's diagnostics; #line directives for errors in the generated C++).
+# PORTABLE: compile with `--portable=error`, so that any construct the 2nd edition, matiec or STruC++
+# does not accept fails the build (codegen/README.md lists the checks).
 function(stc_add_library name)
-  cmake_parse_arguments(ARG "" "NAMESPACE" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "PORTABLE" "NAMESPACE" "SOURCES" ${ARGN})
   if(NOT ARG_NAMESPACE)
     set(ARG_NAMESPACE ${name})
+  endif()
+  set(portable_flag "")
+  if(ARG_PORTABLE)
+    set(portable_flag --portable=error)
   endif()
   set(out_dir ${CMAKE_BINARY_DIR}/stc/${name})
   set(abs_sources "")
@@ -16,6 +22,7 @@ function(stc_add_library name)
   add_custom_command(
     OUTPUT ${out_dir}/${name}.hpp ${out_dir}/${name}.cpp
     COMMAND $<TARGET_FILE:stc> ${abs_sources} -o ${out_dir} --name ${name} --namespace ${ARG_NAMESPACE}
+            ${portable_flag}
     DEPENDS stc ${abs_sources}
     COMMENT "stc: compiling Structured Text for ${name}"
     VERBATIM)

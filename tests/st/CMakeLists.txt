@@ -14,3 +14,12 @@ foreach(f ${bad_inputs})
   add_test(NAME st_bad_${n}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnostics.py $<TARGET_FILE:stc> ${f})
 endforeach()
+
+# `stc --portable`: for each check a bad example (its findings, as warnings and with --portable=error as
+# errors) and a good one (the portable spelling, no finding).
+file(GLOB portable_examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/portable/*.st)
+foreach(f ${portable_examples})
+  get_filename_component(n ${f} NAME_WE)
+  add_test(NAME st_portable_${n}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_portable.py $<TARGET_FILE:stc> ${f})
+endforeach()

@@ -48,6 +48,10 @@ const char* kUsage =
     "  --namespace NS   C++ namespace of the generated code (default: the name)\n"
     "  --no-line        omit #line directives\n"
     "  -Wno-unused      do not warn about unused variables\n"
+    "  --portable       warn (file:line:col, with the portable spelling) about each construct that the\n"
+    "                   2nd edition of IEC 61131-3, matiec or STruC++ does not accept\n"
+    "  --portable=error, -Werror=portable\n"
+    "                   the same as errors (exit status 1)\n"
     "  --fmt            print the files in the canonical layout (syntax only, no semantic check); every\n"
     "                   comment and pragma is kept: before the line it precedes, or at the end of the line\n"
     "                   it trails (one inside a one-line construct goes after that statement). The output\n"
@@ -103,6 +107,7 @@ struct Args {
   std::string out, name = "plc", ns, keep, filter;
   bool no_comments = false;
   bool check = false, fmt = false, xml = false, test = false, verbose = false, no_line = false, no_unused = false;
+  bool portable = false, portable_error = false;
 };
 
 int fail_usage(const std::string& msg) {
@@ -115,6 +120,8 @@ int do_test(const Args& a) {
   FrontEndOptions fo;
   fo.tests = true;
   fo.warn_unused = !a.no_unused;
+  fo.portable = a.portable;
+  fo.portable_error = a.portable_error;
   add_files(fe, a.files, fo);
   bool ok = check(fe, fo);
   fe.diags.print(std::cerr);
@@ -213,6 +220,10 @@ int main(int argc, char** argv) {
       a.no_line = true;
     } else if (s == "-Wno-unused") {
       a.no_unused = true;
+    } else if (s == "--portable") {
+      a.portable = true;
+    } else if (s == "--portable=error" || s == "-Werror=portable") {
+      a.portable = a.portable_error = true;
     } else if (s == "-v") {
       a.verbose = true;
     } else if (s == "test" && i == 0) {
@@ -230,6 +241,9 @@ int main(int argc, char** argv) {
   FrontEnd fe;
   FrontEndOptions fo;
   fo.warn_unused = !a.no_unused;
+  fo.portable = a.portable;
+  fo.portable_error = a.portable_error;
+  if (a.portable && a.fmt) return fail_usage("--portable needs a semantic check, not --fmt");
   if (a.fmt) {
     fo.analyze = false;
     fo.tests = true;

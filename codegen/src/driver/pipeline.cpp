@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "stage2_parser/parser.hpp"
+#include "stage3_sema/portable.hpp"
 
 namespace stc {
 
@@ -12,7 +13,7 @@ void add_source(FrontEnd& fe, const std::string& path, std::string text, const F
   uint32_t id = fe.sm.add(path, std::move(text));
   ParseOptions po;
   po.allow_tests = opts.tests;
-  po.keep_comments = opts.comments;
+  po.keep_comments = opts.comments || opts.portable;  // --portable checks comments and pragmas
   parse(fe.ast, fe.sm, id, fe.diags, po);
 }
 
@@ -41,7 +42,14 @@ bool check(FrontEnd& fe, const FrontEndOptions& opts) {
   SemaOptions so;
   so.tests = opts.tests;
   so.warn_unused = opts.warn_unused;
-  return analyze(fe.ast, fe.diags, fe.project, so);
+  bool ok = analyze(fe.ast, fe.diags, fe.project, so);
+  if (ok && opts.portable) {
+    PortableOptions po;
+    po.as_error = opts.portable_error;
+    int findings = check_portable(fe.ast, fe.project, fe.diags, po);
+    if (po.as_error && findings > 0) ok = false;
+  }
+  return ok;
 }
 
 }  // namespace stc

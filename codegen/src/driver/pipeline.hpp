@@ -23,6 +23,10 @@ struct FrontEndOptions {
   bool analyze = true; // run stage 3
   bool warn_unused = true;
   bool comments = false;  // keep comments in the units (`stc --fmt`)
+  // `--portable`: after a clean check, report what the 2nd edition or matiec/STruC++ do not accept
+  // (stage3_sema/portable.hpp), as warnings or (portable_error) as errors.
+  bool portable = false;
+  bool portable_error = false;
 };
 
 // Adds a source from memory (used by the fuzzer and unit tests).

@@ -82,9 +82,8 @@ struct Checked {
   }
 };
 
-inline Checked check_sources(const std::vector<Source>& sources, bool tests = false) {
+inline Checked check_sources(const std::vector<Source>& sources, bool tests = false, FrontEndOptions o = {}) {
   Checked c;
-  FrontEndOptions o;
   o.tests = tests;
   for (const Source& s : sources) add_source(*c.fe, s.path, s.text, o);
   c.ok = check(*c.fe, o);

@@ -1,0 +1,7 @@
+PROGRAM PRG_Main
+VAR
+    n : INT;
+    f : LREAL;
+END_VAR
+n := LREAL_TO_INT(f);
+END_PROGRAM

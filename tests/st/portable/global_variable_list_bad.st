@@ -1,0 +1,4 @@
+(* EXPECT warning 2:1 VAR_GLOBAL outside a CONFIGURATION or RESOURCE *)
+VAR_GLOBAL
+    GVL_Speed : LREAL;
+END_VAR
