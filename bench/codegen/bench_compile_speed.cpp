@@ -58,6 +58,39 @@ void BM_StcCompile_StLibAndPlc(benchmark::State& state) {
 }
 BENCHMARK(BM_StcCompile_StLibAndPlc)->Unit(benchmark::kMillisecond);
 
+// Scaling of the checker on large generated inputs (issue 14): a CASE with N labels and a program with
+// N unused variables (N warnings). run_all.py's goal compares 2N with N in the same run: linear time
+// doubles (ratio 2), quadratic time quadruples it.
+std::string case_labels(long n) {
+  std::string s = "PROGRAM P\n  VAR x : DINT; y : DINT; END_VAR\n  CASE x OF\n";
+  for (long i = 0; i < n; ++i) s += "    " + std::to_string(i * 2) + ": y := " + std::to_string(i) + ";\n";
+  return s + "  END_CASE;\nEND_PROGRAM\n";
+}
+std::string unused_variables(long n) {
+  std::string s = "PROGRAM P\n  VAR\n";
+  for (long i = 0; i < n; ++i) s += "    v" + std::to_string(i) + " : INT;\n";
+  return s + "  END_VAR\nEND_PROGRAM\n";
+}
+
+void check_generated(benchmark::State& state, const std::string& text) {
+  for (auto _ : state) {
+    stc::FrontEnd fe;
+    stc::FrontEndOptions fo;
+    stc::add_source(fe, "generated.st", text, fo);
+    if (!stc::check(fe, fo)) {
+      state.SkipWithError("the generated program does not compile");
+      return;
+    }
+    benchmark::DoNotOptimize(fe.diags.all().size());
+  }
+}
+
+void BM_StcCaseLabels(benchmark::State& state) { check_generated(state, case_labels(state.range(0))); }
+BENCHMARK(BM_StcCaseLabels)->Arg(25000)->Arg(50000)->Unit(benchmark::kMillisecond);
+
+void BM_StcUnusedVariables(benchmark::State& state) { check_generated(state, unused_variables(state.range(0))); }
+BENCHMARK(BM_StcUnusedVariables)->Arg(50000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

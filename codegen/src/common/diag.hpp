@@ -1,7 +1,9 @@
 // Diagnostics in gcc style: `file:line:col: error: message`, the source line and a caret.
 #pragma once
+#include <cstddef>
 #include <iosfwd>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "common/source.hpp"
@@ -32,10 +34,16 @@ class Diagnostics {
 
   // A cap so that pathological inputs cannot make the compiler print forever.
   static constexpr int kMaxErrors = 200;
+  // Warnings of one kind (their message up to the first quote: "unused variable ") printed before a
+  // summary line says how many more there are.
+  static constexpr int kMaxWarningsPerKind = 50;
+  // A source line longer than this is shown as the part around the column.
+  static constexpr std::size_t kMaxLineShown = 160;
 
  private:
   const SourceManager& sm_;
   std::vector<Diagnostic> diags_;
+  std::unordered_set<std::string> seen_;  // severity, position and message of each diagnostic, for dedup
   int errors_ = 0;
 };
 

@@ -18,6 +18,7 @@ std::string_view SourceManager::line_text(const Loc& loc) const {
   const SourceFile& f = files_[loc.file];
   if (loc.line > f.line_starts.size()) return {};
   std::size_t begin = f.line_starts[loc.line - 1];
+  if (loc.line == 1 && f.text.compare(0, 3, "\xEF\xBB\xBF") == 0) begin = 3;  // the lexer skips a BOM
   std::size_t end = f.text.find('\n', begin);
   if (end == std::string::npos) end = f.text.size();
   if (end > begin && f.text[end - 1] == '\r') --end;

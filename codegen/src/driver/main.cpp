@@ -37,7 +37,7 @@ const char* kUsage =
     "       stc --plcopen-xml FILES... -o OUT.xml\n"
     "       stc --check FILES...\n"
     "       stc --fmt [--no-comments] FILE...\n"
-    "       stc test FILES... [--keep DIR] [--filter TEXT] [-v]\n"
+    "       stc test FILES... [--keep DIR] [--filter TEXT] [--timeout SECONDS] [-v]\n"
     "\n"
     "Compiles IEC 61131-3 Structured Text to readable C++17. The files of one invocation form one project:\n"
     "names resolve across files in any order. Diagnostics are gcc-style (file:line:col: error: ...);\n"
@@ -59,6 +59,8 @@ const char* kUsage =
     "  --no-comments    with --fmt: drop comments and pragmas (the bare canonical form, for comparing code)\n"
     "  test             compile the files with their TEST blocks and run them (needs a C++17 compiler:\n"
     "                   $CXX or c++); prints each failure and 'N passed, N failed'\n"
+    "  --timeout S      with test: a test that runs longer than S seconds of CPU time fails (default 20;\n"
+    "                   0: no limit)\n"
     "  --version, --help\n";
 
 bool write_atomically(const fs::path& path, const std::string& text) {
@@ -105,6 +107,7 @@ int run_command(const std::vector<std::string>& argv) {
 struct Args {
   std::vector<std::string> files;
   std::string out, name = "plc", ns, keep, filter;
+  double timeout_s = 20;  // stc test: CPU seconds a test may run
   bool no_comments = false;
   bool check = false, fmt = false, xml = false, test = false, verbose = false, no_line = false, no_unused = false;
   bool portable = false, portable_error = false;
@@ -173,6 +176,7 @@ int do_test(const Args& a) {
   }
   std::vector<std::string> run = {exe};
   if (a.verbose) run.push_back("-v");
+  if (a.timeout_s > 0) run.push_back("--timeout=" + std::to_string(a.timeout_s));
   if (!a.filter.empty()) run.push_back(a.filter);
   rc = run_command(run);
   if (temp && rc == 0) fs::remove_all(dir);
@@ -208,6 +212,13 @@ int main(int argc, char** argv) {
       if (!value(a.keep)) return fail_usage("--keep needs a directory");
     } else if (s == "--filter") {
       if (!value(a.filter)) return fail_usage("--filter needs a value");
+    } else if (s == "--timeout") {
+      std::string v;
+      if (!value(v)) return fail_usage("--timeout needs a number of seconds");
+      char* end = nullptr;
+      a.timeout_s = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(a.timeout_s >= 0) || a.timeout_s > 86400)
+        return fail_usage("--timeout needs a number of seconds between 0 (no limit) and 86400, not '" + v + "'");
     } else if (s == "--check") {
       a.check = true;
     } else if (s == "--fmt") {

@@ -41,7 +41,8 @@ bool check(FrontEnd& fe, const FrontEndOptions& opts) {
   if (!opts.analyze) return fe.diags.error_count() == 0;
   SemaOptions so;
   so.tests = opts.tests;
-  so.warn_unused = opts.warn_unused;
+  // After a syntax error a variable's uses may be in the part that did not parse: no unused warnings.
+  so.warn_unused = opts.warn_unused && fe.diags.error_count() == 0;
   bool ok = analyze(fe.ast, fe.diags, fe.project, so);
   if (ok && opts.portable) {
     PortableOptions po;

@@ -56,7 +56,10 @@ bool is_date_prefix(const std::string& u) {
 class Lexer {
  public:
   Lexer(const SourceManager& sm, uint32_t file, Diagnostics& d, std::vector<Comment>* comments)
-      : src_(sm.file(file).text), file_(file), diags_(d), comments_(comments) {}
+      : src_(sm.file(file).text), file_(file), diags_(d), comments_(comments) {
+    // A UTF-8 byte-order mark (as some Windows editors write) is no text: skip it, columns start after it.
+    if (src_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;
+  }
 
   std::vector<Token> run() {
     std::vector<Token> out;
@@ -67,6 +70,7 @@ class Lexer {
       t.loc = here();
       if (pos_ >= src_.size()) {
         t.kind = Tok::End;
+        if (unterminated_) t.text = "unterminated";  // the parser reports no cascade at this end
         out.push_back(t);
         return out;
       }
@@ -86,6 +90,7 @@ class Lexer {
   Diagnostics& diags_;
   std::size_t pos_ = 0;
   uint32_t line_ = 1, col_ = 1;
+  bool unterminated_ = false;  // the file ends inside a comment or pragma
   // Comment collection (only when comments_ is set).
   std::vector<Comment>* comments_;
   std::size_t unanchored_ = 0;         // comments_[unanchored_..] still wait for their next token
@@ -174,10 +179,12 @@ class Lexer {
           if (peek() == '}') --depth;
           advance();
         } while (pos_ < src_.size() && depth > 0);
-        if (depth > 0)
+        if (depth > 0) {
           diags_.error(at, "unterminated pragma");
-        else
+          unterminated_ = true;
+        } else {
           diags_.warning(at, "unknown pragma ignored");
+        }
         record(start, pos_, at);  // kept by --fmt like a comment
       } else {
         return;
@@ -202,6 +209,7 @@ class Lexer {
       }
     }
     diags_.error(at, "unterminated comment");
+    unterminated_ = true;
   }
 
   bool lex_one(Token& t) {
@@ -409,6 +417,14 @@ class Lexer {
         break;  // the token still stands, so the parser reports nothing more about it
       }
       char c = peek();
+      if (c == quote && peek(1) == quote) {
+        // SQL/Pascal's doubled quote: read as the quote it means, reported with the standard spelling.
+        diags_.error(here(), std::string("a doubled quote inside a string is not IEC 61131-3; write $") + quote +
+                                 " (e.g. 'it$'s')");
+        value += quote;
+        advance(2);
+        continue;
+      }
       if (c == quote) {
         advance();
         break;

@@ -84,10 +84,12 @@ class Parser {
 
   void error_here(const std::string& msg) {
     if (!panic_) {
-      if (at_end())
-        diags_.error(end_loc(), "unexpected end of file");
-      else
+      // After an unterminated comment or pragma the end of file is that error's cascade: the root
+      // cause is the only one reported.
+      if (!at_end())
         diags_.error(cur().loc, msg);
+      else if (cur().text != "unterminated")
+        diags_.error(end_loc(), "unexpected end of file");
     }
     panic_ = true;
   }

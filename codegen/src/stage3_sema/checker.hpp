@@ -206,6 +206,9 @@ class Sema {
 
   // Checks arguments of a standard function. Names of formal parameters follow the standard (IN, IN1, …).
   const Type* check_builtin(Expr* e, Builtin b, const std::string& up);
+  // `AND(a, b, …)`, `OR(…)`, `XOR(…)`: the operators' extensible function forms, checked (and emitted) as
+  // the chain `a AND b AND …`.
+  const Type* check_operator_call(Expr* e, const std::string& up);
 
   bool string_arg(Expr* a, const std::string& fn);
   bool int_arg(Expr* a, const std::string& fn);

@@ -100,6 +100,10 @@ void Sema::convert_to(Expr* e, const Type* et, const Type* t) {
     coerce(e, t);
     return;
   }
+  if (t->kind == TypeKind::String && et->kind == TypeKind::String && e->kind == ExprKind::StringLit &&
+      static_cast<int64_t>(e->text.size()) > t->length)
+    diags_.warning(e->loc, "string literal of " + std::to_string(e->text.size()) + " characters is truncated to " +
+                               q(t->name) + " (" + std::to_string(t->length) + " characters)");
   if (!implicitly_converts(et, t)) {
     if (t->kind == TypeKind::String && et->kind == TypeKind::String) return;
     error(e->loc, "implicit conversion from " + q(et->name) + " to " + q(t->name) + " is not allowed");
@@ -308,6 +312,23 @@ bool Sema::is_outside_access(Expr* base) {
 }
 
 const Type* Sema::check_member(Expr* e, bool as_lvalue) {
+  // `E_Color.Green` (CODESYS' qualified enumeration value) is spelled `E_Color#Green` in the standard.
+  if (e->lhs && e->lhs->kind == ExprKind::Name && !lookup_var(upper(e->lhs->text))) {
+    auto ts = type_syms_.find(upper(e->lhs->text));
+    if (ts != type_syms_.end() && ts->second->kind == SymKind::Type) {
+      const Type* et = resolve_type_decl(ts->second);
+      if (et && et->kind == TypeKind::Enum) {
+        Symbol* v = enum_member(e->lhs->text, e->text);
+        if (v) {
+          error(e->lhs->loc, q(e->lhs->text + "." + e->text) + " is not IEC 61131-3; write " +
+                               q(e->lhs->text + "#" + e->text) + " (or " + q(e->text) + ")");
+          e->lhs->type = et;
+          e->sym = v;
+          return set(e, et);
+        }
+      }
+    }
+  }
   const Type* bt = as_lvalue ? check_lvalue_base(e->lhs) : check_expr(e->lhs, nullptr);
   if (bt->kind == TypeKind::Error) return set(e, T.error());
   if (bt->kind == TypeKind::Struct) {
@@ -658,6 +679,7 @@ const Type* Sema::check_call(Expr* e, bool as_statement) {
       }
       return check_function_call(e, p);
     }
+    if (up == "AND" || up == "OR" || up == "XOR") return check_operator_call(e, up);
     Builtin b = find_builtin(up);
     if (b != Builtin::None) return check_builtin(e, b, up);
     if (const Type* conv = conversion_target(up, e)) return conv;
@@ -765,10 +787,28 @@ void Sema::bind_args(Expr* e, Pou* p, const std::string& shown_name, bool is_fb)
       }
     }
   }
+  // A non-formal call lists every input in order (IEC 61131-3 6.6.1.4); the missing input would
+  // silently be 0.
+  if (any_positional && !any_formal && !is_fb) {
+    std::size_t inputs = 0;
+    for (Symbol* prm : params)
+      if (prm->section == VarSection::Input || prm->section == VarSection::InOut) ++inputs;
+    std::size_t given = 0;
+    for (std::size_t i = 0; i < pos && i < params.size(); ++i)
+      if (params[i]->section == VarSection::Input || params[i]->section == VarSection::InOut) ++given;
+    if (given < inputs) {
+      for (std::size_t i = pos; i < params.size(); ++i)
+        if (params[i]->section == VarSection::Input) {
+          error(e->lhs->loc, "missing argument for input " + q(params[i]->name) + " in call to " + q(shown_name) +
+                                 ": a positional call gives every input (" + std::to_string(inputs) + " expected, " +
+                                 std::to_string(given) + " given)");
+          break;
+        }
+    }
+  }
   for (std::size_t i = 0; i < params.size(); ++i)
     if (!e->bound[i] && params[i]->section == VarSection::InOut)
       error(e->lhs->loc, "missing argument for VAR_IN_OUT " + q(params[i]->name));
-  (void)is_fb;
 }
 
 bool Sema::is_variable(Expr* e) {

@@ -2,6 +2,8 @@
 #include "stage3_sema/checker.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <map>
 #include <set>
 
 namespace stc::sema_detail {
@@ -111,7 +113,9 @@ void Sema::check_case(Stmt* s) {
   bool ok_sel = st->kind == TypeKind::Int || st->kind == TypeKind::Enum || st->kind == TypeKind::Bits ||
                 st->kind == TypeKind::Error;
   if (!ok_sel) error(s->selector->loc, "CASE selector must be an integer or enumeration, found " + q(st->name));
-  std::vector<std::pair<__int128, __int128>> seen;
+  // The union of the labels so far, as disjoint ranges lo -> hi: a label overlaps an earlier one if
+  // the range starting at or before its end reaches its start. O(log n) a label (50,000 labels).
+  std::map<__int128, __int128> seen;
   for (auto& br : s->cases) {
     for (auto& lab : br.labels) {
       __int128 lo = 0, hi = 0;
@@ -123,13 +127,19 @@ void Sema::check_case(Stmt* s) {
       } else {
         hi = lo;
       }
-      if (ok) {
-        for (auto& [a, b] : seen)
-          if (lo <= b && a <= hi) {
-            error(lab.lo->loc, "duplicate case label");
-            break;
-          }
-        seen.push_back({lo, hi});
+      if (ok && lo <= hi) {
+        auto it = seen.upper_bound(hi);
+        if (it != seen.begin() && std::prev(it)->second >= lo) error(lab.lo->loc, "duplicate case label");
+        // merge [lo, hi] with every range it touches
+        __int128 nlo = lo, nhi = hi;
+        it = seen.upper_bound(lo);
+        if (it != seen.begin() && std::prev(it)->second >= lo) --it;
+        while (it != seen.end() && it->first <= hi) {
+          nlo = std::min(nlo, it->first);
+          nhi = std::max(nhi, it->second);
+          it = seen.erase(it);
+        }
+        seen[nlo] = nhi;
       }
     }
     check_block(br.body);

@@ -2,6 +2,8 @@
 // string), type conversions `<A>_TO_<B>`/`TRUNC`, the test assertions, and the prelude of standard FBs.
 #include "stage3_sema/checker.hpp"
 
+#include <algorithm>
+
 
 namespace stc::sema_detail {
 
@@ -293,6 +295,41 @@ const Type* Sema::check_builtin(Expr* e, Builtin b, const std::string& up) {
   return set(e, T.error());
 }
 
+const Type* Sema::check_operator_call(Expr* e, const std::string& up) {
+  std::vector<Expr*> args;
+  for (std::size_t i = 0; i < e->args.size(); ++i) {
+    const Arg& a = e->args[i];
+    if (a.is_output || (!a.name.empty() && upper(a.name) != "IN" + std::to_string(i + 1))) {
+      error(a.name_loc, "no parameter named " + q(a.name) + " in " + q(up) + " (its inputs are IN1, IN2, ...)");
+      return set(e, T.error());
+    }
+    args.push_back(a.value);
+  }
+  if (args.size() < 2) {
+    error(e->lhs->loc, "missing argument in call to " + q(up));
+    for (Expr* a : args) check_expr(a, nullptr);
+    return set(e, T.error());
+  }
+  BinOp op = up == "AND" ? BinOp::And : up == "OR" ? BinOp::Or : BinOp::Xor;
+  Expr* chain = args[0];
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    Expr* b = ast_.make<Expr>();
+    b->kind = ExprKind::Binary;
+    b->loc = chain->loc;
+    b->op_loc = e->lhs->loc;
+    b->binop = op;
+    b->lhs = chain;
+    b->rhs = args[i];
+    b->depth = std::max(chain->depth, args[i]->depth) + 1;
+    chain = b;
+  }
+  // The call node becomes a parenthesis around the chain, so that the emitter needs no new case.
+  e->kind = ExprKind::Paren;
+  e->lhs = chain;
+  e->args.clear();
+  return check_expr(e, nullptr);
+}
+
 bool Sema::string_arg(Expr* a, const std::string& fn) {
   const Type* t = check_expr(a, nullptr);
   if (t->kind == TypeKind::Error) return false;
@@ -345,7 +382,7 @@ const Type* Sema::common_of(const std::vector<Expr*>& args, const Type* hint) {
 namespace stc {
 
 const char* prelude_source() {
-  return R"ST(
+  static const char* fixed_part = R"ST(
 FUNCTION_BLOCK R_TRIG
   VAR_INPUT CLK : BOOL; END_VAR
   VAR_OUTPUT Q : BOOL; END_VAR
@@ -374,19 +411,24 @@ FUNCTION_BLOCK TP
   VAR_INPUT IN : BOOL; PT : TIME; END_VAR
   VAR_OUTPUT Q : BOOL; ET : TIME; END_VAR
 END_FUNCTION_BLOCK
-FUNCTION_BLOCK CTU
-  VAR_INPUT CU : BOOL; R : BOOL; PV : INT; END_VAR
-  VAR_OUTPUT Q : BOOL; CV : INT; END_VAR
-END_FUNCTION_BLOCK
-FUNCTION_BLOCK CTD
-  VAR_INPUT CD : BOOL; LD : BOOL; PV : INT; END_VAR
-  VAR_OUTPUT Q : BOOL; CV : INT; END_VAR
-END_FUNCTION_BLOCK
-FUNCTION_BLOCK CTUD
-  VAR_INPUT CU : BOOL; CD : BOOL; R : BOOL; LD : BOOL; PV : INT; END_VAR
-  VAR_OUTPUT QU : BOOL; QD : BOOL; CV : INT; END_VAR
-END_FUNCTION_BLOCK
 )ST";
+  // The counters for each integer type of IEC 61131-3 (2nd ed. table 35; 3rd ed. table 45): CTU is
+  // CTU_INT, and CTU_DINT, … count in their type (the support library's CTU_T<T>).
+  static const std::string all = [] {
+    std::string s = fixed_part;
+    for (const char* t : {"", "_INT", "_DINT", "_LINT", "_UDINT", "_ULINT"}) {
+      std::string pv = *t ? std::string(t + 1) : std::string("INT");
+      s += std::string("FUNCTION_BLOCK CTU") + t + "\n  VAR_INPUT CU : BOOL; R : BOOL; PV : " + pv +
+           "; END_VAR\n  VAR_OUTPUT Q : BOOL; CV : " + pv + "; END_VAR\nEND_FUNCTION_BLOCK\n";
+      s += std::string("FUNCTION_BLOCK CTD") + t + "\n  VAR_INPUT CD : BOOL; LD : BOOL; PV : " + pv +
+           "; END_VAR\n  VAR_OUTPUT Q : BOOL; CV : " + pv + "; END_VAR\nEND_FUNCTION_BLOCK\n";
+      s += std::string("FUNCTION_BLOCK CTUD") + t +
+           "\n  VAR_INPUT CU : BOOL; CD : BOOL; R : BOOL; LD : BOOL; PV : " + pv +
+           "; END_VAR\n  VAR_OUTPUT QU : BOOL; QD : BOOL; CV : " + pv + "; END_VAR\nEND_FUNCTION_BLOCK\n";
+    }
+    return s;
+  }();
+  return all.c_str();
 }
 
 }  // namespace stc

@@ -33,6 +33,20 @@ PROGRAM P_Main
 END_PROGRAM
 """
 
+# A test that loops for ever, then one that passes (stc test --timeout).
+NEVER_ENDS = """\
+TEST 'a test that never ends'
+  VAR n : DINT; END_VAR
+  WHILE TRUE DO
+    n := n + 1;
+    IF n > 1000000 THEN n := 0; END_IF;
+  END_WHILE;
+END_TEST
+TEST 'the next test still runs'
+  ASSERT_TRUE(TRUE);
+END_TEST
+"""
+
 # A syntax error: `:=` expected at 3:5.
 SYNTAX_ERROR = "PROGRAM P\n  VAR x : INT; END_VAR\n  x = 1;\nEND_PROGRAM\n"
 # A semantic error at 3:8.
@@ -517,6 +531,41 @@ class CliTest(unittest.TestCase):
         self.assertTrue(r.stdout.endswith("2 passed, 0 failed\n"), r.stdout)
         for name in ("project.hpp", "project.cpp", "project_tests.cpp"):
             self.assertTrue(os.path.isfile(os.path.join(keep, name)), name)
+
+    def test_stc_test_time_limit_fails_a_test_that_never_ends(self):
+        src = self.write("loop_test.st", NEVER_ENDS)
+        r = self.stc("test", src, "--timeout", "0.5")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn(f"{src}:1: failure in test 'a test that never ends': it ran longer than the time limit "
+                      "of 0.5 s of CPU time (stc test --timeout SECONDS)", r.stdout)
+        self.assertTrue(r.stdout.endswith("1 passed, 1 failed\n"), r.stdout)  # the next test still ran
+
+    def test_stc_test_timeout_option_is_checked(self):
+        src = self.write("loop_test.st", NEVER_ENDS)
+        for bad in ("-1", "abc", "nan", "1e9", ""):
+            r = self.stc("test", src, "--timeout", bad)
+            self.assertEqual(r.returncode, 2, bad)
+            self.assertIn("--timeout needs a number of seconds", r.stderr)
+
+    def test_warnings_are_capped_per_kind(self):
+        decls = "".join(f"    v{i} : INT;\n" for i in range(100000))
+        src = self.write("many.st", "PROGRAM P\n  VAR\n" + decls + "  END_VAR\nEND_PROGRAM\n")
+        r = self.stc("--check", src)
+        self.assertEqual(r.returncode, 0)
+        self.assertEqual(r.stderr.count(": warning: unused variable"), 50)
+        self.assertTrue(r.stderr.endswith("stc: 99950 more warnings 'unused variable ...' not shown (100000 in all)\n"),
+                        r.stderr[-300:])
+
+    def test_a_long_source_line_is_cut_around_the_column(self):
+        line = "x := 1; " * 70000 + "x := nowhere; " + "x := 2; " * 70000  # about 1 MB
+        src = self.write("long.st", "PROGRAM P\n  VAR x : DINT; END_VAR\n" + line + "\nEND_PROGRAM\n")
+        r = self.stc("--check", src)
+        self.assertEqual(r.returncode, 1)
+        self.assertLess(len(r.stderr), 1000, r.stderr[:400])
+        msg, shown, caret = r.stderr.splitlines()[:3]
+        self.assertRegex(msg, r"long.st:3:\d+: error: undeclared identifier 'nowhere'")
+        self.assertTrue(shown.startswith(" ...") and shown.endswith("..."), shown)
+        self.assertEqual(shown[caret.index("^"):caret.index("^") + 7], "nowhere")
 
     def test_stc_test_without_tests(self):
         src = self.write("good.st", GOOD)

@@ -134,6 +134,10 @@ struct CTUD_T {
 using CTU = CTU_T<INT>;
 using CTD = CTD_T<INT>;
 using CTUD = CTUD_T<INT>;
+// CTU_INT is CTU under its typed name; a distinct type, so that overloads on both (stc_describe) coexist.
+struct CTU_INT : CTU_T<INT> {};
+struct CTD_INT : CTD_T<INT> {};
+struct CTUD_INT : CTUD_T<INT> {};
 using CTU_DINT = CTU_T<DINT>;
 using CTD_DINT = CTD_T<DINT>;
 using CTUD_DINT = CTUD_T<DINT>;

@@ -1,7 +1,12 @@
 // The runner behind `stc test`: each TEST block is a function; assertions record failures with the
 // .st file and line, both values and the test's name. Output ends with `N passed, N failed`.
 #pragma once
+#include <setjmp.h>
+#include <signal.h>
+#include <sys/time.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -18,6 +23,7 @@ class TestContext {
   TestContext(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
       if (std::strcmp(argv[i], "-v") == 0) verbose_ = true;
+      else if (std::strncmp(argv[i], "--timeout=", 10) == 0) timeout_s_ = std::atof(argv[i] + 10);
       else filter_ = argv[i];
   }
 
@@ -30,7 +36,18 @@ class TestContext {
     current_failed_ = false;
     iec::set_now(iec::TIME{0});
     iec::clear_faults();
-    fn(*this);
+    // A per-test limit on CPU time (not wall time: a loaded machine must not fail a test): a
+    // `WHILE TRUE` fails its test and the run goes on with the next one. The test's state is left
+    // behind (ST locals are plain values; each test starts from fresh ones).
+    if (sigsetjmp(timeout_jump(), 1) == 0) {
+      arm(timeout_s_);
+      fn(*this);
+      arm(0);
+    } else {
+      current_failed_ = true;
+      std::printf("%s:%d: failure in test '%s': it ran longer than the time limit of %g s of CPU time "
+                  "(stc test --timeout SECONDS)\n", file, line, name, timeout_s_);
+    }
     const iec::FaultState& fs = iec::fault_state();
     if (fs.count > 0 && verbose_)
       std::printf("  note: %u runtime fault(s) in '%s', first at %s:%d\n", fs.count, name, fs.file ? fs.file : "?",
@@ -88,6 +105,23 @@ class TestContext {
  private:
   std::string current_;
   std::string filter_;
+  double timeout_s_ = 0;  // 0: no limit
+
+  static sigjmp_buf& timeout_jump() {
+    static sigjmp_buf env;
+    return env;
+  }
+  static void on_timeout(int) { siglongjmp(timeout_jump(), 1); }
+  static void arm(double seconds) {
+    struct sigaction sa {};
+    sa.sa_handler = &TestContext::on_timeout;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGVTALRM, &sa, nullptr);
+    itimerval tv{};
+    tv.it_value.tv_sec = static_cast<time_t>(seconds);
+    tv.it_value.tv_usec = static_cast<suseconds_t>((seconds - static_cast<double>(tv.it_value.tv_sec)) * 1e6);
+    setitimer(ITIMER_VIRTUAL, &tv, nullptr);  // user CPU time of this process; 0 disarms
+  }
   bool verbose_ = false;
   bool current_failed_ = false;
   int passed_ = 0, failed_ = 0;
