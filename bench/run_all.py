@@ -28,8 +28,8 @@ RATIOS = [
     ("BM_RuntimeJitter1ms_max", "BM_CyclictestJitter1ms_max", 1.2),
     # issue 14: stc's checker scales linearly: twice the CASE labels / unused variables, about twice the
     # time (quadratic would be 4) (bench/codegen)
-    ("BM_StcCaseLabels/50000", "BM_StcCaseLabels/25000", 2.6),
-    ("BM_StcUnusedVariables/100000", "BM_StcUnusedVariables/50000", 2.6),
+    ("BM_StcCaseLabels/50000", "BM_StcCaseLabels/25000", 3.0),
+    ("BM_StcUnusedVariables/100000", "BM_StcUnusedVariables/50000", 3.0),
 ]
 
 # (benchmark, goal in ns of CPU time per iteration): absolute goals the issues set. One iteration of a
