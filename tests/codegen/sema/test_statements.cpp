@@ -55,6 +55,15 @@ TEST(SemaChecks, AnalysisContinuesAfterSyntaxErrors) {
   EXPECT_EQ(lines, (std::vector<uint32_t>{2, 6})) << c.rendered();
 }
 
+TEST(SemaChecks, NoUnusedVariableWarningsAfterASyntaxError) {
+  // The variable is used in the statement after the one that did not parse (issue 14).
+  Checked c = check_source("PROGRAM P\nVAR used_later : INT; x : INT; END_VAR\nx := ;\nx := used_later;\nEND_PROGRAM\n");
+  EXPECT_EQ(c.errors().size(), 1u) << c.rendered();
+  EXPECT_TRUE(c.of(Severity::Warning).empty()) << c.rendered();
+  Checked ok = check_source("PROGRAM P\nVAR unused : INT; END_VAR\nEND_PROGRAM\n");
+  EXPECT_EQ(ok.of(Severity::Warning).size(), 1u) << ok.rendered();  // without the error it is reported
+}
+
 TEST(SemaChecks, StandardFunctionBlocksAreKnown) {
   Checked c = check_source(
       "PROGRAM P\nVAR t : TON; r : R_TRIG; c : CTU; q : BOOL; e : TIME; END_VAR\n"
