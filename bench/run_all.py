@@ -37,6 +37,10 @@ RATIOS = [
     # issue 10: CANopen SYNC period jitter (task / CAN_BCM) vs cyclictest in the same user-mode Linux
     ("BM_CanSyncJitterTask_p99", "BM_CyclictestUml_p99", 1.2),
     ("BM_CanSyncJitterBcm_p99", "BM_CyclictestUml_p99", 1.2),
+    # issue 14: stc's checker scales linearly: twice the CASE labels / unused variables, about twice the
+    # time (quadratic would be 4) (bench/codegen)
+    ("BM_StcCaseLabels/50000", "BM_StcCaseLabels/25000", 3.0),
+    ("BM_StcUnusedVariables/100000", "BM_StcUnusedVariables/50000", 3.0),
 ]
 
 # (benchmark, goal in ns of CPU time per iteration): absolute goals the issues set. One iteration of a

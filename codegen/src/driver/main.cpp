@@ -38,7 +38,7 @@ const char* kUsage =
     "       stc --plcopen-xml FILES... -o OUT.xml\n"
     "       stc --check FILES...\n"
     "       stc --fmt [--no-comments] FILE...\n"
-    "       stc test FILES... [--keep DIR] [--filter TEXT] [-v]\n"
+    "       stc test FILES... [--keep DIR] [--filter TEXT] [--timeout SECONDS] [-v]\n"
     "       stc --app OUT.dplc FILES... [--config NAME] [--keep DIR]\n"
     "\n"
     "Compiles IEC 61131-3 Structured Text to readable C++17. The files of one invocation form one project:\n"
@@ -50,6 +50,10 @@ const char* kUsage =
     "  --namespace NS   C++ namespace of the generated code (default: the name)\n"
     "  --no-line        omit #line directives\n"
     "  -Wno-unused      do not warn about unused variables\n"
+    "  --portable       warn (file:line:col, with the portable spelling) about each construct that the\n"
+    "                   2nd edition of IEC 61131-3, matiec or STruC++ does not accept\n"
+    "  --portable=error, -Werror=portable\n"
+    "                   the same as errors (exit status 1)\n"
     "  --fmt            print the files in the canonical layout (syntax only, no semantic check); every\n"
     "                   comment and pragma is kept: before the line it precedes, or at the end of the line\n"
     "                   it trails (one inside a one-line construct goes after that statement). The output\n"
@@ -61,6 +65,8 @@ const char* kUsage =
     "                   compiled to a shared object ($CXX or c++) with its manifest (ABI, stc version, SHA-256\n"
     "                   of the sources, task and variable tables, I/O sizes); format: runtime/README.md\n"
     "  --config NAME    with --app: the CONFIGURATION to export when the files hold several\n"
+    "  --timeout S      with test: a test that runs longer than S seconds of CPU time fails (default 20;\n"
+    "                   0: no limit)\n"
     "  --version, --help\n";
 
 bool write_atomically(const fs::path& path, const std::string& text) {
@@ -107,8 +113,10 @@ int run_command(const std::vector<std::string>& argv) {
 struct Args {
   std::vector<std::string> files;
   std::string out, name = "plc", ns, keep, filter, app, config;
+  double timeout_s = 20;  // stc test: CPU seconds a test may run
   bool no_comments = false;
   bool check = false, fmt = false, xml = false, test = false, verbose = false, no_line = false, no_unused = false;
+  bool portable = false, portable_error = false;
 };
 
 int fail_usage(const std::string& msg) {
@@ -121,6 +129,8 @@ int do_test(const Args& a) {
   FrontEndOptions fo;
   fo.tests = true;
   fo.warn_unused = !a.no_unused;
+  fo.portable = a.portable;
+  fo.portable_error = a.portable_error;
   add_files(fe, a.files, fo);
   bool ok = check(fe, fo);
   fe.diags.print(std::cerr);
@@ -172,6 +182,7 @@ int do_test(const Args& a) {
   }
   std::vector<std::string> run = {exe};
   if (a.verbose) run.push_back("-v");
+  if (a.timeout_s > 0) run.push_back("--timeout=" + std::to_string(a.timeout_s));
   if (!a.filter.empty()) run.push_back(a.filter);
   rc = run_command(run);
   if (temp && rc == 0) fs::remove_all(dir);
@@ -211,6 +222,13 @@ int main(int argc, char** argv) {
       if (!value(a.keep)) return fail_usage("--keep needs a directory");
     } else if (s == "--filter") {
       if (!value(a.filter)) return fail_usage("--filter needs a value");
+    } else if (s == "--timeout") {
+      std::string v;
+      if (!value(v)) return fail_usage("--timeout needs a number of seconds");
+      char* end = nullptr;
+      a.timeout_s = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(a.timeout_s >= 0) || a.timeout_s > 86400)
+        return fail_usage("--timeout needs a number of seconds between 0 (no limit) and 86400, not '" + v + "'");
     } else if (s == "--check") {
       a.check = true;
     } else if (s == "--fmt") {
@@ -223,6 +241,10 @@ int main(int argc, char** argv) {
       a.no_line = true;
     } else if (s == "-Wno-unused") {
       a.no_unused = true;
+    } else if (s == "--portable") {
+      a.portable = true;
+    } else if (s == "--portable=error" || s == "-Werror=portable") {
+      a.portable = a.portable_error = true;
     } else if (s == "-v") {
       a.verbose = true;
     } else if (s == "test" && i == 0) {
@@ -240,6 +262,9 @@ int main(int argc, char** argv) {
   FrontEnd fe;
   FrontEndOptions fo;
   fo.warn_unused = !a.no_unused;
+  fo.portable = a.portable;
+  fo.portable_error = a.portable_error;
+  if (a.portable && a.fmt) return fail_usage("--portable needs a semantic check, not --fmt");
   if (a.fmt) {
     fo.analyze = false;
     fo.tests = true;
