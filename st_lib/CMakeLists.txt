@@ -5,7 +5,7 @@ file(GLOB_RECURSE _st_lib_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 list(SORT _st_lib_sources)
 set(DELTAPLC_ST_LIB_SOURCES ${_st_lib_sources} CACHE INTERNAL "st_lib sources")
 
-stc_add_library(deltaplc_st SOURCES ${DELTAPLC_ST_LIB_SOURCES} NAMESPACE deltaplc_st)
+stc_add_library(deltaplc_st SOURCES ${DELTAPLC_ST_LIB_SOURCES} NAMESPACE deltaplc_st PORTABLE)
 
 # Eigen ↔ deltaplc_st conversions for the C++ that calls st_lib (header only).
 add_library(deltaplc_st_eigen INTERFACE)
