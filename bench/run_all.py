@@ -43,15 +43,13 @@ RATIOS = [
     ("BM_StcUnusedVariables/100000", "BM_StcUnusedVariables/50000", 3.0),
 ]
 
-# (benchmark, goal in ns of CPU time per iteration): absolute goals the issues set. One iteration of a
-# closed-loop benchmark is one simulated millisecond, so 2000 ns per iteration = 500x real time.
+# (benchmark, goal in ns of CPU time per iteration): absolute goals the issues set.
 GOALS = [
     # issue 5: one CTC cycle with trajectory sampling (bench/st_lib_control or bench/closed_loop)
     ("BM_CtcCycle", 2000.0),
-    # issue 5: plant (8 drive cycles of 125 us) + compiled controller per simulated ms: >= 500x real time
-    ("BM_ClosedLoop1ms", 2000.0),
-    # the same goal for the whole soft PLC: runtime cycle + plc/ C_DeltaPlc + plant, per simulated ms
-    ("BM_RuntimeClosedLoop1ms", 2000.0),
+    # (issue 5's >= 500x real time for BM_ClosedLoop1ms / BM_RuntimeClosedLoop1ms is withdrawn by issue 14:
+    # RK4 at 125 us stays; what counts is the plant against MuJoCo, the ratio above. Both are still
+    # measured and reported.)
     # issue 6: the motion program's full scan (I/O, FK, trajectory, CTC, safety) in auto mode (bench/plc)
     ("BM_PlcMotionScan", 5000.0),
     # issue 15 (bench/hmi): status at 1 kHz for 60 s, none lost (a count), runtime -> browser p99 <= 50 ms
