@@ -12,7 +12,9 @@
 namespace deltaplc::runtime::cli {
 
 std::string flush_stdout() {
-  errno = 0;
+  // A write that failed earlier (a long text overflowing the buffer) left the stream bad and its
+  // errno behind: keep that errno; otherwise clear it so that the flush's own error is the one seen.
+  if (std::cout) errno = 0;
   std::cout.flush();
   const bool bad = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
   if (!bad) return "";

@@ -132,7 +132,7 @@ std::string lower(std::string s) {
 class MotionSide {
  public:
   MotionSide(const VariableTable& vars, const BridgeOptions& opt) : opt_(opt) {
-    const char* names[kBlocks] = {"Motion.Home", "Motion.Move", "Motion.JogCmd", "Motion.Stop", "Motion.Reset"};
+    const char* names[kBlocks] = {"Motion.Home", "Motion.MoveCmd", "Motion.JogCmd", "Motion.Stop", "Motion.Reset"};
     for (int k = 0; k < kBlocks; ++k) {
       const std::string n = names[k];
       blocks_[k].busy = &vars.at(n + ".Busy");

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "deltaplc/experiments/report.hpp"
+#include "deltaplc/sim/plant/plant.hpp"
 
 namespace deltaplc::experiments {
 namespace {
@@ -31,7 +32,11 @@ TEST(Studies, EveryRunCompletes) {
     EXPECT_FALSE(s->runs.empty()) << s->id;
     for (const experiments::Run& r : s->runs) {
       EXPECT_TRUE(r.result.ok) << s->id << " " << r.key << " " << r.label << ": " << r.result.failure;
-      EXPECT_GT(r.result.samples, 10000) << s->id << " " << r.key << " " << r.label;
+      // Every stroke was run: one sample per drive cycle over at least the trips' motion time (the
+      // dwells come on top; study S has none).
+      const double motion_s = Options{}.trips * (r.T_go + r.T_back);
+      EXPECT_GE(r.result.samples, long(0.99 * motion_s / sim::plant::Plant::kDriveCycle))
+          << s->id << " " << r.key << " " << r.label;
       EXPECT_GT(r.result.max_error_mm, 0.0);
       EXPECT_GT(r.result.mean_total_pct, 0.0);
     }

@@ -85,7 +85,7 @@ class Campaign {
  public:
   explicit Campaign(const CampaignOptions& o) : o_(o), rng_(o.seed), h_() {
     const auto& vt = h_.rt->variables();
-    const char* blocks[] = {"Home", "Move", "JogCmd", "Stop", "Reset"};
+    const char* blocks[] = {"Home", "MoveCmd", "JogCmd", "Stop", "Reset"};
     for (const char* b : blocks) {
       const std::string p = std::string("Motion.") + b + ".";
       mon_.push_back({b, &vt.at(p + "Execute"), &vt.at(p + "Busy"), &vt.at(p + "Done"), &vt.at(p + "Error"),
