@@ -27,6 +27,9 @@ function(stc_add_library name)
     COMMENT "stc: compiling Structured Text for ${name}"
     VERBATIM)
   add_library(${name} STATIC ${out_dir}/${name}.cpp)
+  # An ST loop that never ends must run until the watchdog stops it, not be removed under C++'s
+  # forward-progress rule (clang removes side-effect-free infinite loops).
+  target_compile_options(${name} PRIVATE -fno-finite-loops)
   target_include_directories(${name} PUBLIC ${out_dir})
   target_link_libraries(${name} PUBLIC stc_support)
 endfunction()

@@ -117,7 +117,7 @@ int build_app(const FrontEnd& fe, const std::vector<std::string>& files, const A
 
   const char* cxx = std::getenv("CXX");
   const fs::path so_path = dir / "app.so";
-  std::vector<std::string> cmd = {cxx && *cxx ? cxx : "c++", "-std=c++17", "-O2", "-w", "-fPIC", "-shared",
+  std::vector<std::string> cmd = {cxx && *cxx ? cxx : "c++", "-std=c++17", "-O2", "-w", "-fno-finite-loops", "-fPIC", "-shared",
                                   "-fvisibility=hidden", "-fvisibility-inlines-hidden", "-I" + o.support_dir,
                                   "-I" + dir.string(), (dir / entry.name).string(), "-o", so_path.string()};
   if (const char* extra = std::getenv("STC_APP_CXXFLAGS")) {

@@ -161,7 +161,9 @@ int do_test(const Args& a) {
   write_atomically(dir / main_file.name, main_file.text);
   const char* cxx = std::getenv("CXX");
   std::string exe = (dir / "tests").string();
-  std::vector<std::string> cmd = {cxx && *cxx ? cxx : "c++", "-std=c++17", "-O1", "-w",
+  // -fno-finite-loops: an ST loop that never ends must run (for the time limit, on a PLC for the
+  // watchdog), not be removed under C++'s forward-progress rule (clang does remove it).
+  std::vector<std::string> cmd = {cxx && *cxx ? cxx : "c++", "-std=c++17", "-O1", "-w", "-fno-finite-loops",
                                   "-I" + support_dir(), "-I" + dir.string(),
                                   (dir / main_file.name).string(), "-o", exe};
   if (const char* extra = std::getenv("STC_TEST_CXXFLAGS")) {
