@@ -23,43 +23,7 @@
    far from binding on the thesis robot (<= 30 % of T): they enter TMax only.
    =========================================================================== *)
 
-TYPE
-    (* The 26 free coefficients Coef[3..28] of a shape *)
-    T_SplineFree : ARRAY[1..26] OF LREAL;
-
-    (* Inverse-Hessian estimate of the planner's BFGS *)
-    T_SplineHess : ARRAY[1..26, 1..26] OF LREAL;
-
-    (* Basis functions of the planner's samples u = K/300 (K = 0..300) *)
-    ST_SplineBasisTable :
-    STRUCT
-        B : ARRAY[0..300] OF ST_SplineBasis;  (* basis at sample K *)
-    END_STRUCT;
-
-    (* One sample of a shape: the smallest T it allows, and (at a given T)
-       its torques and torque rates *)
-    ST_SplineSample :
-    STRUCT
-        TReq       : LREAL;     (* smallest T meeting every bound at the sample, s *)
-        Infeasible : BOOL;      (* gravity alone exceeds the torque bound *)
-        Tau        : T_Joint3;  (* |tau| per joint at the given T, N*m *)
-        Rate       : T_Joint3;  (* |dtau/dt| per joint at the given T, N*m/s *)
-        Sd         : LREAL;     (* dS/du, - *)
-        PSum       : LREAL;     (* sum of (T_c/TRef)^P over the bounds c of the sample, - *)
-        GS         : LREAL;     (* sum of (T_c/TRef)^(P-1)/TRef*dT_c/dS, 1/s * s = - *)
-        G1         : LREAL;     (* the same for dT_c/dS', - *)
-        G2         : LREAL;     (* the same for dT_c/dS'', - *)
-        G3         : LREAL;     (* the same for dT_c/dS''', - *)
-    END_STRUCT;
-
-    (* Smooth and exact maximum of the required T over the samples *)
-    ST_SplineObjective :
-    STRUCT
-        Smooth     : LREAL;  (* p-norm mean of the required T over the samples, s *)
-        TMax       : LREAL;  (* largest required T, s *)
-        Infeasible : BOOL;   (* gravity alone exceeds the torque bound somewhere *)
-    END_STRUCT;
-END_TYPE
+(* the data types of this file are in PlanTypes.st: declared before every POU for single-file compilers *)
 
 (* F_SplinePowInt - X^N for N >= 0 by repeated squaring *)
 FUNCTION F_SplinePowInt : LREAL
@@ -322,7 +286,7 @@ IF (Iter = 0) OR (Gn <= 0.0) THEN
             H[I, I] := FirstStep / Gn;
         END_IF;
     END_FOR;
-ELSIF (Sy > 1.0E-200) AND (Yy > 0.0) THEN
+ELSIF (Sy > 1.0E-30) AND (Yy > 0.0) THEN
     IF Iter = 1 THEN
         FOR I := 1 TO 26 DO
             FOR J := 1 TO 26 DO

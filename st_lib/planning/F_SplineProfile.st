@@ -10,28 +10,7 @@
    FB_SplineTimeScaling (F_PlanSpline.st).
    =========================================================================== *)
 
-TYPE
-    (* Which time scaling FB_PickPlaceTrajectory uses along its path *)
-    E_TimeProfile :
-    (
-        ProfileLaw,     (* the motion law of input Law (default: the thesis's profiles) *)
-        ProfileSpline   (* the B-spline time scaling of input Spline (issue 12) *)
-    );
-
-    (* A quintic B-spline time scaling, 32 coefficients on uniform knots *)
-    ST_SplineProfile :
-    STRUCT
-        Coef : ARRAY[0..31] OF LREAL;  (* B-spline coefficients (values of s), - *)
-    END_STRUCT;
-
-    (* The six non-zero basis functions at one u and their first three
-       derivatives: N_(Span-5+J)^(K)(u) = D[K, J] *)
-    ST_SplineBasis :
-    STRUCT
-        Span : INT;                      (* knot span, 5..31 *)
-        D    : ARRAY[0..3, 0..5] OF LREAL; (* basis values (K = 0) and derivatives (K = 1..3), - *)
-    END_STRUCT;
-END_TYPE
+(* the data types of this file are in PlanTypes.st: declared before every POU for single-file compilers *)
 
 (* F_SplineKnot - knot J (0..37) of the clamped uniform knot vector *)
 FUNCTION F_SplineKnot : LREAL

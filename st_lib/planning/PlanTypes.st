@@ -226,3 +226,66 @@ TYPE
         PeakTorque : T_Joint3;     (* max |tau| per joint at XPeak (0 when not asked), N*m *)
     END_STRUCT;
 END_TYPE
+
+(* Types of the spline time scaling (F_SplineProfile.st) *)
+TYPE
+    (* Which time scaling FB_PickPlaceTrajectory uses along its path *)
+    E_TimeProfile :
+    (
+        ProfileLaw,     (* the motion law of input Law (default: the thesis's profiles) *)
+        ProfileSpline   (* the B-spline time scaling of input Spline (issue 12) *)
+    );
+
+    (* A quintic B-spline time scaling, 32 coefficients on uniform knots *)
+    ST_SplineProfile :
+    STRUCT
+        Coef : ARRAY[0..31] OF LREAL;  (* B-spline coefficients (values of s), - *)
+    END_STRUCT;
+
+    (* The six non-zero basis functions at one u and their first three
+       derivatives: N_(Span-5+J)^(K)(u) = D[K, J] *)
+    ST_SplineBasis :
+    STRUCT
+        Span : INT;                      (* knot span, 5..31 *)
+        D    : ARRAY[0..3, 0..5] OF LREAL; (* basis values (K = 0) and derivatives (K = 1..3), - *)
+    END_STRUCT;
+END_TYPE
+
+(* Types of the spline time scaling (F_PlanSpline.st) *)
+TYPE
+    (* The 26 free coefficients Coef[3..28] of a shape *)
+    T_SplineFree : ARRAY[1..26] OF LREAL;
+
+    (* Inverse-Hessian estimate of the planner's BFGS *)
+    T_SplineHess : ARRAY[1..26, 1..26] OF LREAL;
+
+    (* Basis functions of the planner's samples u = K/300 (K = 0..300) *)
+    ST_SplineBasisTable :
+    STRUCT
+        B : ARRAY[0..300] OF ST_SplineBasis;  (* basis at sample K *)
+    END_STRUCT;
+
+    (* One sample of a shape: the smallest T it allows, and (at a given T)
+       its torques and torque rates *)
+    ST_SplineSample :
+    STRUCT
+        TReq       : LREAL;     (* smallest T meeting every bound at the sample, s *)
+        Infeasible : BOOL;      (* gravity alone exceeds the torque bound *)
+        Tau        : T_Joint3;  (* |tau| per joint at the given T, N*m *)
+        Rate       : T_Joint3;  (* |dtau/dt| per joint at the given T, N*m/s *)
+        Sd         : LREAL;     (* dS/du, - *)
+        PSum       : LREAL;     (* sum of (T_c/TRef)^P over the bounds c of the sample, - *)
+        GS         : LREAL;     (* sum of (T_c/TRef)^(P-1)/TRef*dT_c/dS, 1/s * s = - *)
+        G1         : LREAL;     (* the same for dT_c/dS', - *)
+        G2         : LREAL;     (* the same for dT_c/dS'', - *)
+        G3         : LREAL;     (* the same for dT_c/dS''', - *)
+    END_STRUCT;
+
+    (* Smooth and exact maximum of the required T over the samples *)
+    ST_SplineObjective :
+    STRUCT
+        Smooth     : LREAL;  (* p-norm mean of the required T over the samples, s *)
+        TMax       : LREAL;  (* largest required T, s *)
+        Infeasible : BOOL;   (* gravity alone exceeds the torque bound somewhere *)
+    END_STRUCT;
+END_TYPE

@@ -313,7 +313,7 @@ int plan_spline(const ArgList& args, const Triple& p1, const Triple& p2, double 
       o.add("message", plan_error_text(error));
       std::printf("%s\n", o.str().c_str());
     } else {
-      std::fprintf(stderr, "deltaplc plan: %s: %s\n", plan_error_name(error), plan_error_text(error));
+      std::fprintf(stderr, "deltaplc plan: %s: %s\n", plan_error_name(error).c_str(), plan_error_text(error));
     }
     return kExitResult;
   }
