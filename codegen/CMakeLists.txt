@@ -26,7 +26,7 @@ target_compile_definitions(stc_plcopen PRIVATE STC_VERSION="${PROJECT_VERSION}")
 add_library(stc_frontend STATIC src/driver/pipeline.cpp)
 target_link_libraries(stc_frontend PUBLIC stc_stage3_sema)
 
-add_executable(stc src/driver/main.cpp src/driver/app_build.cpp src/driver/app_package.cpp)
+add_executable(stc src/driver/main.cpp src/driver/files.cpp src/driver/app_build.cpp src/driver/app_package.cpp)
 target_link_libraries(stc PRIVATE stc_frontend stc_stage4_cpp stc_plcopen stc_support ${CMAKE_DL_LIBS})
 target_compile_definitions(stc PRIVATE
   STC_VERSION="${PROJECT_VERSION}"

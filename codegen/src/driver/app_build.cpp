@@ -1,6 +1,7 @@
 // `stc --app`: emit, compile (-shared -fPIC -fvisibility=hidden), describe, pack.
 #include "driver/app_build.hpp"
 #include "driver/app_package.hpp"
+#include "driver/files.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -32,38 +33,6 @@ bool read_file(const std::string& path, std::string& out) {
   ss << in.rdbuf();
   out = ss.str();
   return static_cast<bool>(in) || in.eof();
-}
-
-bool write_file(const fs::path& path, const std::string& text) {
-  fs::path tmp = path;
-  tmp += ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) return false;
-    out << text;
-    if (!out) return false;
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) fs::remove(tmp, ec);
-  return !ec;
-}
-
-int run(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) return 127;
-  if (pid == 0) {
-    execvp(args[0], args.data());
-    std::perror(args[0]);
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
 }  // namespace
@@ -112,8 +81,8 @@ int build_app(const FrontEnd& fe, const std::vector<std::string>& files, const A
   std::string error;
   if (!emit_app_entry(fe.project, eo, info, entry, error)) return fail(error);
   for (const auto& f : emit_cpp(fe.project, fe.sm, eo))
-    if (!write_file(dir / f.name, f.text)) return fail("cannot write " + (dir / f.name).string());
-  if (!write_file(dir / entry.name, entry.text)) return fail("cannot write " + (dir / entry.name).string());
+    if (!write_atomically(dir / f.name, f.text)) return fail("cannot write " + (dir / f.name).string());
+  if (!write_atomically(dir / entry.name, entry.text)) return fail("cannot write " + (dir / entry.name).string());
 
   const char* cxx = std::getenv("CXX");
   const fs::path so_path = dir / "app.so";
@@ -125,7 +94,7 @@ int build_app(const FrontEnd& fe, const std::vector<std::string>& files, const A
     std::string flag;
     while (ss >> flag) cmd.insert(cmd.begin() + 1, flag);
   }
-  if (run(cmd) != 0) return fail("the C++ compiler failed on the generated code (--keep DIR keeps it)");
+  if (run_command(cmd) != 0) return fail("the C++ compiler failed on the generated code (--keep DIR keeps it)");
 
   // The manifest comes from the built object: the tables the runtime will see.
   if (!package_app(so_path.string(), files, o.out, error)) return fail(error);

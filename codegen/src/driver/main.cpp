@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "driver/app_build.hpp"
+#include "driver/files.hpp"
 #include "driver/pipeline.hpp"
 #include "plcopen/xml_export.hpp"
 #include "stage2_parser/printer.hpp"
@@ -69,45 +70,9 @@ const char* kUsage =
     "                   0: no limit)\n"
     "  --version, --help\n";
 
-bool write_atomically(const fs::path& path, const std::string& text) {
-  fs::path tmp = path;
-  tmp += ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) return false;
-    out << text;
-    if (!out) return false;
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return false;
-  }
-  return true;
-}
-
 std::string support_dir() {
   if (const char* e = std::getenv("STC_SUPPORT_DIR")) return e;
   return STC_SUPPORT_DIR;
-}
-
-int run_command(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = fork();
-  if (pid < 0) return 127;
-  if (pid == 0) {
-    execvp(args[0], args.data());
-    std::perror(args[0]);
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 struct Args {
