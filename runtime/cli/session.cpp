@@ -31,6 +31,8 @@ void add_session_options(CommandLine& cl, SessionOptions& o) {
   cl.add_option("retain-save-delay", "DURATION",
                 "fault injection for power-cut tests: pause this long in the middle of every retain write",
                 [&o](const std::string& v) { o.retain_split_delay_ns = parse_duration(v); });
+  cl.add_flag("retain-trace", "log every RETAIN save on stderr (sequence, lateness against its slot, duration)",
+              [&o] { o.retain_trace = true; });
   cl.add_flag("cold", "cold start: initialise the RETAIN variables instead of restoring them", [&o] { o.cold = true; });
   cl.add_option("control", "SOCKET", "serve stop/start/download/rollback/status on the Unix socket SOCKET (with --app-file)",
                 [&o](const std::string& v) { o.control_socket = v; });
@@ -98,8 +100,8 @@ std::string Session::program_hash(const Runtime& rt, const HostedApplication& ap
 
 void Session::attach(Runtime& rt, HostedApplication& app) {
   // Every option checked before the first cycle.
-  if (opts_.retain_file.empty() && (opts_.cold || opts_.retain_split_delay_ns > 0))
-    throw std::runtime_error("--cold and --retain-save-delay need --retain-file");
+  if (opts_.retain_file.empty() && (opts_.cold || opts_.retain_split_delay_ns > 0 || opts_.retain_trace))
+    throw std::runtime_error("--cold, --retain-save-delay and --retain-trace need --retain-file");
   if (!opts_.download_permit.empty()) {
     if (opts_.control_socket.empty()) throw std::runtime_error("--download-permit needs --control");
     if (rt.variables().at(opts_.download_permit).code != iec::TypeCode::BOOL)
@@ -148,7 +150,7 @@ void Session::attach(Runtime& rt, HostedApplication& app) {
 void Session::start_saver(Runtime& rt, const HostedApplication& app) {
   if (!store_) return;
   saver_ = std::make_unique<RetainSaver>(*store_, rt.variables(), rt.io_task(), program_hash(rt, app), opts_.retain_period_ns,
-                                         opts_.retain_split_delay_ns);
+                                         opts_.retain_split_delay_ns, opts_.retain_trace);
   rt.set_observer(saver_.get());
   saver_->start();
 }
@@ -161,10 +163,22 @@ void Session::stop_saver(Runtime& rt) {
   saver_.reset();
 }
 
+// " retain_saves=N retain_save_p99_us=… retain_save_max_us=… retain_late_snapshots=…"
+static std::string retain_timing_text(const RetainSaver& s) {
+  const RetainTiming t = s.timing();
+  return " retain_saves=" + std::to_string(s.saves()) + " retain_save_p50_us=" + std::to_string(t.save_p50_ns / 1000) +
+         " retain_save_p99_us=" + std::to_string(t.save_p99_ns / 1000) +
+         " retain_save_max_us=" + std::to_string(t.save_max_ns / 1000) +
+         " retain_late_snapshots=" + std::to_string(t.late_snapshots) +
+         " retain_failures=" + std::to_string(s.failures());
+}
+
 void Session::finish(Runtime& rt) {
   if (saver_) {
+    const std::string timing = retain_timing_text(*saver_);
     stop_saver(rt);
-    log("retain: saved to " + opts_.retain_file + ".a/.b, last sequence " + std::to_string(store_->last_sequence()));
+    log("retain: saved to " + opts_.retain_file + ".a/.b, last sequence " + std::to_string(store_->last_sequence()) +
+        "; periodic saves:" + timing);
   }
 }
 
@@ -270,7 +284,7 @@ ControlReply Session::serve(Request& r, std::unique_ptr<HostedApplication>& app,
       if (current) s += " app=" + name_of(*current);
       s += " previous=" + (previous_ ? name_of(*previous_) : std::string("none"));
       s += " task_time_ns=" + std::to_string(rt->now_ns());
-      if (saver_) s += " retain_saves=" + std::to_string(saver_->saves());
+      if (saver_) s += retain_timing_text(*saver_);
       return {true, s};
     }
     case Kind::Read: return {true, rt->online().read_text(r.variable)};

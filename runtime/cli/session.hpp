@@ -27,6 +27,7 @@ struct SessionOptions {
   std::string retain_file;
   std::int64_t retain_period_ns = 100'000'000;
   std::int64_t retain_split_delay_ns = 0;  // fault injection for the power-cut tests
+  bool retain_trace = false;               // a stderr line per save (the power-cut campaign)
   bool cold = false;
   std::string control_socket;
   std::string download_permit;  // a BOOL variable: TRUE = downloads accepted while running

@@ -8,7 +8,9 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -276,8 +278,13 @@ RetainCopy capture_retain(const VariableTable& table, std::string program_hash, 
 }
 
 RetainSaver::RetainSaver(RetainStore& store, const VariableTable& table, std::size_t io_task, std::string hash,
-                         std::int64_t period_ns, std::int64_t split_delay_ns)
-    : store_(store), io_task_(io_task), hash_(std::move(hash)), period_ns_(period_ns), split_delay_ns_(split_delay_ns) {
+                         std::int64_t period_ns, std::int64_t split_delay_ns, bool trace)
+    : store_(store),
+      io_task_(io_task),
+      hash_(std::move(hash)),
+      period_ns_(period_ns),
+      split_delay_ns_(split_delay_ns),
+      trace_(trace) {
   std::size_t bytes = 0;
   for (const Variable& v : table)
     if (v.retain) {
@@ -315,8 +322,13 @@ void RetainSaver::cycle_finished(const CycleInfo& info) {
 }
 
 void RetainSaver::loop() {
-  auto next = std::chrono::steady_clock::now();
+  using clock = std::chrono::steady_clock;
+  const auto epoch = clock::now();
+  std::int64_t slot = 0;  // the slot whose snapshot is taken now
   while (!stop_) {
+    const auto slot_time = epoch + std::chrono::nanoseconds(slot * period_ns_);
+    const auto t0 = clock::now();
+    const std::int64_t late_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t0 - slot_time).count();
     state_.store(1, std::memory_order_release);
     // The snapshot comes with the next I/O-task cycle end; poll for it (the task never waits).
     while (!stop_ && state_.load(std::memory_order_acquire) != 2) std::this_thread::sleep_for(std::chrono::microseconds(200));
@@ -332,18 +344,43 @@ void RetainSaver::loop() {
     }
     state_.store(0, std::memory_order_release);
     std::string err;
-    if (store_.save(c, err, split_delay_ns_)) {
-      ++saves_;
-    } else {
-      ++failures_;
+    const bool ok = store_.save(c, err, split_delay_ns_);
+    const std::int64_t took = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - t0).count();
+    // The next slot of the grid after this one; a slot that passed during the save is overdue.
+    const std::int64_t elapsed = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - epoch).count();
+    const std::int64_t next_slot = std::max(slot + 1, elapsed / period_ns_);
+    const bool overdue = elapsed >= (slot + 1) * period_ns_;
+    {
       std::lock_guard<std::mutex> l(err_m_);
-      last_error_ = err;
+      if (ok) durations_.record(took);
+      else last_error_ = err;
+      if (late_ns > period_ns_ / 10) ++late_;  // more than the snapshot's own wait can explain
+      lateness_max_ = std::max(lateness_max_, late_ns);
     }
-    next += std::chrono::nanoseconds(period_ns_);
+    if (ok) ++saves_;
+    else ++failures_;
+    if (trace_)
+      std::fprintf(stderr, "deltaplc-runtime: retain: save sequence=%llu slot=%lld late_us=%lld duration_us=%lld%s\n",
+                   static_cast<unsigned long long>(ok ? c.sequence : 0), static_cast<long long>(slot),
+                   static_cast<long long>(late_ns / 1000), static_cast<long long>(took / 1000), ok ? "" : " failed");
+    slot = next_slot;
+    if (overdue) continue;
     std::unique_lock<std::mutex> l(m_);
-    cv_.wait_until(l, next, [this] { return stop_.load(); });
+    cv_.wait_until(l, epoch + std::chrono::nanoseconds(slot * period_ns_), [this] { return stop_.load(); });
   }
   state_.store(0);
+}
+
+RetainTiming RetainSaver::timing() const {
+  std::lock_guard<std::mutex> l(err_m_);
+  RetainTiming t;
+  t.saves = durations_.count();
+  t.save_max_ns = durations_.max();
+  t.save_p99_ns = durations_.percentile(99.0);
+  t.save_p50_ns = durations_.percentile(50.0);
+  t.late_snapshots = late_;
+  t.lateness_max_ns = lateness_max_;
+  return t;
 }
 
 bool RetainSaver::stop_and_save_final(std::int64_t task_ns, std::string& error) {

@@ -19,12 +19,27 @@ import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import retain_format  # noqa: E402
 
 START = re.compile(rb"retain: (warm start from \S+ sequence=(\d+)|cold start)")
+SAVE = re.compile(rb"retain: save sequence=(\d+) slot=(\d+) late_us=(-?\d+) duration_us=(\d+)")
+
+
+def percentile(sorted_values, p):
+    return sorted_values[min(len(sorted_values) - 1, int(len(sorted_values) * p))] if sorted_values else None
+
+
+def drain(stream, durations, late):
+    """The runtime's --retain-trace lines: every completed save's duration and lateness."""
+    for line in stream:
+        m = SAVE.search(line)
+        if m and int(m.group(1)) > 0:
+            durations.append(int(m.group(4)) / 1000.0)
+            late.append(int(m.group(3)) / 1000.0)
 
 
 def main():
@@ -51,12 +66,13 @@ def main():
              "max_age_ms": 0.0, "ages_ms": [], "failure_notes": [], "age_over_2_periods": 0,
              "corrupt_or_lost": 0}
     prev = None          # newest copy after the previous kill
-    prev_saved = False   # the previous run wrote a copy after its start
+    durations = []       # ms, every completed periodic save of every run (snapshot request .. fsync)
+    lateness = []        # ms, snapshot start - its slot on the fixed schedule
     for k in range(a.kills):
         before, _ = retain_format.newest(base)
         proc = subprocess.Popen([a.runtime, "--app-file", a.app, "--clock", "realtime", "--no-mlock",
                                  "--retain-file", base, "--retain-period", "%dms" % a.period_ms,
-                                 "--retain-save-delay", "%dms" % a.save_delay_ms],
+                                 "--retain-save-delay", "%dms" % a.save_delay_ms, "--retain-trace"],
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         line = b""
         while True:
@@ -64,6 +80,9 @@ def main():
             if not line or START.search(line):
                 break
         t_start = time.time_ns()
+        n_saves_before = len(durations)
+        reader = threading.Thread(target=drain, args=(proc.stderr, durations, lateness), daemon=True)
+        reader.start()
         m = START.search(line or b"")
         fail = []
         if not m:
@@ -78,6 +97,7 @@ def main():
         t_kill = time.time_ns()
         proc.send_signal(signal.SIGKILL)
         proc.wait()
+        reader.join()
         proc.stderr.close()
         stats["kills"] += 1
         after, invalid = retain_format.newest(base)
@@ -103,7 +123,9 @@ def main():
             stats["max_age_ms"] = max(stats["max_age_ms"], age / 1e6)
             stats["age_over_2_periods"] += age > 2 * period_ns
             if age > a.age_limit_periods * period_ns:
-                fail.append("copy %.1f ms old at the kill (limit %g ms)" % (age / 1e6, a.age_limit_periods * a.period_ms))
+                run_durs = durations[n_saves_before:]
+                fail.append("copy %.1f ms old at the kill (limit %g ms; this run's %d completed saves took up to %.1f ms)"
+                            % (age / 1e6, a.age_limit_periods * a.period_ms, len(run_durs), max(run_durs, default=0.0)))
         if any(not f.startswith("copy ") for f in fail):
             stats["corrupt_or_lost"] += 1
         if fail:
@@ -111,12 +133,24 @@ def main():
             stats["failure_notes"].append("round %d: %s" % (k, "; ".join(fail)))
         prev = after
     ages = sorted(stats["ages_ms"])
+    durs = sorted(durations)
+    edges = [0, 25, 50, 75, 100, 125, 150, 175, 200, 250, 300]
+    hist = {}
+    for lo, hi in zip(edges, edges[1:] + [None]):
+        hist["%d-%s" % (lo, hi if hi is not None else "")] = sum(1 for x in ages if x >= lo and (hi is None or x < hi))
     summary = {"kills": stats["kills"], "kills_during_save": stats["kills_during_save"],
                "failed_rounds": stats["failures"], "corrupt_or_lost_restores": stats["corrupt_or_lost"],
                "copies_older_than_2_periods": stats["age_over_2_periods"],
                "age_limit_periods": a.age_limit_periods, "max_age_ms": round(stats["max_age_ms"], 2),
                "median_age_ms": round(ages[len(ages) // 2], 2) if ages else None,
                "p99_age_ms": round(ages[int(len(ages) * 0.99)], 2) if ages else None,
+               "age_histogram_ms": hist,
+               "saves_completed": len(durs),
+               "save_duration_ms": {"p50": percentile(durs, 0.5), "p99": percentile(durs, 0.99),
+                                    "max": durs[-1] if durs else None},
+               "saves_longer_than_period": sum(1 for x in durs if x > a.period_ms),
+               "late_snapshots": sum(1 for x in lateness if x > a.period_ms / 10),
+               "max_snapshot_lateness_ms": max(lateness) if lateness else None,
                "save_period_ms": a.period_ms, "save_delay_ms": a.save_delay_ms,
                "final_counts": prev["values"] if prev else None,
                "failure_notes": stats["failure_notes"][:20]}

@@ -230,6 +230,12 @@ class TestDownload(unittest.TestCase):
             st = c.cmd("status")
             self.assertIn("state=running app=C_Conveyor", st)
             self.assertIn("previous=none", st)
+            # The periodic saves' timing (fixed schedule): durations measured, none failed.
+            fields = dict(f.split("=", 1) for f in st.split() if "=" in f)
+            self.assertGreater(int(fields["retain_saves"]), 0, st)
+            self.assertGreater(int(fields["retain_save_max_us"]), 0, st)
+            self.assertLessEqual(int(fields["retain_save_p99_us"]), int(fields["retain_save_max_us"]), st)
+            self.assertEqual(fields["retain_failures"], "0", st)
             r = c.cmd("rollback")
             self.assertEqual(r, "refused no previous application to roll back to")
             self.assertTrue(c.cmd("stop").startswith("ok stopped: controlled stop done, outputs safe"))
@@ -309,7 +315,8 @@ class TestDownload(unittest.TestCase):
         self.assertIn("controlled stop done", err)
 
     def test_option_combinations_are_checked(self):
-        for args, msg in ((["--cold"], "--cold and --retain-save-delay need --retain-file"),
+        for args, msg in ((["--cold"], "--cold, --retain-save-delay and --retain-trace need --retain-file"),
+                          (["--retain-trace"], "--retain-trace need --retain-file"),
                           (["--control", os.path.join(self.tmp, "s"), "--download-permit", "G_Nope"], "unknown variable 'G_Nope'"),
                           (["--control", os.path.join(self.tmp, "s"), "--download-permit", "G_Speed"], "not a BOOL variable"),
                           (["--download-permit", "G_Standstill"], "--download-permit needs --control")):

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "deltaplc/runtime/runtime.hpp"
+#include "deltaplc/runtime/stats.hpp"
 #include "deltaplc/runtime/variables.hpp"
 
 namespace deltaplc::runtime {
@@ -81,12 +82,26 @@ RestoreResult restore_retain(const RetainCopy& c, const VariableTable& table);
 // The current values of the table's retained variables. Only while no task runs.
 RetainCopy capture_retain(const VariableTable& table, std::string program_hash, std::int64_t task_ns);
 
+// What the saver measured (RetainSaver::timing()): the duration of every periodic save (snapshot
+// request to the end of fsync), and how late the snapshots were against their slot.
+struct RetainTiming {
+  std::uint64_t saves = 0;
+  std::int64_t save_max_ns = 0, save_p99_ns = 0, save_p50_ns = 0;
+  std::uint64_t late_snapshots = 0;  // a save outlasted its period: the next slot's snapshot was late
+  std::int64_t lateness_max_ns = 0;  // snapshot start - its slot time, worst case
+};
+
 // Saves a running program's retained variables every period from its own thread. Install as the
 // runtime's cycle observer: the snapshot is copied at the end of an I/O-task cycle (no allocation).
+// Snapshots follow a fixed schedule: slot k at start + k * period (steady clock), whatever the saves
+// took; when a save outlasts its period, the overdue slot's snapshot is taken at once (late,
+// counted) and the schedule goes on at the next slot of the grid — never back-to-back catch-up. So a
+// copy is at most one period plus one save duration old, a power cut included.
 class RetainSaver final : public CycleObserver {
  public:
+  // trace: one stderr line per save (sequence, lateness, duration) — for the power-cut campaign.
   RetainSaver(RetainStore& store, const VariableTable& table, std::size_t io_task, std::string program_hash,
-              std::int64_t period_ns, std::int64_t save_split_delay_ns = 0);
+              std::int64_t period_ns, std::int64_t save_split_delay_ns = 0, bool trace = false);
   ~RetainSaver() override;
   void start();
   // Stops the thread; then (tasks must be stopped) writes the final copy. False if that failed.
@@ -96,6 +111,7 @@ class RetainSaver final : public CycleObserver {
   std::uint64_t saves() const noexcept { return saves_.load(); }
   std::uint64_t failures() const noexcept { return failures_.load(); }
   std::string last_error() const;
+  RetainTiming timing() const;
 
  private:
   void loop();
@@ -104,6 +120,7 @@ class RetainSaver final : public CycleObserver {
   std::size_t io_task_;
   std::string hash_;
   std::int64_t period_ns_, split_delay_ns_;
+  bool trace_;
   std::vector<unsigned char> buffer_;  // snapshot, variables back to back
   std::atomic<int> state_{0};          // 0 idle, 1 requested, 2 taken
   std::int64_t snap_task_ns_ = 0, snap_wall_ns_ = 0;
@@ -114,6 +131,9 @@ class RetainSaver final : public CycleObserver {
   std::atomic<std::uint64_t> saves_{0}, failures_{0};
   mutable std::mutex err_m_;
   std::string last_error_;
+  LatencyHistogram durations_;  // under err_m_
+  std::uint64_t late_ = 0;
+  std::int64_t lateness_max_ = 0;
 };
 
 }  // namespace deltaplc::runtime
