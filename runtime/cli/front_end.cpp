@@ -18,6 +18,7 @@
 #include "hosted_application.hpp"
 #include "session.hpp"
 #include "cli_hook.hpp"  // runtime/lcm_bridge: --lcm
+#include "download_hook.hpp"  // runtime/lcm_bridge: --lcm-download
 #include "summary.hpp"
 #include "terminal.hpp"
 
@@ -174,6 +175,8 @@ int run_front_end(int argc, char** argv) {
   if (app) app->add_options(cl);
   LcmHook lcm;  // issue 15: the LCM host interface (--lcm URL)
   lcm.add_options(cl);
+  DownloadHook lcm_download;  // issue 11: downloads over LCM
+  lcm_download.add_options(cl);
   try {
     cl.parse(argc, argv);
   } catch (const UsageError& e) {
@@ -196,6 +199,10 @@ int run_front_end(int argc, char** argv) {
     return exit_after_output(0);
   }
   std::unique_ptr<Session> session = std::make_unique<Session>(session_options, s.rt, s.stop_timeout);
+  struct StopDownloads {  // the download service calls the session: it ends first, on every path
+    DownloadHook& d;
+    ~StopDownloads() { d.stop(); }
+  } stop_downloads{lcm_download};
   if (from_file) {
     try {
       if (!hosted_file) app = session->load_initial();
@@ -225,8 +232,10 @@ int run_front_end(int argc, char** argv) {
     for (const auto& w : s.set) rt->online().write(w.first, w.second);
     app->prepare(*rt);
     if (!s.list_vars) session->attach(*rt, *app);  // RETAIN warm/cold start, control socket
+    if (!s.list_vars) lcm_download.start(lcm, *session);
     if (!s.list_vars) lcm.start(*app, *rt);
     if (!lcm.describe().empty()) std::cerr << "deltaplc-runtime: " << lcm.describe() << "\n";
+    if (!lcm_download.describe().empty()) std::cerr << "deltaplc-runtime: " << lcm_download.describe() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "deltaplc-runtime: " << e.what() << "\n";
     return 2;
@@ -319,7 +328,8 @@ int run_front_end(int argc, char** argv) {
         if (s.run_for > 0) wait = std::min(wait, s.run_for - now);
         if (!s.watch.empty()) wait = std::min(wait, next_watch - now);
         if (s.status_period > 0) wait = std::min(wait, std::max<std::int64_t>(0, next_status - now));
-        if (!session_options.control_socket.empty()) wait = std::min<std::int64_t>(wait, 10'000'000);
+        if (!session_options.control_socket.empty() || lcm_download.active())
+          wait = std::min<std::int64_t>(wait, 10'000'000);
         if (wait_signal(wait)) break;
         poll_session();
         if (session->stopped()) continue;

@@ -12,6 +12,7 @@ namespace deltaplc::runtime::cli {
 
 struct LcmHook::Impl {
   bool enabled = false;
+  bool host_interface_optional = false;
   lcm_bridge::BridgeOptions opt;
   std::unique_ptr<lcm_bridge::Bridge> bridge;
 };
@@ -50,7 +51,10 @@ void LcmHook::add_options(CommandLine& cl) {
 void LcmHook::start(HostedApplication& app, Runtime& rt) {
   if (!impl_->enabled) return;
   auto* delta = dynamic_cast<DeltaApplication*>(&app);
-  if (!delta) throw UsageError("--lcm: the host interface needs --app delta");
+  if (!delta) {
+    if (impl_->host_interface_optional) return;
+    throw UsageError("--lcm: the host interface needs --app delta");
+  }
   try {
     impl_->bridge = std::make_unique<lcm_bridge::Bridge>(*delta, rt, impl_->opt);
   } catch (const std::exception& e) {
@@ -62,6 +66,9 @@ void LcmHook::start(HostedApplication& app, Runtime& rt) {
 void LcmHook::stop() {
   if (impl_->bridge) impl_->bridge->stop();
 }
+
+const std::string* LcmHook::url() const { return impl_->enabled ? &impl_->opt.url : nullptr; }
+void LcmHook::set_host_interface_optional(bool optional) { impl_->host_interface_optional = optional; }
 
 std::string LcmHook::describe() const {
   if (!impl_->bridge) return "";

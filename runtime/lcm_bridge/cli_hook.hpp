@@ -23,6 +23,11 @@ class LcmHook {
   void stop();
   // A short line for the front end ("" when the bridge is off).
   std::string describe() const;
+  // --lcm's provider ("" = the default), nullptr without --lcm (download_hook.hpp uses it).
+  const std::string* url() const;
+  // An application without a host interface (a plain --app-file program) is no error for start():
+  // --lcm then serves downloads only (download_hook.hpp).
+  void set_host_interface_optional(bool optional);
 
  private:
   struct Impl;

@@ -16,5 +16,7 @@ void LcmHook::add_options(CommandLine& cl) {
 void LcmHook::start(HostedApplication&, Runtime&) {}
 void LcmHook::stop() {}
 std::string LcmHook::describe() const { return ""; }
+const std::string* LcmHook::url() const { return nullptr; }
+void LcmHook::set_host_interface_optional(bool) {}
 
 }  // namespace deltaplc::runtime::cli
