@@ -329,6 +329,9 @@ void RetainSaver::loop() {
     const auto slot_time = epoch + std::chrono::nanoseconds(slot * period_ns_);
     const auto t0 = clock::now();
     const std::int64_t late_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t0 - slot_time).count();
+    if (trace_)
+      std::fprintf(stderr, "deltaplc-runtime: retain: save begin slot=%lld wall_ns=%lld late_us=%lld\n",
+                   static_cast<long long>(slot), static_cast<long long>(wall_now()), static_cast<long long>(late_ns / 1000));
     state_.store(1, std::memory_order_release);
     // The snapshot comes with the next I/O-task cycle end; poll for it (the task never waits).
     while (!stop_ && state_.load(std::memory_order_acquire) != 2) std::this_thread::sleep_for(std::chrono::microseconds(200));

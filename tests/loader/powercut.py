@@ -33,9 +33,17 @@ def percentile(sorted_values, p):
     return sorted_values[min(len(sorted_values) - 1, int(len(sorted_values) * p))] if sorted_values else None
 
 
-def drain(stream, durations, late):
-    """The runtime's --retain-trace lines: every completed save's duration and lateness."""
+BEGIN = re.compile(rb"retain: save begin slot=(\d+) wall_ns=(\d+) late_us=(-?\d+)")
+
+
+def drain(stream, durations, late, begins):
+    """The runtime's --retain-trace lines: every completed save's duration and lateness, and when
+    each save began (the one in flight at the kill never completes)."""
     for line in stream:
+        b = BEGIN.search(line)
+        if b:
+            begins.append((int(b.group(2)), int(b.group(3)) / 1000.0))
+            continue
         m = SAVE.search(line)
         if m and int(m.group(1)) > 0:
             durations.append(int(m.group(4)) / 1000.0)
@@ -81,7 +89,8 @@ def main():
                 break
         t_start = time.time_ns()
         n_saves_before = len(durations)
-        reader = threading.Thread(target=drain, args=(proc.stderr, durations, lateness), daemon=True)
+        begins = []
+        reader = threading.Thread(target=drain, args=(proc.stderr, durations, lateness, begins), daemon=True)
         reader.start()
         m = START.search(line or b"")
         fail = []
@@ -124,8 +133,14 @@ def main():
             stats["age_over_2_periods"] += age > 2 * period_ns
             if age > a.age_limit_periods * period_ns:
                 run_durs = durations[n_saves_before:]
-                fail.append("copy %.1f ms old at the kill (limit %g ms; this run's %d completed saves took up to %.1f ms)"
-                            % (age / 1e6, a.age_limit_periods * a.period_ms, len(run_durs), max(run_durs, default=0.0)))
+                in_flight = ""
+                if len(begins) > len(run_durs):  # a save had begun and not completed: the kill cut it
+                    b_wall, b_late = begins[-1]
+                    in_flight = "; the save in flight began %.1f ms before the kill, %.1f ms after its slot" % (
+                        (t_kill - b_wall) / 1e6, b_late)
+                fail.append("copy %.1f ms old at the kill (limit %g ms; this run's %d completed saves took up to %.1f ms%s)"
+                            % (age / 1e6, a.age_limit_periods * a.period_ms, len(run_durs), max(run_durs, default=0.0),
+                               in_flight))
         if any(not f.startswith("copy ") for f in fail):
             stats["corrupt_or_lost"] += 1
         if fail:

@@ -12,9 +12,14 @@ add_executable(deltaplc
   cmd_dyn.cpp
   cmd_plan.cpp
   cmd_hmi.cpp
+  cmd_build.cpp
+  cmd_download.cpp
 )
 target_link_libraries(deltaplc PRIVATE deltaplc_st deltaplc_plc deltaplc_plot)
 # `deltaplc hmi` (issue 15) runs host_ui's gateway with the venv's Python and the lcm-gen bindings.
 target_compile_definitions(deltaplc PRIVATE DELTAPLC_HMI_PYTHON="${DELTAPLC_VENV_PYTHON}"
   DELTAPLC_HMI_SOURCE="${PROJECT_SOURCE_DIR}/host_ui" DELTAPLC_LCMTYPES_PYTHON="${CMAKE_BINARY_DIR}/lcmtypes/python"
   DELTAPLC_HMI_WEB_DIR="${CMAKE_BINARY_DIR}/host_ui/web")
+# `deltaplc build` (issue 11) runs this build's stc --app.
+target_compile_definitions(deltaplc PRIVATE DELTAPLC_STC="$<TARGET_FILE:stc>")
+add_dependencies(deltaplc stc)
