@@ -54,3 +54,14 @@ add_custom_target(loader_powercut_1000
           --json ${CMAKE_CURRENT_BINARY_DIR}/powercut_1000.json
   DEPENDS loader_apps deltaplc-runtime
   USES_TERMINAL)
+
+# Downloads over real LCM (issue 11): `deltaplc download` and hand-made transfers, in a network
+# namespace of their own (tests/hmi/in_netns.sh), ~10 s.
+if(DELTAPLC_HAVE_LCM)
+  add_test(NAME loader.lcm_download
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/hmi/in_netns.sh ${DELTAPLC_VENV_PYTHON}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_lcm_download.py -v)
+  set_tests_properties(loader.lcm_download PROPERTIES
+    ENVIRONMENT "${_loader_env};DELTAPLC_TOOL=$<TARGET_FILE:deltaplc>;PYTHONPATH=${DELTAPLC_LCMTYPES_PYTHON}"
+    TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
