@@ -27,6 +27,7 @@ import lcm
 from aiohttp import web, WSMsgType
 
 from . import users as userdb
+from . import download_route
 
 CH_STATUS, CH_ALARM, CH_REPLY = "DELTAPLC_STATUS", "DELTAPLC_ALARM", "DELTAPLC_REPLY"
 CH_COMMAND, CH_HEARTBEAT = "DELTAPLC_COMMAND", "DELTAPLC_HEARTBEAT"
@@ -623,6 +624,7 @@ class Gateway:
 
         app.on_startup.append(on_startup)
         app.on_cleanup.append(on_cleanup)
+        download_route.add_routes(self, app)  # issue 11: the engineer's download
         return app
 
 

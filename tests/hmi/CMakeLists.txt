@@ -14,3 +14,6 @@ foreach(t lcm_bridge browser gateway users rates)
   add_test(NAME hmi.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py)
   set_tests_properties(hmi.${t} PROPERTIES ENVIRONMENT "DELTAPLC_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 240)
 endforeach()
+# issue 11: the engineer's application download from the page (needs the loader's delta.dplc).
+add_test(NAME hmi.download_ui COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/test_download_ui.py)
+set_tests_properties(hmi.download_ui PROPERTIES ENVIRONMENT "DELTAPLC_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 240)

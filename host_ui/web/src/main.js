@@ -4,6 +4,7 @@
 import "./style.css";
 import { LivePlot } from "./plots.js";
 import { RobotView } from "./robot3d.js";
+import { downloadRole, setupDownload } from "./download.js";  // issue 11
 
 const $ = (id) => document.getElementById(id);
 const GROUP = { Disabled: 0, Standby: 1, Homing: 2, Moving: 3, Stopping: 4, ErrorStop: 5 };
@@ -64,6 +65,7 @@ function handle(m) {
       $("sb-user").textContent = m.user;
       $("sb-role").textContent = m.role;
       $("replay-banner").hidden = !replay;
+      downloadRole(role, replay);
       renderAlarms(m.alarms, m.history);
       break;
     case "status": onStatus(m.s); break;
@@ -337,3 +339,5 @@ function frame() {
 }
 requestAnimationFrame(frame);
 connect();
+setupDownload();
+downloadRole("viewer", false);  // disabled until the server says who this is
