@@ -29,8 +29,9 @@ list(APPEND _loader_apps ${_loader_dir}/delta.dplc)
 add_custom_target(loader_apps ALL DEPENDS ${_loader_apps})
 
 set(_loader_env "DELTAPLC_RUNTIME=$<TARGET_FILE:deltaplc-runtime>" "DELTAPLC_STC=$<TARGET_FILE:stc>"
-                "DELTAPLC_LOADER_APPS=${_loader_dir}" "DELTAPLC_LOADER_SRC=${CMAKE_CURRENT_SOURCE_DIR}")
-foreach(group App Download Retain Delta)
+                "DELTAPLC_LOADER_APPS=${_loader_dir}" "DELTAPLC_LOADER_SRC=${CMAKE_CURRENT_SOURCE_DIR}"
+                "DELTAPLC_TOOL=$<TARGET_FILE:deltaplc>")
+foreach(group App Download Retain Delta Build)
   string(TOLOWER ${group} lower)
   add_test(NAME loader.${lower}
            COMMAND ${DELTAPLC_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_loader.py -v Test${group})
@@ -62,6 +63,6 @@ if(DELTAPLC_HAVE_LCM)
            COMMAND ${PROJECT_SOURCE_DIR}/tests/hmi/in_netns.sh ${DELTAPLC_VENV_PYTHON}
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_lcm_download.py -v)
   set_tests_properties(loader.lcm_download PROPERTIES
-    ENVIRONMENT "${_loader_env};DELTAPLC_TOOL=$<TARGET_FILE:deltaplc>;PYTHONPATH=${DELTAPLC_LCMTYPES_PYTHON}"
+    ENVIRONMENT "${_loader_env};PYTHONPATH=${DELTAPLC_LCMTYPES_PYTHON}"
     TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()

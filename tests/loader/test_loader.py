@@ -397,6 +397,62 @@ class TestRetain(unittest.TestCase):
         self.assertEqual(w["G_BeltTime"], "T#0ms")
 
 
+class TestBuild(unittest.TestCase):
+    """`deltaplc build DIR`: an ST project folder -> DIR.dplc (stc --app), run by the runtime."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+        self.tool = os.environ["DELTAPLC_TOOL"]
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def build(self, *args):
+        return subprocess.run([self.tool, "build", *args], capture_output=True, text=True, timeout=120)
+
+    def test_project_folder_to_a_running_file(self):
+        proj = os.path.join(self.tmp, "conveyor")
+        os.makedirs(os.path.join(proj, "src"))
+        shutil.copy(os.path.join(SRC, "conveyor", "conveyor.st"), os.path.join(proj, "src", "conveyor.st"))
+        with open(os.path.join(proj, "README.txt"), "w") as f:
+            f.write("not ST\n")
+        r = self.build(proj + "/")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = os.path.join(self.tmp, "conveyor.dplc")
+        self.assertIn("-> " + out, r.stdout)
+        self.assertIn("sources conveyor.st", manifest(read_bytes(out)))
+        r = run("--app-file", out, "--run-for", "100ms", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(summary(r.stdout)["application_summary"]["configuration"], "C_Conveyor")
+        # -o names the output.
+        r = self.build(proj, "-o", os.path.join(self.tmp, "x.dplc"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(read_bytes(os.path.join(self.tmp, "x.dplc"))[:8], b"DPLC-APP")
+
+    def test_errors(self):
+        lib = os.path.join(self.tmp, "lib")
+        os.makedirs(lib)
+        with open(os.path.join(lib, "f.st"), "w") as f:
+            f.write("FUNCTION F_Twice : INT\nVAR_INPUT\n    X : INT;  (* a value *)\nEND_VAR\n"
+                    "F_Twice := X * 2;\nEND_FUNCTION\n")
+        r = self.build(lib)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("lib: no CONFIGURATION in its 1 .st files", r.stderr)
+        self.assertFalse(os.path.exists(lib + ".dplc"))
+        with open(os.path.join(lib, "g.st"), "w") as f:
+            f.write("PROGRAM P\nVAR x : INT; END_VAR\nx := ;\nEND_PROGRAM\n")
+        r = self.build(lib)
+        self.assertEqual(r.returncode, 1)
+        self.assertRegex(r.stderr, r"g\.st:3:6: error: ")
+        empty = os.path.join(self.tmp, "empty")
+        os.makedirs(empty)
+        r = self.build(empty)
+        self.assertEqual((r.returncode, r.stderr.strip()), (1, "deltaplc build: %s: no .st files in this folder" % empty))
+        r = self.build(os.path.join(self.tmp, "nope"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("not a folder", r.stderr)
+
+
 class TestDelta(unittest.TestCase):
     """plc/ built with stc --app and hosted by the Delta host side (sequence, plant driver) of
     `--app delta`: the same run as with the program linked in, figure for figure."""
