@@ -10,8 +10,8 @@ import pytest
 from playwright.sync_api import sync_playwright
 
 from conftest import BUILD, OUT, add_user, start_gateway, start_runtime
+from test_browser import login  # the page logged in, its first status seen
 
-URL = "http://127.0.0.1:8080"
 USERS = os.path.join(OUT, "download-users.json")
 AUDIT = os.path.join(OUT, "download-audit.jsonl")
 DELTA = os.path.join(BUILD, "tests", "loader", "apps", "delta.dplc")
@@ -41,19 +41,8 @@ def browser(hmi):
         b.close()
 
 
-def login(browser, user, password):
-    ctx = browser.new_context(viewport={"width": 1500, "height": 1100})
-    page = ctx.new_page()
-    page.goto(URL + "/")
-    page.fill("#user", user)
-    page.fill("#password", password)
-    page.click("#login")
-    page.wait_for_function("window.__hmi && window.__hmi.role !== null", timeout=10000)
-    return page
-
-
 def test_engineer_downloads(browser, hmi, tmp_path):
-    page = login(browser, "eng", "engineer-pass")
+    page, _ = login(browser, "eng", "engineer-pass")
     page.wait_for_function("!document.getElementById('dl-send').disabled", timeout=5000)
     data = open(DELTA, "rb").read()
     bad = tmp_path / "truncated.dplc"
@@ -74,7 +63,7 @@ def test_engineer_downloads(browser, hmi, tmp_path):
 
 @pytest.mark.parametrize("user,password,role", [("op", "operator-pass", "operator"), ("view", "viewer-pass", "viewer")])
 def test_others_cannot(browser, user, password, role):
-    page = login(browser, user, password)
+    page, _ = login(browser, user, password)
     assert page.is_disabled("#dl-send") and page.is_disabled("#dl-file")
     # Around the page: the server refuses too.
     r = page.evaluate("""async () => { const r = await fetch('/api/download', {method: 'POST', body: 'x',
