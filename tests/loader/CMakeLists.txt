@@ -52,7 +52,7 @@ set_tests_properties(loader.powercut_50 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_custom_target(loader_powercut_1000
   COMMAND ${DELTAPLC_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/powercut.py $<TARGET_FILE:deltaplc-runtime>
           ${_loader_dir}/counter.dplc ${CMAKE_CURRENT_BINARY_DIR}/powercut_1000 --kills 1000 --seed 1000
-          --json ${CMAKE_CURRENT_BINARY_DIR}/powercut_1000.json
+          --json ${CMAKE_CURRENT_BINARY_DIR}/powercut_1000.json --png ${CMAKE_CURRENT_BINARY_DIR}/powercut_1000.png
   DEPENDS loader_apps deltaplc-runtime
   USES_TERMINAL)
 

@@ -50,6 +50,35 @@ def drain(stream, durations, late, begins):
             late.append(int(m.group(3)) / 1000.0)
 
 
+def plot(path, ages, durations, period_ms, summary):
+    """Two histograms: the restored copy's age at each kill, and every completed save's duration."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4))
+    ax1.hist(ages, bins=60, color="tab:blue")
+    for k, style in ((1, ":"), (2, "--")):
+        ax1.axvline(k * period_ms, color="tab:red", linestyle=style, label="%d save period%s" % (k, "s" if k > 1 else ""))
+    ax1.set_xlabel("age of the restored copy at the kill (ms)")
+    ax1.set_ylabel("kills")
+    ax1.set_yscale("log")
+    ax1.set_xlim(left=0)
+    ax1.set_title("%d kills, %d during a save, %d corrupt/lost" % (summary["kills"], summary["kills_during_save"],
+                                                                  summary["corrupt_or_lost_restores"]))
+    ax1.legend()
+    ax2.hist(durations, bins=60, color="tab:green")
+    ax2.axvline(period_ms, color="tab:red", linestyle=":", label="save period")
+    ax2.set_xlabel("save duration: snapshot request to the end of fsync (ms)")
+    ax2.set_ylabel("saves")
+    ax2.set_yscale("log")
+    ax2.set_xlim(left=0)
+    ax2.set_title("%d saves, p99 %.1f ms, max %.1f ms" % (len(durations), summary["save_duration_ms"]["p99"] or 0,
+                                                          summary["save_duration_ms"]["max"] or 0))
+    ax2.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("runtime")
@@ -62,6 +91,7 @@ def main():
     ap.add_argument("--age-limit-periods", type=float, default=2.0,
                     help="a copy older than this many save periods at the kill fails the round")
     ap.add_argument("--json")
+    ap.add_argument("--png", help="draw the age and save-duration distributions (matplotlib)")
     a = ap.parse_args()
     os.makedirs(a.workdir, exist_ok=True)
     base = os.path.join(a.workdir, "retain")
@@ -170,6 +200,8 @@ def main():
                "final_counts": prev["values"] if prev else None,
                "failure_notes": stats["failure_notes"][:20]}
     summary["final_counts"] = {k: v for k, v in (summary["final_counts"] or {}).items()}
+    if a.png:
+        plot(a.png, ages, durs, a.period_ms, summary)
     print(json.dumps(summary, indent=1))
     if a.json:
         with open(a.json, "w") as f:
