@@ -374,6 +374,7 @@ int run_front_end(int argc, char** argv) {
   for (const std::string& w : s.watch) info.watched.push_back({rt->variables().at(w).name, rt->online().read_text(w)});
   info.application_json = app->summary_json(*rt);
   info.application_text = app->summary_text(*rt);
+  info.retain_json = session->retain_json();
   std::ostream& summary_out = output_error.empty() ? std::cout : std::cerr;
   if (s.json) write_summary_json(summary_out, *rt, info);
   else write_summary_text(summary_out, *rt, info);

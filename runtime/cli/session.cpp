@@ -155,12 +155,14 @@ void Session::start_saver(Runtime& rt, const HostedApplication& app) {
   saver_->start();
 }
 
-void Session::stop_saver(Runtime& rt) {
-  if (!saver_) return;
+bool Session::stop_saver(Runtime& rt) {
+  if (!saver_) return true;
   std::string err;
-  if (!saver_->stop_and_save_final(rt.now_ns(), err)) log("retain: warning: final save failed: " + err);
+  const bool ok = saver_->stop_and_save_final(rt.now_ns(), err);
+  if (!ok) log("retain: warning: final save failed: " + err);
   rt.set_observer(nullptr);
   saver_.reset();
+  return ok;
 }
 
 // " retain_saves=N retain_save_p99_us=… retain_save_max_us=… retain_late_snapshots=…"
@@ -170,13 +172,24 @@ static std::string retain_timing_text(const RetainSaver& s) {
          " retain_save_p99_us=" + std::to_string(t.save_p99_ns / 1000) +
          " retain_save_max_us=" + std::to_string(t.save_max_ns / 1000) +
          " retain_late_snapshots=" + std::to_string(t.late_snapshots) +
-         " retain_failures=" + std::to_string(s.failures());
+         " retain_failures=" + std::to_string(s.failures()) +
+         " retain_thread=" + (t.realtime_thread ? "fifo1" : "normal");
 }
 
 void Session::finish(Runtime& rt) {
   if (saver_) {
     const std::string timing = retain_timing_text(*saver_);
-    stop_saver(rt);
+    const RetainTiming t = saver_->timing();
+    const std::uint64_t failures = saver_->failures();
+    const bool final_ok = stop_saver(rt);
+    auto us = [](std::int64_t ns) { return std::to_string(ns / 1000); };
+    retain_json_ = "{\"periodic_saves\": " + std::to_string(t.saves) + ", \"failures\": " + std::to_string(failures) +
+                   ", \"final_save\": " + (final_ok ? "true" : "false") +
+                   ", \"last_sequence\": " + std::to_string(store_->last_sequence()) +
+                   ", \"save_duration_us\": {\"p50\": " + us(t.save_p50_ns) + ", \"p99\": " + us(t.save_p99_ns) +
+                   ", \"max\": " + us(t.save_max_ns) + "}, \"late_snapshots\": " + std::to_string(t.late_snapshots) +
+                   ", \"max_snapshot_lateness_us\": " + us(t.lateness_max_ns) +
+                   ", \"thread\": \"" + (t.realtime_thread ? "SCHED_FIFO 1" : "normal") + "\"}";
     log("retain: saved to " + opts_.retain_file + ".a/.b, last sequence " + std::to_string(store_->last_sequence()) +
         "; periodic saves:" + timing);
   }

@@ -64,6 +64,8 @@ class Session {
   const ShutdownReport& stop_report() const noexcept { return stop_report_; }
   // After the runtime's shutdown: the final retain save; stops the control socket.
   void finish(Runtime& rt);
+  // After finish(): the RETAIN figures for the JSON summary (a JSON object), "" without --retain-file.
+  const std::string& retain_json() const noexcept { return retain_json_; }
   bool file_backed() const noexcept { return !opts_.app_file.empty(); }
   // Called from poll() before a download or rollback touches the running runtime (the LCM bridge
   // lets go of it here; the front end restarts it on whatever runtime poll() leaves).
@@ -95,7 +97,7 @@ class Session {
                     const char* what);
   const AppImage* current_image(const HostedApplication& app) const;
   void start_saver(Runtime& rt, const HostedApplication& app);
-  void stop_saver(Runtime& rt);
+  bool stop_saver(Runtime& rt);  // false: the final save failed (logged)
   std::string program_hash(const Runtime& rt, const HostedApplication& app) const;
   void control_loop();
   void log(const std::string& s) const;
@@ -111,6 +113,7 @@ class Session {
   bool stopped_ = false;
   ShutdownReport stop_report_;
   bool started_realtime_ = false;
+  std::string retain_json_;
 
   std::mutex m_;
   std::condition_variable cv_;

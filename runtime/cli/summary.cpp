@@ -86,6 +86,7 @@ void write_summary_json(std::ostream& os, const Runtime& rt, const RunInfo& info
      << ", \"outputs_safe\": " << b(info.shutdown.outputs_safe)
      << ", \"drives_disabled\": " << b(info.shutdown.drives_disabled) << "},\n";
   os << "  \"application_summary\": " << (info.application_json.empty() ? "null" : info.application_json) << ",\n";
+  if (!info.retain_json.empty()) os << "  \"retain\": " << info.retain_json << ",\n";
   os << "  \"tasks\": [\n";
   for (std::size_t i = 0; i < rt.task_count(); ++i) {
     const TaskSpec& t = rt.task(i);

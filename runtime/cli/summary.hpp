@@ -22,6 +22,7 @@ struct RunInfo {
   std::vector<std::pair<std::string, std::string>> watched;  // final values
   std::string application_json;  // the hosted application's own summary (a JSON value), "" = none
   std::string application_text;  // the same as indented text lines, "" = none
+  std::string retain_json;       // --retain-file: the saves' figures (a JSON object), "" = none
 };
 
 void write_summary_text(std::ostream& os, const Runtime& rt, const RunInfo& info);

@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <time.h>
@@ -305,6 +306,13 @@ void RetainSaver::start() {
     sigset_t all;  // signals belong to the front end's loop (it takes SIGINT/SIGTERM synchronously)
     sigfillset(&all);
     pthread_sigmask(SIG_BLOCK, &all, nullptr);
+    // The lowest real-time priority, below every PLC task (they run at 80 and one less per IEC
+    // priority): on a loaded machine an ordinary thread can wake hundreds of ms after its slot (the
+    // power-cut campaign saw 236 ms), which ages the copy as much as a slow save would. Refused
+    // (no privilege): an ordinary thread, said in the status.
+    sched_param sp{};
+    sp.sched_priority = 1;
+    realtime_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
     loop();
   });
 }
@@ -383,6 +391,7 @@ RetainTiming RetainSaver::timing() const {
   t.save_p50_ns = durations_.percentile(50.0);
   t.late_snapshots = late_;
   t.lateness_max_ns = lateness_max_;
+  t.realtime_thread = realtime_.load();
   return t;
 }
 

@@ -342,6 +342,11 @@ class TestRetain(unittest.TestCase):
         r = run("--app-file", app, "--run-for", seconds, "--retain-file", self.ret, "--json",
                 "--watch", "G_BeltTime", "--watch", "Belt.ShiftBoxes", *extra)
         self.assertEqual(r.returncode, 0, r.stderr)
+        ret = summary(r.stdout)["retain"]  # the saves' figures
+        self.assertTrue(ret["final_save"])
+        self.assertEqual(ret["failures"], 0)
+        self.assertLessEqual(ret["save_duration_us"]["p99"], ret["save_duration_us"]["max"])
+        self.assertEqual(ret["last_sequence"], retain_format.newest(self.ret)[0]["sequence"])
         return summary(r.stdout)["watched"], r.stderr
 
     def test_warm_cold_and_hash_mismatch(self):

@@ -89,6 +89,7 @@ struct RetainTiming {
   std::int64_t save_max_ns = 0, save_p99_ns = 0, save_p50_ns = 0;
   std::uint64_t late_snapshots = 0;  // a save outlasted its period: the next slot's snapshot was late
   std::int64_t lateness_max_ns = 0;  // snapshot start - its slot time, worst case
+  bool realtime_thread = false;      // the saver runs at SCHED_FIFO 1 (else an ordinary thread)
 };
 
 // Saves a running program's retained variables every period from its own thread. Install as the
@@ -134,6 +135,7 @@ class RetainSaver final : public CycleObserver {
   LatencyHistogram durations_;  // under err_m_
   std::uint64_t late_ = 0;
   std::int64_t lateness_max_ = 0;
+  std::atomic<bool> realtime_{false};
 };
 
 }  // namespace deltaplc::runtime
