@@ -165,6 +165,10 @@ struct DownloadService::Impl {
                                           " without the transfer's start (nothing was loaded)");
         return;
       }
+      if (last_id.size() >= 1024) {  // bounded memory under a flood of host ids: forget the old ones
+        last_id.clear();
+        verdicts.clear();
+      }
       last_id[m.host] = m.transfer;
       cur = Transfer{m.host, m.user, m.name.empty() ? "(unnamed)" : m.name, m.sha256, m.transfer, m.total, {}, now};
       cur->bytes.reserve(static_cast<std::size_t>(m.total));
