@@ -7,10 +7,9 @@ import json
 import os
 
 import pytest
-from playwright.sync_api import sync_playwright
 
 from conftest import BUILD, OUT, add_user, start_gateway, start_runtime
-from test_browser import login  # the page logged in, its first status seen
+from test_browser import browser, login  # noqa: F401  (chromium on this module's hmi; log in, first status)
 
 USERS = os.path.join(OUT, "download-users.json")
 AUDIT = os.path.join(OUT, "download-audit.jsonl")
@@ -31,14 +30,6 @@ def hmi():
     yield rt
     gw.stop()
     assert rt.stop() == 0, rt.output()[-2000:]
-
-
-@pytest.fixture(scope="module")
-def browser(hmi):
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path="/usr/bin/chromium", headless=True)
-        yield b
-        b.close()
 
 
 def test_engineer_downloads(browser, hmi, tmp_path):
