@@ -28,6 +28,9 @@ def main(argv=None):
     s.add_argument("--rate", type=float, default=60.0, help="updates per second to each browser, 30..60 (default 60)")
     s.add_argument("--browser-timeout", type=float, default=1.5,
                    help="stop the runtime heartbeat of a page not heard for this long, s (default 1.5)")
+    s.add_argument("--login-failures", type=int, default=5,
+                   help="failed logins in a row (per user and per address) from which on each failure locks "
+                        "logins for 1 s, doubling up to 5 min (default 5, 1..100)")
     s.add_argument("--replay", action="store_true", help="the LCM traffic is a replay (lcm-logplayer): commands off")
     s.add_argument("--tls-cert")
     s.add_argument("--tls-key")
@@ -46,6 +49,8 @@ def main(argv=None):
             p.error("--rate must be in 30..60")
         if not 0.2 <= args.browser_timeout <= 30:
             p.error("--browser-timeout must be in 0.2..30 s")
+        if not 1 <= args.login_failures <= 100:
+            p.error("--login-failures must be in 1..100")
         if not 1 <= args.port <= 65535:
             p.error("--port must be in 1..65535")
         if bool(args.tls_cert) != bool(args.tls_key):

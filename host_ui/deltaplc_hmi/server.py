@@ -27,6 +27,7 @@ import lcm
 from aiohttp import web, WSMsgType
 
 from . import users as userdb
+from .login_limit import LoginLimiter
 
 CH_STATUS, CH_ALARM, CH_REPLY = "DELTAPLC_STATUS", "DELTAPLC_ALARM", "DELTAPLC_REPLY"
 CH_COMMAND, CH_HEARTBEAT = "DELTAPLC_COMMAND", "DELTAPLC_HEARTBEAT"
@@ -147,7 +148,7 @@ class Client:
 
 class Gateway:
     def __init__(self, lcm_url, users_file, audit_file, web_dir, rate_hz=60.0, replay=False, tls=False,
-                 command_timeout=5.0, browser_timeout=1.5):
+                 command_timeout=5.0, browser_timeout=1.5, login_failures=5):
         self.t = types()
         self.url = lcm_url
         self.users_file, self.audit_file, self.web_dir = users_file, audit_file, web_dir
@@ -155,6 +156,7 @@ class Gateway:
         self.command_timeout = command_timeout
         self.browser_timeout = browser_timeout
         self.sessions = {}
+        self.login_limit = LoginLimiter(failures=login_failures)
         self.clients = set()
         self.latest = {}  # channel -> [version, payload (raw bytes or dict), cached json]
         self.alarm_history = collections.deque(maxlen=500)
@@ -455,13 +457,23 @@ class Gateway:
 
     async def login(self, request):
         form = await request.post()
-        name, password = str(form.get("user", "")), str(form.get("password", ""))
+        name, password = str(form.get("user", ""))[:64], str(form.get("password", ""))
+        wait = self.login_limit.retry_after(name, request.remote)
+        if wait > 0:  # refused before the password is looked at
+            retry = math.ceil(wait)
+            text = f"too many failed logins for this user or from this address: try again in {retry} s"
+            self.audit({"user": name, "command": "login", "result": "rejected", "text": text,
+                        "remote": request.remote})
+            self.stats["login_locked"] += 1
+            raise web.HTTPTooManyRequests(text=text + "\n", headers={"Retry-After": str(retry)})
         role = userdb.authenticate(userdb.load(self.users_file), name, password)
         self.audit({"user": name, "command": "login", "result": "accepted" if role else "rejected",
                     "remote": request.remote})
         if not role:
             self.stats["login_failed"] += 1
+            self.login_limit.failed(name, request.remote)
             raise web.HTTPSeeOther("/login?failed=1")
+        self.login_limit.succeeded(name)
         tok = secrets.token_urlsafe(32)
         self.sessions[tok] = (name, role, time.monotonic() + SESSION_SECONDS)
         resp = web.HTTPSeeOther("/")
@@ -642,7 +654,7 @@ def serve(args):
                  f"and it listens on {args.bind}"), file=sys.stderr)
     url = args.lcm if args.lcm != "default" else os.environ.get("LCM_DEFAULT_URL", "")
     gw = Gateway(url, args.users, args.audit, args.web, rate_hz=args.rate, replay=args.replay, tls=bool(ssl_ctx),
-                 browser_timeout=args.browser_timeout)
+                 browser_timeout=args.browser_timeout, login_failures=args.login_failures)
     scheme = "https" if ssl_ctx else "http"
     print(f"deltaplc hmi: {scheme}://{args.bind}:{args.port}/ (LCM {url or 'default'}, {args.rate:g} Hz to browsers"
           + (", REPLAY: commands off" if args.replay else "") + ")", file=sys.stderr, flush=True)

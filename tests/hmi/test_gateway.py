@@ -1,5 +1,5 @@
 """The HMI gateway's edges without a browser (own network namespace, a runtime on real LCM): login
-and cookie flags, a WebSocket without a session or from another Origin, garbage JSON, bad command
+and cookie flags, the login rate limit, a WebSocket without a session or from another Origin, garbage JSON, bad command
 parameters, a viewer's command, a slow client (dropped ticks, no backlog), the audit log."""
 import asyncio
 import json
@@ -28,6 +28,7 @@ def gateway():
             os.remove(f)
     add_user(USERS, "op", "operator", "operator-pass")
     add_user(USERS, "view", "viewer", "viewer-pass")
+    add_user(USERS, "guessed", "operator", "guessed-pass")
     rt = start_runtime("gateway")
     gw = start_gateway("gateway", USERS, AUDIT, PORT)
     yield gw
@@ -195,3 +196,36 @@ def test_a_slow_browser_gets_dropped_ticks_not_a_backlog(gateway):
             break
     sk.close()
     assert st["dropped_ticks"] > 20, st
+
+
+async def login_from(source, user, password):
+    """A login from another loopback address (the gateway tells clients apart by address)."""
+    conn = aiohttp.TCPConnector(local_addr=(source, 0))
+    async with aiohttp.ClientSession(connector=conn) as s:
+        r = await s.post(BASE + "/login", data={"user": user, "password": password}, allow_redirects=False)
+        return r.status, r.headers.get("Location"), r.headers.get("Retry-After"), await r.text()
+
+
+def test_failed_logins_back_off_per_user_and_per_address(gateway):
+    async def go():
+        for _ in range(5):  # --login-failures 5 (default): the 5th failure locks "guessed" for 1 s
+            assert (await login_from("127.0.0.2", "guessed", "wrong-guess"))[:2] == (303, "/login?failed=1")
+        status, _, retry, text = await login_from("127.0.0.2", "guessed", "guessed-pass")
+        assert status == 429 and retry == "1" and "too many failed logins" in text  # even the right password
+        assert (await login_from("127.0.0.4", "guessed", "guessed-pass"))[0] == 429  # from any address
+        assert (await login_from("127.0.0.1", "op", "operator-pass"))[0] == 303  # others are not locked
+        await asyncio.sleep(1.1)
+        assert (await login_from("127.0.0.2", "guessed", "guessed-pass"))[:2] == (303, "/")
+        for i in range(5):  # an address guessing at many names is locked for every name
+            assert (await login_from("127.0.0.3", f"nobody{i}", "x"))[0] == 303
+        assert (await login_from("127.0.0.3", "op", "operator-pass"))[0] == 429
+        assert (await login_from("127.0.0.1", "op", "operator-pass"))[0] == 303
+        s, _ = await session("op", "operator-pass")
+        stats = await (await s.get(BASE + "/api/stats")).json()
+        await s.close()
+        assert stats["login_locked"] == 3 and stats["login_failed"] >= 10, stats
+    run(go())
+    recs = [json.loads(x) for x in open(AUDIT)]
+    locked = [r for r in recs if r["command"] == "login" and "too many failed logins" in r.get("text", "")]
+    assert [(r["user"], r["remote"], r["result"]) for r in locked] == [
+        ("guessed", "127.0.0.2", "rejected"), ("guessed", "127.0.0.4", "rejected"), ("op", "127.0.0.3", "rejected")]

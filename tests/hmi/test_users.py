@@ -61,3 +61,54 @@ def test_serve_refuses_bad_options():
     r = subprocess.run([TOOL, "hmi", "serve", "--users", "/nonexistent/u.json", "--web", os.path.join(OUT, "..", "host_ui", "web")],
                        capture_output=True, text=True)
     assert r.returncode != 0 and "no users" in r.stderr
+
+
+class FakeClock:
+    def __init__(self):
+        self.t = 1000.0
+
+    def __call__(self):
+        return self.t
+
+
+def test_login_limiter_backs_off_per_user_and_per_address():
+    from deltaplc_hmi.login_limit import LoginLimiter
+    clock = FakeClock()
+    lim = LoginLimiter(failures=3, base_s=1.0, max_s=8.0, forget_s=60.0, clock=clock)
+    for _ in range(2):
+        lim.failed("alice", "10.0.0.1")
+        assert lim.retry_after("alice", "10.0.0.1") == 0  # below the threshold: no lock
+    waits = []
+    for _ in range(6):  # from the 3rd failure on: 1, 2, 4, 8 s, then capped at 8 s
+        lim.failed("alice", "10.0.0.1")
+        waits.append(lim.retry_after("alice", "10.0.0.1"))
+    assert waits == [1.0, 2.0, 4.0, 8.0, 8.0, 8.0]
+    assert lim.retry_after("alice", "10.0.0.2") == 8.0  # the user is locked from every address
+    assert lim.retry_after("bob", "10.0.0.1") == 8.0  # and the address for every user
+    assert lim.retry_after("bob", "10.0.0.2") == 0
+    clock.t += 8.0
+    assert lim.retry_after("alice", "10.0.0.1") == 0  # the lock runs out
+    lim.failed("alice", "10.0.0.1")  # the record is kept: the next failure locks at once, at the cap
+    assert lim.retry_after("alice", "10.0.0.1") == 8.0
+    clock.t += 8.0
+    lim.succeeded("alice")  # a success clears the user's record, not the address's
+    assert lim.retry_after("alice", "10.0.0.2") == 0
+    lim.failed("carol", "10.0.0.1")
+    assert lim.retry_after("carol", "10.0.0.3") == 0 and lim.retry_after("dave", "10.0.0.1") == 8.0
+    clock.t += 100.0  # forgotten forget_s after the last failure
+    lim.failed("erin", "10.0.0.1")
+    assert lim.retry_after("erin", "10.0.0.1") == 0
+
+
+def test_login_limiter_table_is_bounded():
+    from deltaplc_hmi.login_limit import LoginLimiter
+    lim = LoginLimiter(failures=1, max_keys=100, clock=FakeClock())
+    for i in range(1000):  # invented names from many addresses
+        lim.failed(f"user{i}", f"10.0.{i // 250}.{i % 250}")
+    assert len(lim._keys) == 100
+    try:
+        LoginLimiter(failures=0)
+    except ValueError:
+        pass
+    else:
+        raise AssertionError("failures=0 accepted")
