@@ -485,8 +485,12 @@ void DeltaApplication::io_cycle_done(OnlineAccess& online, std::int64_t release_
   if (bus_ && opt_.estop_at_ns >= 0 && release_ns >= opt_.estop_at_ns) bus_->set_estop_pressed(true);
 
   if (!faulted_) {
-    // Heartbeat every 100 ms, as an HMI's (the PLC's jog dead-man).
-    if (release_ns % 100'000'000 == 0) online.set<iec::UDINT>("G_HostCmd.Heartbeat", ++heartbeat_);
+    // The runtime is a host only while its own --auto sequence commands the robot: then it beats
+    // every 100 ms as an HMI would (the PLC's jog dead-man, G_HostAlive). Otherwise only real hosts'
+    // heartbeats reach the PLC (the LCM bridge forwards them): the runtime must not keep a dead
+    // host's link alive.
+    const bool own_sequence = step_ == HostStep::PowerUp || step_ == HostStep::Homing || step_ == HostStep::Auto;
+    if (own_sequence && release_ns % 100'000'000 == 0) online.set<iec::UDINT>("G_HostCmd.Heartbeat", ++heartbeat_);
     sequence(online, release_ns);
   } else if (step_ == HostStep::Stopping || step_ == HostStep::PoweringOff) {
     step_ = HostStep::Off;  // nothing runs: the runtime's safe outputs hold the drives disabled

@@ -1,6 +1,7 @@
 // deltaplc-runtime: command-line front end of the soft-PLC runtime.
 #include "front_end.hpp"
 
+#include <sched.h>
 #include <signal.h>
 #include <time.h>
 #include <unistd.h>
@@ -65,6 +66,18 @@ int parse_int(const std::string& v, int lo, int hi) {
   return static_cast<int>(x.as_int());
 }
 
+// --cpu N is checked before anything runs: a CPU this process may not use would otherwise only
+// give a warning once the tasks start, unpinned.
+int allowed_cpu(int cpu) {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpu;
+  if (cpu < CPU_SETSIZE && CPU_ISSET(cpu, &set)) return cpu;
+  std::string have;
+  for (int i = 0; i < CPU_SETSIZE; ++i)
+    if (CPU_ISSET(i, &set)) have += (have.empty() ? "" : ",") + std::to_string(i);
+  throw UsageError("--cpu " + std::to_string(cpu) + ": this process may run on CPU " + have + " only");
+}
+
 void add_generic_options(CommandLine& cl, Settings& s) {
   cl.add_section("general");
   cl.add_option("app", "NAME", "application to host (default: the first of --list-apps)", [&s](const std::string& v) { s.app = v; });
@@ -97,8 +110,10 @@ void add_generic_options(CommandLine& cl, Settings& s) {
                 [&s](const std::string& v) { s.set.push_back(assignment(v)); });
   cl.add_flag("list-vars", "print the variable table (name, type, address, value) and exit", [&s] { s.list_vars = true; });
   cl.add_section("real-time and watchdog");
-  cl.add_option("cpu", "N", "pin the task threads to CPU N (default: not pinned)",
-                [&s](const std::string& v) { s.rt.cpu = parse_int(v, 0, 1023); });
+  cl.add_option("cpu", "N",
+                "pin the task threads to CPU N (default: not pinned); the watchdog and the LCM bridge\n"
+                "run on the other CPUs",
+                [&s](const std::string& v) { s.rt.cpu = allowed_cpu(parse_int(v, 0, 1023)); });
   cl.add_option("priority", "N", "SCHED_FIFO priority of the highest-priority task (default 80)",
                 [&s](const std::string& v) { s.rt.rt_priority = parse_int(v, 1, 98); });
   cl.add_flag("no-mlock", "do not lock memory", [&s] { s.rt.lock_memory = false; });

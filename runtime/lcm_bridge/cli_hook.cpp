@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 
 #include "delta_application.hpp"
 #include "deltaplc/runtime/runtime.hpp"
@@ -60,7 +61,10 @@ void LcmHook::start(HostedApplication& app, Runtime& rt) {
 }
 
 void LcmHook::stop() {
-  if (impl_->bridge) impl_->bridge->stop();
+  if (!impl_->bridge) return;
+  impl_->bridge->stop();
+  std::cerr << "deltaplc-runtime: " << impl_->bridge->report() << "\n";
+  impl_->bridge.reset();  // stopped once; a restart (download) builds a new bridge
 }
 
 std::string LcmHook::describe() const {

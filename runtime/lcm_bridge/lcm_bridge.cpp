@@ -3,6 +3,7 @@
 
 #include <poll.h>
 #include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <time.h>
 
@@ -30,6 +31,7 @@
 #include "deltaplc/var_request_t.hpp"
 #include "delta_application.hpp"
 #include "deltaplc/runtime/runtime.hpp"
+#include "deltaplc/runtime/stats.hpp"
 #include "spsc_ring.hpp"
 
 namespace deltaplc::runtime::lcm_bridge {
@@ -99,7 +101,7 @@ struct Snapshot {
   double track = 0, plan_t = 0, plan_af = 0, height = 0;
   std::int32_t picks = 0;
   std::int64_t motion_cycles = 0;
-  std::int16_t auto_owner = -1;
+  std::int16_t auto_owner = -1, jog_host = -1;
 };
 
 const char* kind_name(int k) {
@@ -160,7 +162,18 @@ class MotionSide {
   SpscRing<Reply, 256> replies;     // motion task -> bridge thread
   SpscRing<Snapshot, 1024> snapshots;  // motion task -> bridge thread (1 s at 1 kHz)
 
+  // What the hook costs the motion task's thread per cycle (after its exec time is taken; read by
+  // the bridge thread only after the hook is removed).
+  LatencyHistogram hook_ns;
+
   void cycle(cli::DeltaApplication& app, OnlineAccess& online, std::int64_t t) {
+    const std::int64_t t0 = mono_ns();
+    run_cycle(app, online, t);
+    hook_ns.record(mono_ns() - t0);
+  }
+
+ private:
+  void run_cycle(cli::DeltaApplication& app, OnlineAccess& online, std::int64_t t) {
     now_ = t;
     const cli::GroupStatus& st = app.status();
     const cli::HostStep step = app.host_step();
@@ -188,7 +201,6 @@ class MotionSide {
     push_snapshot(st, t);
   }
 
- private:
   enum { kHome, kMove, kJog, kStop, kReset, kBlocks };
   struct Block {
     const Variable *busy = nullptr, *done = nullptr, *error = nullptr, *error_id = nullptr, *aborted = nullptr;
@@ -445,6 +457,7 @@ class MotionSide {
     s.plan_af = st.plan_af;
     s.motion_cycles = st.motion_cycles;
     s.auto_owner = auto_owner_;
+    s.jog_host = slots_[kJog].active ? slots_[kJog].cmd.host : -1;
     snapshots.push(s);
   }
 
@@ -462,6 +475,15 @@ class MotionSide {
 };
 
 // ===================================================================================== bridge thread
+// With --cpu N the motion task owns CPU N: the bridge thread (LCM, JSON-free but allocating) runs on
+// the others, as the runtime's watchdog thread does. Nothing to do without pinning or on one CPU.
+void keep_off_cpu(int cpu) {
+  cpu_set_t set;
+  if (cpu < 0 || sched_getaffinity(0, sizeof set, &set) != 0 || !CPU_ISSET(cpu, &set) || CPU_COUNT(&set) < 2) return;
+  CPU_CLR(cpu, &set);
+  pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+}
+
 struct Bridge::Impl {
   Impl(cli::DeltaApplication& a, Runtime& r, BridgeOptions o)
       : app(a), rt(r), opt(std::move(o)), motion(r.variables(), opt) {
@@ -511,6 +533,8 @@ struct Bridge::Impl {
   std::vector<::deltaplc::task_stats_t> tasks;
   std::int64_t next_slow_ns = 0;
   std::int16_t deadman_for = -1;  // the auto owner the deadman already fired for
+  std::uint32_t forwarded_beat = 0;
+  std::int64_t last_forward_ns = 0;
   bool fault_alarm = false;
 
   // ---- input checks: size, fingerprint + exact length, host, sequence number, rate
@@ -635,8 +659,24 @@ struct Bridge::Impl {
       ++counters.rx_malformed;
       return;
     }
-    hosts[static_cast<std::size_t>(h)].last_heartbeat_ns = mono_ns();
+    const std::int64_t now = mono_ns();
+    hosts[static_cast<std::size_t>(h)].last_heartbeat_ns = now;
     ++counters.rx_heartbeats;
+    forward_heartbeat(h, now);
+  }
+
+  // The PLC's own host supervision (G_HostCmd.Heartbeat -> G_HostAlive, the jog's dead-man) sees
+  // the heartbeat of the host that holds the jog, else of the host that owns auto, else of any
+  // host — at most every 50 ms. Written from this thread: nothing of it on the motion task's.
+  void forward_heartbeat(int h, std::int64_t now) {
+    const std::int16_t holder = !have_last ? -1 : last.jog_host >= 0 ? last.jog_host : last.auto_owner;
+    if ((holder >= 0 && holder != h) || now - last_forward_ns < 50'000'000) return;
+    try {
+      rt.online().set<iec::UDINT>("G_HostCmd.Heartbeat", ++forwarded_beat);
+      last_forward_ns = now;
+      ++counters.heartbeats_forwarded;
+    } catch (const std::exception&) {  // the write queue is full: the next heartbeat tries again
+    }
   }
 
   void on_var_request(const lcm::ReceiveBuffer* rb, const std::string&) {
@@ -857,6 +897,7 @@ struct Bridge::Impl {
     sigaddset(&stop_signals, SIGINT);
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+    keep_off_cpu(rt.options().cpu);
     pollfd pfd{lcm->getFileno(), POLLIN, 0};
     while (running.load(std::memory_order_relaxed)) {
       const int rc = ::poll(&pfd, 1, 1);  // 1 ms: the status rate is up to 1 kHz
@@ -907,6 +948,15 @@ void Bridge::stop() {
 }
 
 const BridgeCounters& Bridge::counters() const noexcept { return impl_->counters; }
+
+std::string Bridge::report() const {
+  const LatencyHistogram& h = impl_->motion.hook_ns;
+  char line[200];
+  std::snprintf(line, sizeof line, "LCM bridge on the motion task's thread: %llu cycles, p50 %lld ns, p99 %lld ns, max %lld ns",
+                static_cast<unsigned long long>(h.count()), static_cast<long long>(h.percentile(50)),
+                static_cast<long long>(h.percentile(99)), static_cast<long long>(h.max()));
+  return line;
+}
 const std::string& Bridge::url() const noexcept { return impl_->opt.url; }
 
 }  // namespace deltaplc::runtime::lcm_bridge

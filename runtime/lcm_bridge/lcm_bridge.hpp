@@ -44,7 +44,7 @@ struct BridgeOptions {
 // What the bridge counted (readable from any thread).
 struct BridgeCounters {
   std::atomic<std::uint64_t> rx_commands{0}, rx_malformed{0}, rx_replayed{0}, rx_flood{0};
-  std::atomic<std::uint64_t> rx_heartbeats{0}, rx_var_requests{0};
+  std::atomic<std::uint64_t> rx_heartbeats{0}, rx_var_requests{0}, heartbeats_forwarded{0};
   std::atomic<std::uint64_t> status_published{0}, replies_published{0}, alarms_published{0};
   std::atomic<std::uint64_t> snapshots_dropped{0}, commands_dropped{0};
 };
@@ -60,6 +60,8 @@ class Bridge {
   void start();  // installs the cycle hook and starts the bridge thread
   void stop();   // removes the hook, publishes the last status, joins the thread
   const BridgeCounters& counters() const noexcept;
+  // What the motion side cost the motion task's thread per cycle (after stop()).
+  std::string report() const;
   const std::string& url() const noexcept;
 
   struct Impl;

@@ -16,7 +16,7 @@ URL = "udpm://239.255.76.67:7667?ttl=0"
 
 
 class Host:
-    def __init__(self, name="test-host", url=URL):
+    def __init__(self, name="test-host", url=URL, heartbeat=True):
         self.name = name
         self.lc = lcm.LCM(url)
         self.lock = threading.Condition()
@@ -26,7 +26,7 @@ class Host:
         self.var_replies = {}
         self.alarms = []
         self.seq = int(time.time() * 1e6)
-        self.heartbeat_on = True
+        self.heartbeat_on = heartbeat
         self.running = True
         for ch, fn in (("DELTAPLC_STATUS", self._on_status), ("DELTAPLC_REPLY", self._on_reply),
                        ("DELTAPLC_ALARM", self._on_alarm), ("DELTAPLC_VAR_REPLY", self._on_var)):

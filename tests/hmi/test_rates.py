@@ -1,5 +1,5 @@
 """deltaplc-runtime's --lcm options are checked before anything runs; status at 1 kHz arrives
-complete (own network namespace)."""
+complete; the PLC's host supervision sees real hosts' heartbeats only (own network namespace)."""
 import json
 import os
 import subprocess
@@ -8,7 +8,7 @@ import time
 import pytest
 
 from conftest import BUILD, OUT, RUNTIME, Proc, add_user, start_gateway, start_runtime
-from lcm_host import Host
+from lcm_host import Host, var_request_t
 
 
 @pytest.mark.parametrize("args,message", [
@@ -96,3 +96,51 @@ def test_a_recorded_session_replays_into_the_hmi_with_commands_off():
     assert seen["hello"]["replay"] is True
     assert seen["status"]["s"]["state_name"] == "GroupDisabled"  # the recorded robot
     assert not seen["reply"]["accepted"] and seen["reply"]["error"] == "Replay"
+
+
+def read_vars(h, *names):
+    r = h.var(var_request_t.READ, names=list(names))
+    assert r.ok, r.error
+    return dict(zip(r.names, r.values))
+
+
+def test_the_plc_sees_the_heartbeat_of_real_hosts_only():
+    """G_HostCmd.Heartbeat (-> G_HostAlive, the PLC's jog dead-man) beats only while a host does:
+    the runtime beats itself only while its own --auto sequence commands the robot."""
+    rt = start_runtime("heartbeat")
+    reader = beater = None
+    try:
+        reader = Host("silent-reader", heartbeat=False)
+        reader.wait_for(lambda s: True, 10, "first status")
+        time.sleep(1.2)  # longer than the PLC's HostTimeout (1 s)
+        v0 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
+        time.sleep(0.4)
+        v1 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
+        assert v0["G_HostCmd.Heartbeat"] == v1["G_HostCmd.Heartbeat"] and v1["G_HostAlive"] == "FALSE", (v0, v1)
+        beater = Host("beating-host")  # a heartbeat every 100 ms, forwarded by the bridge
+        time.sleep(0.5)
+        v2 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
+        time.sleep(0.3)
+        v3 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
+        assert int(v3["G_HostCmd.Heartbeat"]) > int(v2["G_HostCmd.Heartbeat"]) > int(v1["G_HostCmd.Heartbeat"])
+        assert v2["G_HostAlive"] == "TRUE" and v3["G_HostAlive"] == "TRUE", (v2, v3)
+        beater.heartbeat_on = False
+        time.sleep(1.3)
+        v4 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
+        assert v4["G_HostAlive"] == "FALSE", v4
+    finally:
+        for h in (reader, beater):
+            if h:
+                h.close()
+        assert rt.stop() == 0
+    own = start_runtime("heartbeat-auto", "--auto", "--pick", "0.15,0,0.75", "--place", "-0.15,0,0.75")
+    try:
+        reader = Host("silent-reader-2", heartbeat=False)
+        reader.wait_for(lambda s: s.phase_name.startswith("PhaseHoming"), 15, "homing")  # the runtime's own sequence
+        a = int(read_vars(reader, "G_HostCmd.Heartbeat")["G_HostCmd.Heartbeat"])
+        time.sleep(0.5)
+        b = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
+        assert int(b["G_HostCmd.Heartbeat"]) >= a + 3 and b["G_HostAlive"] == "TRUE", (a, b)
+        reader.close()
+    finally:
+        assert own.stop() == 0

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -246,6 +247,26 @@ TEST(RuntimeCli, EveryDurationOptionIsRangeCheckedBeforeAnythingStarts) {
   r = run_cli({"--watch-period", "1000d"});
   EXPECT_TRUE(has(r.err, "outside 1.000 ms .. 3600.000 s")) << r.err;
   r = run_cli({"--run-for", "1ms", "--json"});  // the smallest useful values still run
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
+// Issue 15: --cpu names a CPU this process may run on, checked before anything starts (it used to
+// warn once the tasks ran, unpinned).
+TEST(RuntimeCli, CpuOptionIsCheckedAgainstTheAllowedCpusBeforeAnythingStarts) {
+  cpu_set_t set;
+  ASSERT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
+  int allowed = -1, refused = -1;
+  for (int i = 0; i < 1024 && (allowed < 0 || refused < 0); ++i) {
+    const bool in = i < CPU_SETSIZE && CPU_ISSET(i, &set);
+    if (in && allowed < 0) allowed = i;
+    if (!in && refused < 0) refused = i;
+  }
+  ASSERT_GE(refused, 0);
+  Result r = run_cli({"--cpu", std::to_string(refused)});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(has(r.err, "--cpu " + std::to_string(refused) + ": this process may run on CPU ")) << r.err;
+  EXPECT_EQ(r.out, "");
+  r = run_cli({"--cpu", std::to_string(allowed), "--run-for", "10ms", "--json"});
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
