@@ -398,15 +398,8 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
       cmd_busy_seen_ = cmd_busy_seen_ || home.busy_now();
       if (home.done_now()) {
         online.set<bool>("G_HostCmd.Home", false);
-        const char* xyz[] = {"X", "Y", "Z"};
-        for (int i = 0; i < 3; ++i) {
-          online.set<double>(std::string("G_HostCmd.P1.") + xyz[i], opt_.pick[i]);
-          online.set<double>(std::string("G_HostCmd.P2.") + xyz[i], opt_.place[i]);
-        }
-        online.set<double>("G_HostCmd.Height", opt_.height);
-        online.set<double>("G_HostCmd.MotionTime", opt_.motion_time);
-        online.set<double>("G_HostCmd.Dwell", opt_.dwell);
-        online.set<iec::DINT>("G_HostCmd.Cycles", static_cast<iec::DINT>(opt_.cycles));
+        write_auto_request(online, opt_.pick.data(), opt_.place.data(), opt_.height, opt_.motion_time, opt_.dwell,
+                           static_cast<std::int32_t>(opt_.cycles));
         online.set<double>("G_HostCmd.StopTime", opt_.stop_time);
         online.set<bool>("G_HostCmd.Auto", true);  // applied with the parameters, in one cycle
         cmd_busy_seen_ = false;
@@ -445,6 +438,19 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
     case HostStep::Off:
       break;
   }
+}
+
+void DeltaApplication::write_auto_request(OnlineAccess& online, const double* p1, const double* p2, double height,
+                                          double motion_time, double dwell, std::int32_t cycles) {
+  const char* xyz[] = {"X", "Y", "Z"};
+  for (int i = 0; i < 3; ++i) {
+    if (p1) online.set<double>(std::string("G_HostCmd.P1.") + xyz[i], p1[i]);
+    if (p2) online.set<double>(std::string("G_HostCmd.P2.") + xyz[i], p2[i]);
+  }
+  online.set<double>("G_HostCmd.Height", height);
+  online.set<double>("G_HostCmd.MotionTime", motion_time);
+  online.set<double>("G_HostCmd.Dwell", dwell);
+  online.set<iec::DINT>("G_HostCmd.Cycles", static_cast<iec::DINT>(cycles));
 }
 
 void DeltaApplication::io_cycle_done(OnlineAccess& online, std::int64_t release_ns) {

@@ -133,6 +133,11 @@ class DeltaApplication final : public HostedApplication {
   static const char* state_name(int e_group_state) noexcept;
   static const char* phase_name(int e_robot_phase) noexcept;
   static const char* error_name(int e_motion_error) noexcept;
+  // The parameters of FB_MovePickPlace into G_HostCmd (P1/P2 in m, null: keep the taught ones;
+  // lift in m, stroke time in s with 0 = time-optimal, dwell in s, cycles with 0 = endless): the
+  // runtime's own --auto sequence and the LCM bridge's AUTO command, before the Auto edge.
+  static void write_auto_request(OnlineAccess& online, const double* p1, const double* p2, double height,
+                                 double motion_time, double dwell, std::int32_t cycles);
 
  private:
   struct Plc;   // the generated configuration and the resolved online variables

@@ -104,23 +104,6 @@ struct Snapshot {
   std::int16_t auto_owner = -1, jog_host = -1;
 };
 
-const char* kind_name(int k) {
-  switch (k) {
-    case Msg::POWER_ON: return "power on";
-    case Msg::POWER_OFF: return "power off";
-    case Msg::HOME: return "home";
-    case Msg::AUTO: return "auto";
-    case Msg::STOP: return "stop";
-    case Msg::ESTOP: return "e-stop";
-    case Msg::RESET: return "reset";
-    case Msg::JOG: return "jog";
-    case Msg::JOG_STOP: return "jog stop";
-    case Msg::TEACH: return "teach";
-    case Msg::ACK_ALARM: return "acknowledge";
-  }
-  return "?";
-}
-
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -161,6 +144,19 @@ class MotionSide {
   SpscRing<Cmd, 256> commands;      // bridge thread -> motion task
   SpscRing<Reply, 256> replies;     // motion task -> bridge thread
   SpscRing<Snapshot, 1024> snapshots;  // motion task -> bridge thread (1 s at 1 kHz)
+
+  // Every command kind, in one table: its name and its handler. Motion: from a host, applied here;
+  // Bridge: from a host, answered by the bridge thread itself (alarm acknowledge); Internal: from
+  // the bridge thread only (the deadman). A kind not in the table is refused.
+  enum class Where : std::uint8_t { Motion, Bridge, Internal };
+  using Handler = void (MotionSide::*)(const Cmd&, const cli::GroupStatus&, OnlineAccess&);
+  struct CommandSpec {
+    std::int8_t kind;
+    const char* name;
+    Where where;
+    Handler apply;
+  };
+  static const CommandSpec* command(int kind) noexcept;
 
   // What the hook costs the motion task's thread per cycle (after its exec time is taken; read by
   // the bridge thread only after the hook is removed).
@@ -232,121 +228,110 @@ class MotionSide {
 
   bool jog_active() const { return slots_[kJog].active; }
 
-  void start_block(int k, const Cmd& c, OnlineAccess& online, int delay = 0) {
-    Slot& s = slots_[k];
-    if (s.active) {
-      reply(c, false, kErrGroupBusy, "the previous %s command is still running", kind_name(s.cmd.kind));
-      return;
-    }
+  // A command followed by one of the slots: a later command for a busy block is refused, a later
+  // power or e-stop command supersedes an unanswered earlier one.
+  void take(Slot& s, const Cmd& c, const char* superseded) {
+    if (s.active && !s.replied) reply(s.cmd, false, 0, "superseded by a later %s", superseded);
     s = Slot{};
     s.active = true;
     s.cmd = c;
+  }
+
+  void start_block(int k, const Cmd& c, OnlineAccess& online, int delay = 0) {
+    Slot& s = slots_[k];
+    if (s.active) {
+      reply(c, false, kErrGroupBusy, "the previous %s command is still running", command(s.cmd.kind)->name);
+      return;
+    }
+    take(s, c, "");
     s.delay = delay;
     if (delay == 0) online.set<bool>(kExec[k], true);  // rising edge: the block latches and validates
   }
 
   void apply(const Cmd& c, const cli::GroupStatus& st, OnlineAccess& online) {
-    switch (c.kind) {
-      case Msg::POWER_ON:
-      case Msg::POWER_OFF: {
-        if (power_.active && !power_.replied) reply(power_.cmd, false, 0, "superseded by a later power command");
-        const bool on = c.kind == Msg::POWER_ON;
-        if (!on) {
-          online.set<bool>("G_HostCmd.Auto", false);
-          online.set<bool>("G_HostCmd.Home", false);
-          online.set<bool>("G_HostCmd.Jog", false);
-        }
-        online.set<bool>("G_HostCmd.Power", on);  // FB_GroupPower.Enable (level)
-        power_ = Slot{};
-        power_.active = true;
-        power_.cmd = c;
-        break;
-      }
-      case Msg::HOME: start_block(kHome, c, online); break;
-      case Msg::AUTO: {
-        if (slots_[kMove].active) {
-          reply(c, false, kErrGroupBusy, "auto is already running");
-          return;
-        }
-        if (!c.use_taught) {
-          const char* xyz[] = {"X", "Y", "Z"};
-          for (int i = 0; i < 3; ++i) {
-            online.set<double>(std::string("G_HostCmd.P1.") + xyz[i], c.p1[i]);
-            online.set<double>(std::string("G_HostCmd.P2.") + xyz[i], c.p2[i]);
-          }
-        }
-        online.set<double>("G_HostCmd.Height", c.height);
-        online.set<double>("G_HostCmd.MotionTime", c.motion_time);
-        online.set<double>("G_HostCmd.Dwell", c.dwell);
-        online.set<iec::DINT>("G_HostCmd.Cycles", static_cast<iec::DINT>(c.cycles));
-        start_block(kMove, c, online);  // parameters and the edge in the same cycle
-        break;
-      }
-      case Msg::STOP:
-        online.set<bool>("G_HostCmd.Jog", false);
-        start_block(kStop, c, online);
-        break;
-      case Msg::RESET: {
-        int delay = 0;
-        if (soft_estop_) {  // releasing the software e-stop: the PLC must see the circuit closed first
-          online.release("G_EStopOk");
-          soft_estop_ = false;
-          delay = 5;
-        }
-        start_block(kReset, c, online, delay);
-        break;
-      }
-      case Msg::ESTOP:
-        online.force_value<bool>("G_EStopOk", false);  // the e-stop input as a pressed button: the PLC's supervision
-        soft_estop_ = true;
-        if (estop_.active && !estop_.replied) reply(estop_.cmd, false, 0, "superseded by a later e-stop");
-        estop_ = Slot{};
-        estop_.active = true;
-        estop_.cmd = c;
-        break;
-      case Msg::JOG:
-        if (slots_[kJog].active && !jog_released_) {
-          jog_refresh_ns_ = now_;  // hold-to-run: the host repeats the jog while the button is held
-          reply(c, true, 0, "jog held");
-          return;
-        }
-        if (slots_[kJog].active) {
-          reply(c, false, kErrGroupBusy, "the previous jog is still ramping down");
-          return;
-        }
-        online.write("G_HostCmd.JogMode", c.jog_mode == Msg::JOG_CARTESIAN ? "1" : "0");
-        online.set<iec::INT>("G_HostCmd.JogAxis", static_cast<iec::INT>(c.jog_axis));
-        online.set<double>("G_HostCmd.JogVelocity", c.jog_velocity);
-        jog_refresh_ns_ = now_;
-        jog_released_ = false;
-        start_block(kJog, c, online);
-        break;
-      case Msg::JOG_STOP:
-        online.set<bool>("G_HostCmd.Jog", false);
-        jog_released_ = true;
-        reply(c, true, 0, slots_[kJog].active ? "jog released" : "no jog was held");
-        break;
-      case Msg::TEACH: {
-        if (c.teach_slot != 1 && c.teach_slot != 2) {
-          reply(c, false, 0, "teach: slot must be 1 (P1) or 2 (P2)");
-          return;
-        }
-        if (!st.homed) {
-          reply(c, false, kErrNotHomed, "teach needs a homed robot (the measured position is unknown)");
-          return;
-        }
-        const char* xyz[] = {"X", "Y", "Z"};
-        const std::string p = c.teach_slot == 1 ? "G_HostCmd.P1." : "G_HostCmd.P2.";
-        for (int i = 0; i < 3; ++i) online.set<double>(p + xyz[i], st.pos[i]);
-        reply(c, true, 0, "P%d = [%.4f, %.4f, %.4f] m", c.teach_slot, st.pos[0], st.pos[1], st.pos[2]);
-        break;
-      }
-      case kDeadmanStop:
-        deadman_pending_ = true;
-        deadman_age_ = 0;
-        break;
-      default: reply(c, false, 0, "unknown command kind %d", c.kind);
+    const CommandSpec* spec = command(c.kind);
+    if (!spec || spec->where == Where::Bridge) reply(c, false, 0, "unknown command kind %d", c.kind);
+    else (this->*spec->apply)(c, st, online);
+  }
+
+  // ---- one handler per command kind (the table: MotionSide::command)
+  void on_power(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+    const bool on = c.kind == Msg::POWER_ON;
+    if (!on) {
+      online.set<bool>("G_HostCmd.Auto", false);
+      online.set<bool>("G_HostCmd.Home", false);
+      online.set<bool>("G_HostCmd.Jog", false);
     }
+    online.set<bool>("G_HostCmd.Power", on);  // FB_GroupPower.Enable (level)
+    take(power_, c, "power command");
+  }
+  void on_home(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) { start_block(kHome, c, online); }
+  void on_auto(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+    if (slots_[kMove].active) {
+      reply(c, false, kErrGroupBusy, "auto is already running");
+      return;
+    }
+    cli::DeltaApplication::write_auto_request(online, c.use_taught ? nullptr : c.p1, c.use_taught ? nullptr : c.p2,
+                                              c.height, c.motion_time, c.dwell, c.cycles);
+    start_block(kMove, c, online);  // parameters and the edge in the same cycle
+  }
+  void on_stop(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+    online.set<bool>("G_HostCmd.Jog", false);
+    start_block(kStop, c, online);
+  }
+  void on_reset(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+    int delay = 0;
+    if (soft_estop_) {  // releasing the software e-stop: the PLC must see the circuit closed first
+      online.release("G_EStopOk");
+      soft_estop_ = false;
+      delay = 5;
+    }
+    start_block(kReset, c, online, delay);
+  }
+  void on_estop(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+    online.force_value<bool>("G_EStopOk", false);  // the e-stop input as a pressed button: the PLC's supervision
+    soft_estop_ = true;
+    take(estop_, c, "e-stop");
+  }
+  void on_jog(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+    if (slots_[kJog].active && !jog_released_) {
+      jog_refresh_ns_ = now_;  // hold-to-run: the host repeats the jog while the button is held
+      reply(c, true, 0, "jog held");
+      return;
+    }
+    if (slots_[kJog].active) {
+      reply(c, false, kErrGroupBusy, "the previous jog is still ramping down");
+      return;
+    }
+    online.write("G_HostCmd.JogMode", c.jog_mode == Msg::JOG_CARTESIAN ? "1" : "0");
+    online.set<iec::INT>("G_HostCmd.JogAxis", static_cast<iec::INT>(c.jog_axis));
+    online.set<double>("G_HostCmd.JogVelocity", c.jog_velocity);
+    jog_refresh_ns_ = now_;
+    jog_released_ = false;
+    start_block(kJog, c, online);
+  }
+  void on_jog_stop(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+    online.set<bool>("G_HostCmd.Jog", false);
+    jog_released_ = true;
+    reply(c, true, 0, slots_[kJog].active ? "jog released" : "no jog was held");
+  }
+  void on_teach(const Cmd& c, const cli::GroupStatus& st, OnlineAccess& online) {
+    if (c.teach_slot != 1 && c.teach_slot != 2) {
+      reply(c, false, 0, "teach: slot must be 1 (P1) or 2 (P2)");
+      return;
+    }
+    if (!st.homed) {
+      reply(c, false, kErrNotHomed, "teach needs a homed robot (the measured position is unknown)");
+      return;
+    }
+    const char* xyz[] = {"X", "Y", "Z"};
+    const std::string p = c.teach_slot == 1 ? "G_HostCmd.P1." : "G_HostCmd.P2.";
+    for (int i = 0; i < 3; ++i) online.set<double>(p + xyz[i], st.pos[i]);
+    reply(c, true, 0, "P%d = [%.4f, %.4f, %.4f] m", c.teach_slot, st.pos[0], st.pos[1], st.pos[2]);
+  }
+  void on_deadman(const Cmd&, const cli::GroupStatus&, OnlineAccess&) {
+    deadman_pending_ = true;
+    deadman_age_ = 0;
   }
 
   void track_blocks(const cli::GroupStatus& st, OnlineAccess& online) {
@@ -473,6 +458,26 @@ class MotionSide {
   int deadman_age_ = 0;
   std::int16_t auto_owner_ = -1;
 };
+
+const MotionSide::CommandSpec* MotionSide::command(int kind) noexcept {
+  static constexpr CommandSpec kCommands[] = {
+      {Msg::POWER_ON, "power on", Where::Motion, &MotionSide::on_power},
+      {Msg::POWER_OFF, "power off", Where::Motion, &MotionSide::on_power},
+      {Msg::HOME, "home", Where::Motion, &MotionSide::on_home},
+      {Msg::AUTO, "auto", Where::Motion, &MotionSide::on_auto},
+      {Msg::STOP, "stop", Where::Motion, &MotionSide::on_stop},
+      {Msg::ESTOP, "e-stop", Where::Motion, &MotionSide::on_estop},
+      {Msg::RESET, "reset", Where::Motion, &MotionSide::on_reset},
+      {Msg::JOG, "jog", Where::Motion, &MotionSide::on_jog},
+      {Msg::JOG_STOP, "jog stop", Where::Motion, &MotionSide::on_jog_stop},
+      {Msg::TEACH, "teach", Where::Motion, &MotionSide::on_teach},
+      {Msg::ACK_ALARM, "acknowledge", Where::Bridge, nullptr},
+      {kDeadmanStop, "deadman stop", Where::Internal, &MotionSide::on_deadman},
+  };
+  for (const CommandSpec& c : kCommands)
+    if (c.kind == kind) return &c;
+  return nullptr;
+}
 
 // ===================================================================================== bridge thread
 // With --cpu N the motion task owns CPU N: the bridge thread (LCM, JSON-free but allocating) runs on
@@ -612,7 +617,12 @@ struct Bridge::Impl {
     const int h = admit(m.host, m.seq);
     if (h < 0) return;
     ++counters.rx_commands;
-    if (m.kind == Msg::ACK_ALARM) {
+    const MotionSide::CommandSpec* spec = MotionSide::command(m.kind);
+    if (!spec || spec->where == MotionSide::Where::Internal) {
+      publish_reply(m.host, m.seq, m.kind, false, 0, "unknown command kind " + std::to_string(m.kind));
+      return;
+    }
+    if (spec->where == MotionSide::Where::Bridge) {  // alarm acknowledge
       auto it = alarms.find(m.alarm_id);
       if (it == alarms.end()) {
         publish_reply(m.host, m.seq, m.kind, false, 0, "no alarm " + std::to_string(m.alarm_id));
@@ -622,10 +632,6 @@ struct Bridge::Impl {
       publish_alarm(m.alarm_id, ::deltaplc::alarm_t::ACKNOWLEDGED, it->second, m.user.empty() ? m.host : m.user);
       if (!it->second.active) alarms.erase(it);
       publish_reply(m.host, m.seq, m.kind, true, 0, "alarm acknowledged");
-      return;
-    }
-    if (m.kind < Msg::POWER_ON || m.kind > Msg::TEACH) {
-      publish_reply(m.host, m.seq, m.kind, false, 0, "unknown command kind " + std::to_string(m.kind));
       return;
     }
     Cmd c;

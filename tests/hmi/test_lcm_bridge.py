@@ -63,6 +63,9 @@ def test_commands_refused_by_the_plc_in_the_wrong_state(host):
     assert not r.accepted and r.error_name == "ErrWrongState", (r.error_name, r.text)
     r = host.ask(C.TEACH, teach_slot=1)
     assert not r.accepted and r.error_name == "ErrNotHomed"
+    for kind in (0, 12, 100, -1):  # not a command; 100 is the bridge's own deadman stop, never a host's
+        r = host.ask(kind)
+        assert not r.accepted and r.text == f"unknown command kind {kind}", (kind, r.text)
     assert host.last().group_state_name == "GroupDisabled"
 
 
