@@ -622,6 +622,14 @@ struct Bridge::Impl {
       publish_reply(m.host, m.seq, m.kind, false, 0, "unknown command kind " + std::to_string(m.kind));
       return;
     }
+    // Hold-to-run needs a live host: a jog (or its refresh) from a host whose heartbeat has been
+    // missing longer than the deadman time is refused, so the jog ends 300 ms later.
+    if (m.kind == Msg::JOG &&
+        mono_ns() - hosts[static_cast<std::size_t>(h)].last_heartbeat_ns > static_cast<std::int64_t>(opt.deadman_ms) * 1000000) {
+      publish_reply(m.host, m.seq, m.kind, false, 0,
+                    "jog refused: no heartbeat from this host for > " + std::to_string(opt.deadman_ms) + " ms");
+      return;
+    }
     if (spec->where == MotionSide::Where::Bridge) {  // alarm acknowledge
       auto it = alarms.find(m.alarm_id);
       if (it == alarms.end()) {

@@ -214,6 +214,38 @@ def test_jog_is_hold_to_run(host):
                   15, "back at the origin")
 
 
+def test_a_jogging_host_without_heartbeat_is_stopped(host):
+    """Hold-to-run needs a live host: a host that repeats JOG but sends no heartbeat has its jog
+    refreshes refused once its heartbeat is missing for the deadman time (500 ms), and the jog ends
+    300 ms later, although the host keeps holding and another host beats all along."""
+    silent = Host("silent-jogger", heartbeat=False)
+    try:
+        r = silent.ask(C.JOG, jog_mode=C.JOG_JOINT, jog_axis=2, jog_velocity=0.1)
+        assert r.accepted, r.text  # the deadman counts from the first contact
+        t0 = time.time()
+        silent.wait_for(lambda s: s.phase_name == "PhaseManual", 2, "jogging")
+        stopped = None
+        while time.time() - t0 < 2.5:  # held every 100 ms
+            silent.command(C.JOG, jog_mode=C.JOG_JOINT, jog_axis=2, jog_velocity=0.1)
+            time.sleep(0.1)
+            if stopped is None and host.last().group_state_name == "GroupStandby":
+                stopped = time.time() - t0
+        assert stopped is not None and 0.5 < stopped < 2.0, stopped
+        r = silent.ask(C.JOG, jog_mode=C.JOG_JOINT, jog_axis=2, jog_velocity=0.1)
+        assert not r.accepted and r.text == "jog refused: no heartbeat from this host for > 500 ms", r.text
+        silent.heartbeat_on = True  # alive again: it may jog
+        time.sleep(0.3)
+        assert silent.ask(C.JOG, jog_mode=C.JOG_JOINT, jog_axis=2, jog_velocity=-0.1).accepted
+        assert silent.ask(C.JOG_STOP).accepted
+    finally:
+        silent.close()
+    host.wait_for(lambda s: s.group_state_name == "GroupStandby", 3, "jog ended")
+    time.sleep(0.05)
+    assert host.ask(C.HOME).accepted
+    host.wait_for(lambda s: s.ready and s.group_state_name == "GroupStandby" and norm(s.pos, [0, 0, 0.7]) < 1e-3,
+                  15, "back at the origin")
+
+
 def test_deadman_stops_at_the_end_of_the_stroke(host):
     owner = Host("deadman-host")
     try:
