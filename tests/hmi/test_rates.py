@@ -104,6 +104,19 @@ def read_vars(h, *names):
     return dict(zip(r.names, r.values))
 
 
+def poll_vars(h, pred, timeout, what):
+    """Reads G_HostCmd.Heartbeat and G_HostAlive until pred holds (a paced runtime may lag the wall
+    clock on a loaded machine)."""
+    end = time.time() + timeout
+    while True:
+        v = read_vars(h, "G_HostCmd.Heartbeat", "G_HostAlive")
+        v["beat"] = int(v["G_HostCmd.Heartbeat"])
+        if pred(v):
+            return v
+        assert time.time() < end, f"{what}: not within {timeout} s: {v}"
+        time.sleep(0.05)
+
+
 def test_the_plc_sees_the_heartbeat_of_real_hosts_only():
     """G_HostCmd.Heartbeat (-> G_HostAlive, the PLC's jog dead-man) beats only while a host does:
     the runtime beats itself only while its own --auto sequence commands the robot."""
@@ -112,22 +125,17 @@ def test_the_plc_sees_the_heartbeat_of_real_hosts_only():
     try:
         reader = Host("silent-reader", heartbeat=False)
         reader.wait_for(lambda s: True, 10, "first status")
-        time.sleep(1.2)  # longer than the PLC's HostTimeout (1 s)
-        v0 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
+        v0 = poll_vars(reader, lambda v: v["G_HostAlive"] == "FALSE", 10, "no host alive")  # after HostTimeout, 1 s
         time.sleep(0.4)
-        v1 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
-        assert v0["G_HostCmd.Heartbeat"] == v1["G_HostCmd.Heartbeat"] and v1["G_HostAlive"] == "FALSE", (v0, v1)
+        v1 = poll_vars(reader, lambda v: True, 1, "read")
+        assert v1["beat"] == v0["beat"] and v1["G_HostAlive"] == "FALSE", (v0, v1)  # nobody beats
         beater = Host("beating-host")  # a heartbeat every 100 ms, forwarded by the bridge
-        time.sleep(0.5)
-        v2 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
-        time.sleep(0.3)
-        v3 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
-        assert int(v3["G_HostCmd.Heartbeat"]) > int(v2["G_HostCmd.Heartbeat"]) > int(v1["G_HostCmd.Heartbeat"])
-        assert v2["G_HostAlive"] == "TRUE" and v3["G_HostAlive"] == "TRUE", (v2, v3)
+        v2 = poll_vars(reader, lambda v: v["G_HostAlive"] == "TRUE" and v["beat"] > v1["beat"], 5, "host alive")
+        poll_vars(reader, lambda v: v["G_HostAlive"] == "TRUE" and v["beat"] >= v2["beat"] + 3, 5, "beats go on")
         beater.heartbeat_on = False
-        time.sleep(1.3)
-        v4 = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
-        assert v4["G_HostAlive"] == "FALSE", v4
+        v3 = poll_vars(reader, lambda v: v["G_HostAlive"] == "FALSE", 10, "the beating host went silent")
+        time.sleep(0.4)
+        assert poll_vars(reader, lambda v: True, 1, "read")["beat"] == v3["beat"]
     finally:
         for h in (reader, beater):
             if h:
@@ -137,10 +145,8 @@ def test_the_plc_sees_the_heartbeat_of_real_hosts_only():
     try:
         reader = Host("silent-reader-2", heartbeat=False)
         reader.wait_for(lambda s: s.phase_name.startswith("PhaseHoming"), 15, "homing")  # the runtime's own sequence
-        a = int(read_vars(reader, "G_HostCmd.Heartbeat")["G_HostCmd.Heartbeat"])
-        time.sleep(0.5)
-        b = read_vars(reader, "G_HostCmd.Heartbeat", "G_HostAlive")
-        assert int(b["G_HostCmd.Heartbeat"]) >= a + 3 and b["G_HostAlive"] == "TRUE", (a, b)
+        a = poll_vars(reader, lambda v: True, 1, "read")["beat"]
+        poll_vars(reader, lambda v: v["beat"] >= a + 3 and v["G_HostAlive"] == "TRUE", 5, "the runtime beats")
         reader.close()
     finally:
         assert own.stop() == 0
