@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -398,8 +399,9 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
       cmd_busy_seen_ = cmd_busy_seen_ || home.busy_now();
       if (home.done_now()) {
         online.set<bool>("G_HostCmd.Home", false);
-        write_auto_request(online, opt_.pick.data(), opt_.place.data(), opt_.height, opt_.motion_time, opt_.dwell,
-                           static_cast<std::int32_t>(opt_.cycles));
+        AutoRequestVars(online.variables())
+            .write(opt_.pick.data(), opt_.place.data(), opt_.height, opt_.motion_time, opt_.dwell,
+                   static_cast<std::int32_t>(opt_.cycles));
         online.set<double>("G_HostCmd.StopTime", opt_.stop_time);
         online.set<bool>("G_HostCmd.Auto", true);  // applied with the parameters, in one cycle
         cmd_busy_seen_ = false;
@@ -440,17 +442,33 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
   }
 }
 
-void DeltaApplication::write_auto_request(OnlineAccess& online, const double* p1, const double* p2, double height,
-                                          double motion_time, double dwell, std::int32_t cycles) {
+AutoRequestVars::AutoRequestVars(const VariableTable& vars) {
   const char* xyz[] = {"X", "Y", "Z"};
   for (int i = 0; i < 3; ++i) {
-    if (p1) online.set<double>(std::string("G_HostCmd.P1.") + xyz[i], p1[i]);
-    if (p2) online.set<double>(std::string("G_HostCmd.P2.") + xyz[i], p2[i]);
+    p1[i] = &vars.at(std::string("G_HostCmd.P1.") + xyz[i]);
+    p2[i] = &vars.at(std::string("G_HostCmd.P2.") + xyz[i]);
   }
-  online.set<double>("G_HostCmd.Height", height);
-  online.set<double>("G_HostCmd.MotionTime", motion_time);
-  online.set<double>("G_HostCmd.Dwell", dwell);
-  online.set<iec::DINT>("G_HostCmd.Cycles", static_cast<iec::DINT>(cycles));
+  height = &vars.at("G_HostCmd.Height");
+  motion_time = &vars.at("G_HostCmd.MotionTime");
+  dwell = &vars.at("G_HostCmd.Dwell");
+  cycles = &vars.at("G_HostCmd.Cycles");
+}
+
+void AutoRequestVars::write(const double* pick, const double* place, double h, double t, double d,
+                            std::int32_t n) const {
+  auto real = [](const Variable* v, double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    v->store(Value::from_bits(v->code, bits));
+  };
+  for (int i = 0; i < 3; ++i) {
+    if (pick) real(p1[i], pick[i]);
+    if (place) real(p2[i], place[i]);
+  }
+  real(height, h);
+  real(motion_time, t);
+  real(dwell, d);
+  cycles->store(Value::from_bits(cycles->code, static_cast<std::uint32_t>(n)));
 }
 
 void DeltaApplication::io_cycle_done(OnlineAccess& online, std::int64_t release_ns) {

@@ -51,6 +51,19 @@ struct DeltaOptions {
 enum class HostStep : std::uint8_t { Idle, PowerUp, Homing, Auto, Done, Refused, Aborted, Stopping, PoweringOff, Off };
 const char* to_string(HostStep s) noexcept;
 
+// The parameters of FB_MovePickPlace in G_HostCmd, resolved once. write() — P1/P2 in m (null: keep
+// the taught ones), lift in m, stroke time in s (0 = time-optimal), dwell in s, cycles (0 = endless)
+// — stores them at once (Variable::store): only from the I/O task's thread between two cycles
+// (io_cycle_done), where the runtime applies queued online writes itself, so it is the same as a
+// queued write without the queue's lock or a lookup by name. The runtime's own --auto sequence and
+// the LCM bridge's AUTO command, before the Auto edge.
+struct AutoRequestVars {
+  explicit AutoRequestVars(const VariableTable& vars);
+  void write(const double* p1, const double* p2, double height, double motion_time, double dwell,
+             std::int32_t cycles) const;
+  const Variable *p1[3], *p2[3], *height, *motion_time, *dwell, *cycles;
+};
+
 // What the host last read from G_HostStatus (enumerations as their integer values).
 struct GroupStatus {
   int state = 0;   // E_GroupState
@@ -133,11 +146,6 @@ class DeltaApplication final : public HostedApplication {
   static const char* state_name(int e_group_state) noexcept;
   static const char* phase_name(int e_robot_phase) noexcept;
   static const char* error_name(int e_motion_error) noexcept;
-  // The parameters of FB_MovePickPlace into G_HostCmd (P1/P2 in m, null: keep the taught ones;
-  // lift in m, stroke time in s with 0 = time-optimal, dwell in s, cycles with 0 = endless): the
-  // runtime's own --auto sequence and the LCM bridge's AUTO command, before the Auto edge.
-  static void write_auto_request(OnlineAccess& online, const double* p1, const double* p2, double height,
-                                 double motion_time, double dwell, std::int32_t cycles);
 
  private:
   struct Plc;   // the generated configuration and the resolved online variables

@@ -116,7 +116,7 @@ std::string lower(std::string s) {
 // bridge thread: rings only. Online writes (by name) happen only when a command is applied.
 class MotionSide {
  public:
-  MotionSide(const VariableTable& vars, const BridgeOptions& opt) : opt_(opt) {
+  MotionSide(const VariableTable& vars, const BridgeOptions& opt) : opt_(opt), auto_vars_(vars) {
     const char* names[kBlocks] = {"Motion.Home", "Motion.MoveCmd", "Motion.JogCmd", "Motion.Stop", "Motion.Reset"};
     for (int k = 0; k < kBlocks; ++k) {
       const std::string n = names[k];
@@ -139,6 +139,11 @@ class MotionSide {
       p2_[i] = &vars.at(std::string("G_HostCmd.P2") + xyz[i]);
     }
     height_ = &vars.at("G_HostCmd.Height");
+    for (int k = 0; k < kBlocks; ++k) exec_[k] = &vars.at(kExec[k]);
+    power_cmd_ = &vars.at("G_HostCmd.Power");
+    jog_mode_ = &vars.at("G_HostCmd.JogMode");
+    jog_axis_ = &vars.at("G_HostCmd.JogAxis");
+    jog_velocity_ = &vars.at("G_HostCmd.JogVelocity");
   }
 
   SpscRing<Cmd, 256> commands;      // bridge thread -> motion task
@@ -187,11 +192,11 @@ class MotionSide {
         reply(c, false, 0, e.what());
       }
     }
-    track_blocks(st, online);
+    track_blocks(st);
     track_power(st);
-    if (deadman_pending_) deadman(st, online);
+    if (deadman_pending_) deadman(st);
     if (jog_active() && !jog_released_ && t - jog_refresh_ns_ > static_cast<std::int64_t>(opt_.jog_hold_ms) * 1000000) {
-      online.set<bool>("G_HostCmd.Jog", false);  // hold-to-run: no refresh, the jog ends
+      put(exec_[kJog], false);  // hold-to-run: no refresh, the jog ends
       jog_released_ = true;
     }
     push_snapshot(st, t);
@@ -228,6 +233,19 @@ class MotionSide {
 
   bool jog_active() const { return slots_[kJog].active; }
 
+  // G_HostCmd as the motion side writes it: variables resolved once, stored at once. This runs in
+  // the I/O task's thread between two cycles, where the runtime applies queued online writes
+  // itself: a store is the same as OnlineAccess::write without its lock and its lookup by name (no
+  // allocation on the motion task's thread). The e-stop force still goes through OnlineAccess.
+  static void put_bits(const Variable* v, std::uint64_t bits) { v->store(Value::from_bits(v->code, bits)); }
+  template <class T>
+  static void put(const Variable* v, T x) {
+    std::uint64_t bits = 0;
+    if constexpr (std::is_same<T, bool>::value) bits = x ? 1 : 0;
+    else std::memcpy(&bits, &x, sizeof x);
+    put_bits(v, bits);
+  }
+
   // A command followed by one of the slots: a later command for a busy block is refused, a later
   // power or e-stop command supersedes an unanswered earlier one.
   void take(Slot& s, const Cmd& c, const char* superseded) {
@@ -237,7 +255,7 @@ class MotionSide {
     s.cmd = c;
   }
 
-  void start_block(int k, const Cmd& c, OnlineAccess& online, int delay = 0) {
+  void start_block(int k, const Cmd& c, int delay = 0) {
     Slot& s = slots_[k];
     if (s.active) {
       reply(c, false, kErrGroupBusy, "the previous %s command is still running", command(s.cmd.kind)->name);
@@ -245,7 +263,7 @@ class MotionSide {
     }
     take(s, c, "");
     s.delay = delay;
-    if (delay == 0) online.set<bool>(kExec[k], true);  // rising edge: the block latches and validates
+    if (delay == 0) put(exec_[k], true);  // rising edge: the block latches and validates
   }
 
   void apply(const Cmd& c, const cli::GroupStatus& st, OnlineAccess& online) {
@@ -255,29 +273,29 @@ class MotionSide {
   }
 
   // ---- one handler per command kind (the table: MotionSide::command)
-  void on_power(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+  void on_power(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
     const bool on = c.kind == Msg::POWER_ON;
     if (!on) {
-      online.set<bool>("G_HostCmd.Auto", false);
-      online.set<bool>("G_HostCmd.Home", false);
-      online.set<bool>("G_HostCmd.Jog", false);
+      put(exec_[kMove], false);
+      put(exec_[kHome], false);
+      put(exec_[kJog], false);
     }
-    online.set<bool>("G_HostCmd.Power", on);  // FB_GroupPower.Enable (level)
+    put(power_cmd_, on);  // FB_GroupPower.Enable (level)
     take(power_, c, "power command");
   }
-  void on_home(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) { start_block(kHome, c, online); }
-  void on_auto(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+  void on_home(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) { start_block(kHome, c); }
+  void on_auto(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
     if (slots_[kMove].active) {
       reply(c, false, kErrGroupBusy, "auto is already running");
       return;
     }
-    cli::DeltaApplication::write_auto_request(online, c.use_taught ? nullptr : c.p1, c.use_taught ? nullptr : c.p2,
-                                              c.height, c.motion_time, c.dwell, c.cycles);
-    start_block(kMove, c, online);  // parameters and the edge in the same cycle
+    auto_vars_.write(c.use_taught ? nullptr : c.p1, c.use_taught ? nullptr : c.p2, c.height, c.motion_time, c.dwell,
+                     c.cycles);
+    start_block(kMove, c);  // parameters and the edge in the same cycle
   }
-  void on_stop(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
-    online.set<bool>("G_HostCmd.Jog", false);
-    start_block(kStop, c, online);
+  void on_stop(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
+    put(exec_[kJog], false);
+    start_block(kStop, c);
   }
   void on_reset(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
     int delay = 0;
@@ -286,14 +304,14 @@ class MotionSide {
       soft_estop_ = false;
       delay = 5;
     }
-    start_block(kReset, c, online, delay);
+    start_block(kReset, c, delay);
   }
   void on_estop(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
     online.force_value<bool>("G_EStopOk", false);  // the e-stop input as a pressed button: the PLC's supervision
     soft_estop_ = true;
     take(estop_, c, "e-stop");
   }
-  void on_jog(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+  void on_jog(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
     if (slots_[kJog].active && !jog_released_) {
       jog_refresh_ns_ = now_;  // hold-to-run: the host repeats the jog while the button is held
       reply(c, true, 0, "jog held");
@@ -303,19 +321,19 @@ class MotionSide {
       reply(c, false, kErrGroupBusy, "the previous jog is still ramping down");
       return;
     }
-    online.write("G_HostCmd.JogMode", c.jog_mode == Msg::JOG_CARTESIAN ? "1" : "0");
-    online.set<iec::INT>("G_HostCmd.JogAxis", static_cast<iec::INT>(c.jog_axis));
-    online.set<double>("G_HostCmd.JogVelocity", c.jog_velocity);
+    put_bits(jog_mode_, c.jog_mode == Msg::JOG_CARTESIAN ? 1 : 0);  // E_JogMode: JogJoint, JogCartesian
+    put(jog_axis_, static_cast<iec::INT>(c.jog_axis));
+    put(jog_velocity_, c.jog_velocity);
     jog_refresh_ns_ = now_;
     jog_released_ = false;
-    start_block(kJog, c, online);
+    start_block(kJog, c);
   }
-  void on_jog_stop(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
-    online.set<bool>("G_HostCmd.Jog", false);
+  void on_jog_stop(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
+    put(exec_[kJog], false);
     jog_released_ = true;
     reply(c, true, 0, slots_[kJog].active ? "jog released" : "no jog was held");
   }
-  void on_teach(const Cmd& c, const cli::GroupStatus& st, OnlineAccess& online) {
+  void on_teach(const Cmd& c, const cli::GroupStatus& st, OnlineAccess&) {
     if (c.teach_slot != 1 && c.teach_slot != 2) {
       reply(c, false, 0, "teach: slot must be 1 (P1) or 2 (P2)");
       return;
@@ -324,9 +342,7 @@ class MotionSide {
       reply(c, false, kErrNotHomed, "teach needs a homed robot (the measured position is unknown)");
       return;
     }
-    const char* xyz[] = {"X", "Y", "Z"};
-    const std::string p = c.teach_slot == 1 ? "G_HostCmd.P1." : "G_HostCmd.P2.";
-    for (int i = 0; i < 3; ++i) online.set<double>(p + xyz[i], st.pos[i]);
+    for (int i = 0; i < 3; ++i) put(c.teach_slot == 1 ? p1_[i] : p2_[i], st.pos[i]);
     reply(c, true, 0, "P%d = [%.4f, %.4f, %.4f] m", c.teach_slot, st.pos[0], st.pos[1], st.pos[2]);
   }
   void on_deadman(const Cmd&, const cli::GroupStatus&, OnlineAccess&) {
@@ -334,12 +350,12 @@ class MotionSide {
     deadman_age_ = 0;
   }
 
-  void track_blocks(const cli::GroupStatus& st, OnlineAccess& online) {
+  void track_blocks(const cli::GroupStatus& st) {
     for (int k = 0; k < kBlocks; ++k) {
       Slot& s = slots_[k];
       if (!s.active) continue;
       if (s.delay > 0) {
-        if (--s.delay == 0) online.set<bool>(kExec[k], true);
+        if (--s.delay == 0) put(exec_[k], true);
         continue;
       }
       if (s.age++ == 0) continue;  // the write reaches the program at the next cycle
@@ -358,7 +374,7 @@ class MotionSide {
         if (k == kMove && (busy || done)) auto_owner_ = s.cmd.host;
       }
       if (done || err || ab || timeout) {
-        if (k != kJog || !jog_released_) online.set<bool>(kExec[k], false);
+        if (k != kJog || !jog_released_) put(exec_[k], false);
         if (k == kJog) jog_released_ = true;
         if (k == kMove) auto_owner_ = -1;
         s.active = false;
@@ -394,7 +410,7 @@ class MotionSide {
 
   // Deadman: a controlled stop at the end of the current stroke, i.e. once FB_PickPlaceCycle dwells
   // at P1 or P2 (Busy, not Moving); at once while planning; at the latest after 10 s.
-  void deadman(const cli::GroupStatus& st, OnlineAccess& online) {
+  void deadman(const cli::GroupStatus& st) {
     ++deadman_age_;
     const bool in_auto = st.phase == kPhaseAuto;
     const bool at_end = in_auto && cycle_busy_->load().as_bool() && !cycle_moving_->load().as_bool();
@@ -406,7 +422,7 @@ class MotionSide {
       Cmd c;
       c.kind = Msg::STOP;
       c.host = -1;
-      if (!slots_[kStop].active) start_block(kStop, c, online);
+      if (!slots_[kStop].active) start_block(kStop, c);
       deadman_pending_ = false;
     }
   }
@@ -451,6 +467,9 @@ class MotionSide {
   const Variable *power_error_ = nullptr, *power_error_id_ = nullptr, *height_ = nullptr;
   const Variable *cycle_busy_ = nullptr, *cycle_moving_ = nullptr;
   const Variable *q_[3]{}, *qd_[3]{}, *p1_[3]{}, *p2_[3]{};
+  const Variable *exec_[kBlocks]{}, *power_cmd_ = nullptr, *jog_mode_ = nullptr, *jog_axis_ = nullptr,
+                 *jog_velocity_ = nullptr;
+  cli::AutoRequestVars auto_vars_;
   Slot slots_[kBlocks];
   Slot power_, estop_;
   bool soft_estop_ = false, jog_released_ = true, deadman_pending_ = false;

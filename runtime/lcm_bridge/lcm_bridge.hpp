@@ -9,8 +9,8 @@
 //
 // Threads: the motion (I/O) task calls on_cycle() after every cycle (DeltaApplication::on_cycle):
 // it hands a snapshot to the bridge thread through a single-producer ring (no lock, no allocation),
-// applies queued host commands to G_HostCmd through online access — the same path as the
-// runtime's own host sequence, so the PLC's blocks validate every command — and follows the
+// applies queued host commands to G_HostCmd — the variables the runtime's own host sequence
+// writes, stored between two cycles, so the PLC's blocks validate every command — and follows the
 // PLCopen blocks' answers to produce the replies. The bridge thread (not real-time) owns the LCM
 // socket: it decodes and checks input (size, fingerprint, sequence numbers, rate), publishes status,
 // replies and alarms, serves the variable service and watches the hosts' heartbeats.
