@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -398,15 +399,9 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
       cmd_busy_seen_ = cmd_busy_seen_ || home.busy_now();
       if (home.done_now()) {
         online.set<bool>("G_HostCmd.Home", false);
-        const char* xyz[] = {"X", "Y", "Z"};
-        for (int i = 0; i < 3; ++i) {
-          online.set<double>(std::string("G_HostCmd.P1.") + xyz[i], opt_.pick[i]);
-          online.set<double>(std::string("G_HostCmd.P2.") + xyz[i], opt_.place[i]);
-        }
-        online.set<double>("G_HostCmd.Height", opt_.height);
-        online.set<double>("G_HostCmd.MotionTime", opt_.motion_time);
-        online.set<double>("G_HostCmd.Dwell", opt_.dwell);
-        online.set<iec::DINT>("G_HostCmd.Cycles", static_cast<iec::DINT>(opt_.cycles));
+        AutoRequestVars(online.variables())
+            .write(opt_.pick.data(), opt_.place.data(), opt_.height, opt_.motion_time, opt_.dwell,
+                   static_cast<std::int32_t>(opt_.cycles));
         online.set<double>("G_HostCmd.StopTime", opt_.stop_time);
         online.set<bool>("G_HostCmd.Auto", true);  // applied with the parameters, in one cycle
         cmd_busy_seen_ = false;
@@ -447,6 +442,35 @@ void DeltaApplication::sequence(OnlineAccess& online, std::int64_t) {
   }
 }
 
+AutoRequestVars::AutoRequestVars(const VariableTable& vars) {
+  const char* xyz[] = {"X", "Y", "Z"};
+  for (int i = 0; i < 3; ++i) {
+    p1[i] = &vars.at(std::string("G_HostCmd.P1.") + xyz[i]);
+    p2[i] = &vars.at(std::string("G_HostCmd.P2.") + xyz[i]);
+  }
+  height = &vars.at("G_HostCmd.Height");
+  motion_time = &vars.at("G_HostCmd.MotionTime");
+  dwell = &vars.at("G_HostCmd.Dwell");
+  cycles = &vars.at("G_HostCmd.Cycles");
+}
+
+void AutoRequestVars::write(const double* pick, const double* place, double h, double t, double d,
+                            std::int32_t n) const {
+  auto real = [](const Variable* v, double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    v->store(Value::from_bits(v->code, bits));
+  };
+  for (int i = 0; i < 3; ++i) {
+    if (pick) real(p1[i], pick[i]);
+    if (place) real(p2[i], place[i]);
+  }
+  real(height, h);
+  real(motion_time, t);
+  real(dwell, d);
+  cycles->store(Value::from_bits(cycles->code, static_cast<std::uint32_t>(n)));
+}
+
 void DeltaApplication::io_cycle_done(OnlineAccess& online, std::int64_t release_ns) {
   now_ns_ = release_ns;
   const int prev_state = transitions_.empty() ? -1 : transitions_.back().state;
@@ -485,8 +509,12 @@ void DeltaApplication::io_cycle_done(OnlineAccess& online, std::int64_t release_
   if (bus_ && opt_.estop_at_ns >= 0 && release_ns >= opt_.estop_at_ns) bus_->set_estop_pressed(true);
 
   if (!faulted_) {
-    // Heartbeat every 100 ms, as an HMI's (the PLC's jog dead-man).
-    if (release_ns % 100'000'000 == 0) online.set<iec::UDINT>("G_HostCmd.Heartbeat", ++heartbeat_);
+    // The runtime is a host only while its own --auto sequence commands the robot: then it beats
+    // every 100 ms as an HMI would (the PLC's jog dead-man, G_HostAlive). Otherwise only real hosts'
+    // heartbeats reach the PLC (the LCM bridge forwards them): the runtime must not keep a dead
+    // host's link alive.
+    const bool own_sequence = step_ == HostStep::PowerUp || step_ == HostStep::Homing || step_ == HostStep::Auto;
+    if (own_sequence && release_ns % 100'000'000 == 0) online.set<iec::UDINT>("G_HostCmd.Heartbeat", ++heartbeat_);
     sequence(online, release_ns);
   } else if (step_ == HostStep::Stopping || step_ == HostStep::PoweringOff) {
     step_ = HostStep::Off;  // nothing runs: the runtime's safe outputs hold the drives disabled

@@ -3,6 +3,7 @@
 
 #include <poll.h>
 #include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <time.h>
 
@@ -30,6 +31,7 @@
 #include "deltaplc/var_request_t.hpp"
 #include "delta_application.hpp"
 #include "deltaplc/runtime/runtime.hpp"
+#include "deltaplc/runtime/stats.hpp"
 #include "spsc_ring.hpp"
 
 namespace deltaplc::runtime::lcm_bridge {
@@ -99,25 +101,8 @@ struct Snapshot {
   double track = 0, plan_t = 0, plan_af = 0, height = 0;
   std::int32_t picks = 0;
   std::int64_t motion_cycles = 0;
-  std::int16_t auto_owner = -1;
+  std::int16_t auto_owner = -1, jog_host = -1;
 };
-
-const char* kind_name(int k) {
-  switch (k) {
-    case Msg::POWER_ON: return "power on";
-    case Msg::POWER_OFF: return "power off";
-    case Msg::HOME: return "home";
-    case Msg::AUTO: return "auto";
-    case Msg::STOP: return "stop";
-    case Msg::ESTOP: return "e-stop";
-    case Msg::RESET: return "reset";
-    case Msg::JOG: return "jog";
-    case Msg::JOG_STOP: return "jog stop";
-    case Msg::TEACH: return "teach";
-    case Msg::ACK_ALARM: return "acknowledge";
-  }
-  return "?";
-}
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -131,7 +116,7 @@ std::string lower(std::string s) {
 // bridge thread: rings only. Online writes (by name) happen only when a command is applied.
 class MotionSide {
  public:
-  MotionSide(const VariableTable& vars, const BridgeOptions& opt) : opt_(opt) {
+  MotionSide(const VariableTable& vars, const BridgeOptions& opt) : opt_(opt), auto_vars_(vars) {
     const char* names[kBlocks] = {"Motion.Home", "Motion.MoveCmd", "Motion.JogCmd", "Motion.Stop", "Motion.Reset"};
     for (int k = 0; k < kBlocks; ++k) {
       const std::string n = names[k];
@@ -154,13 +139,42 @@ class MotionSide {
       p2_[i] = &vars.at(std::string("G_HostCmd.P2") + xyz[i]);
     }
     height_ = &vars.at("G_HostCmd.Height");
+    for (int k = 0; k < kBlocks; ++k) exec_[k] = &vars.at(kExec[k]);
+    power_cmd_ = &vars.at("G_HostCmd.Power");
+    jog_mode_ = &vars.at("G_HostCmd.JogMode");
+    jog_axis_ = &vars.at("G_HostCmd.JogAxis");
+    jog_velocity_ = &vars.at("G_HostCmd.JogVelocity");
   }
 
   SpscRing<Cmd, 256> commands;      // bridge thread -> motion task
   SpscRing<Reply, 256> replies;     // motion task -> bridge thread
   SpscRing<Snapshot, 1024> snapshots;  // motion task -> bridge thread (1 s at 1 kHz)
 
+  // Every command kind, in one table: its name and its handler. Motion: from a host, applied here;
+  // Bridge: from a host, answered by the bridge thread itself (alarm acknowledge); Internal: from
+  // the bridge thread only (the deadman). A kind not in the table is refused.
+  enum class Where : std::uint8_t { Motion, Bridge, Internal };
+  using Handler = void (MotionSide::*)(const Cmd&, const cli::GroupStatus&, OnlineAccess&);
+  struct CommandSpec {
+    std::int8_t kind;
+    const char* name;
+    Where where;
+    Handler apply;
+  };
+  static const CommandSpec* command(int kind) noexcept;
+
+  // What the hook costs the motion task's thread per cycle (after its exec time is taken; read by
+  // the bridge thread only after the hook is removed).
+  LatencyHistogram hook_ns;
+
   void cycle(cli::DeltaApplication& app, OnlineAccess& online, std::int64_t t) {
+    const std::int64_t t0 = mono_ns();
+    run_cycle(app, online, t);
+    hook_ns.record(mono_ns() - t0);
+  }
+
+ private:
+  void run_cycle(cli::DeltaApplication& app, OnlineAccess& online, std::int64_t t) {
     now_ = t;
     const cli::GroupStatus& st = app.status();
     const cli::HostStep step = app.host_step();
@@ -178,17 +192,16 @@ class MotionSide {
         reply(c, false, 0, e.what());
       }
     }
-    track_blocks(st, online);
+    track_blocks(st);
     track_power(st);
-    if (deadman_pending_) deadman(st, online);
+    if (deadman_pending_) deadman(st);
     if (jog_active() && !jog_released_ && t - jog_refresh_ns_ > static_cast<std::int64_t>(opt_.jog_hold_ms) * 1000000) {
-      online.set<bool>("G_HostCmd.Jog", false);  // hold-to-run: no refresh, the jog ends
+      put(exec_[kJog], false);  // hold-to-run: no refresh, the jog ends
       jog_released_ = true;
     }
     push_snapshot(st, t);
   }
 
- private:
   enum { kHome, kMove, kJog, kStop, kReset, kBlocks };
   struct Block {
     const Variable *busy = nullptr, *done = nullptr, *error = nullptr, *error_id = nullptr, *aborted = nullptr;
@@ -220,129 +233,129 @@ class MotionSide {
 
   bool jog_active() const { return slots_[kJog].active; }
 
-  void start_block(int k, const Cmd& c, OnlineAccess& online, int delay = 0) {
-    Slot& s = slots_[k];
-    if (s.active) {
-      reply(c, false, kErrGroupBusy, "the previous %s command is still running", kind_name(s.cmd.kind));
-      return;
-    }
+  // G_HostCmd as the motion side writes it: variables resolved once, stored at once. This runs in
+  // the I/O task's thread between two cycles, where the runtime applies queued online writes
+  // itself: a store is the same as OnlineAccess::write without its lock and its lookup by name (no
+  // allocation on the motion task's thread). The e-stop force still goes through OnlineAccess.
+  static void put_bits(const Variable* v, std::uint64_t bits) { v->store(Value::from_bits(v->code, bits)); }
+  template <class T>
+  static void put(const Variable* v, T x) {
+    std::uint64_t bits = 0;
+    if constexpr (std::is_same<T, bool>::value) bits = x ? 1 : 0;
+    else std::memcpy(&bits, &x, sizeof x);
+    put_bits(v, bits);
+  }
+
+  // A command followed by one of the slots: a later command for a busy block is refused, a later
+  // power or e-stop command supersedes an unanswered earlier one.
+  void take(Slot& s, const Cmd& c, const char* superseded) {
+    if (s.active && !s.replied) reply(s.cmd, false, 0, "superseded by a later %s", superseded);
     s = Slot{};
     s.active = true;
     s.cmd = c;
+  }
+
+  void start_block(int k, const Cmd& c, int delay = 0) {
+    Slot& s = slots_[k];
+    if (s.active) {
+      reply(c, false, kErrGroupBusy, "the previous %s command is still running", command(s.cmd.kind)->name);
+      return;
+    }
+    take(s, c, "");
     s.delay = delay;
-    if (delay == 0) online.set<bool>(kExec[k], true);  // rising edge: the block latches and validates
+    if (delay == 0) put(exec_[k], true);  // rising edge: the block latches and validates
   }
 
   void apply(const Cmd& c, const cli::GroupStatus& st, OnlineAccess& online) {
-    switch (c.kind) {
-      case Msg::POWER_ON:
-      case Msg::POWER_OFF: {
-        if (power_.active && !power_.replied) reply(power_.cmd, false, 0, "superseded by a later power command");
-        const bool on = c.kind == Msg::POWER_ON;
-        if (!on) {
-          online.set<bool>("G_HostCmd.Auto", false);
-          online.set<bool>("G_HostCmd.Home", false);
-          online.set<bool>("G_HostCmd.Jog", false);
-        }
-        online.set<bool>("G_HostCmd.Power", on);  // FB_GroupPower.Enable (level)
-        power_ = Slot{};
-        power_.active = true;
-        power_.cmd = c;
-        break;
-      }
-      case Msg::HOME: start_block(kHome, c, online); break;
-      case Msg::AUTO: {
-        if (slots_[kMove].active) {
-          reply(c, false, kErrGroupBusy, "auto is already running");
-          return;
-        }
-        if (!c.use_taught) {
-          const char* xyz[] = {"X", "Y", "Z"};
-          for (int i = 0; i < 3; ++i) {
-            online.set<double>(std::string("G_HostCmd.P1.") + xyz[i], c.p1[i]);
-            online.set<double>(std::string("G_HostCmd.P2.") + xyz[i], c.p2[i]);
-          }
-        }
-        online.set<double>("G_HostCmd.Height", c.height);
-        online.set<double>("G_HostCmd.MotionTime", c.motion_time);
-        online.set<double>("G_HostCmd.Dwell", c.dwell);
-        online.set<iec::DINT>("G_HostCmd.Cycles", static_cast<iec::DINT>(c.cycles));
-        start_block(kMove, c, online);  // parameters and the edge in the same cycle
-        break;
-      }
-      case Msg::STOP:
-        online.set<bool>("G_HostCmd.Jog", false);
-        start_block(kStop, c, online);
-        break;
-      case Msg::RESET: {
-        int delay = 0;
-        if (soft_estop_) {  // releasing the software e-stop: the PLC must see the circuit closed first
-          online.release("G_EStopOk");
-          soft_estop_ = false;
-          delay = 5;
-        }
-        start_block(kReset, c, online, delay);
-        break;
-      }
-      case Msg::ESTOP:
-        online.force_value<bool>("G_EStopOk", false);  // the e-stop input as a pressed button: the PLC's supervision
-        soft_estop_ = true;
-        if (estop_.active && !estop_.replied) reply(estop_.cmd, false, 0, "superseded by a later e-stop");
-        estop_ = Slot{};
-        estop_.active = true;
-        estop_.cmd = c;
-        break;
-      case Msg::JOG:
-        if (slots_[kJog].active && !jog_released_) {
-          jog_refresh_ns_ = now_;  // hold-to-run: the host repeats the jog while the button is held
-          reply(c, true, 0, "jog held");
-          return;
-        }
-        if (slots_[kJog].active) {
-          reply(c, false, kErrGroupBusy, "the previous jog is still ramping down");
-          return;
-        }
-        online.write("G_HostCmd.JogMode", c.jog_mode == Msg::JOG_CARTESIAN ? "1" : "0");
-        online.set<iec::INT>("G_HostCmd.JogAxis", static_cast<iec::INT>(c.jog_axis));
-        online.set<double>("G_HostCmd.JogVelocity", c.jog_velocity);
-        jog_refresh_ns_ = now_;
-        jog_released_ = false;
-        start_block(kJog, c, online);
-        break;
-      case Msg::JOG_STOP:
-        online.set<bool>("G_HostCmd.Jog", false);
-        jog_released_ = true;
-        reply(c, true, 0, slots_[kJog].active ? "jog released" : "no jog was held");
-        break;
-      case Msg::TEACH: {
-        if (c.teach_slot != 1 && c.teach_slot != 2) {
-          reply(c, false, 0, "teach: slot must be 1 (P1) or 2 (P2)");
-          return;
-        }
-        if (!st.homed) {
-          reply(c, false, kErrNotHomed, "teach needs a homed robot (the measured position is unknown)");
-          return;
-        }
-        const char* xyz[] = {"X", "Y", "Z"};
-        const std::string p = c.teach_slot == 1 ? "G_HostCmd.P1." : "G_HostCmd.P2.";
-        for (int i = 0; i < 3; ++i) online.set<double>(p + xyz[i], st.pos[i]);
-        reply(c, true, 0, "P%d = [%.4f, %.4f, %.4f] m", c.teach_slot, st.pos[0], st.pos[1], st.pos[2]);
-        break;
-      }
-      case kDeadmanStop:
-        deadman_pending_ = true;
-        deadman_age_ = 0;
-        break;
-      default: reply(c, false, 0, "unknown command kind %d", c.kind);
-    }
+    const CommandSpec* spec = command(c.kind);
+    if (!spec || spec->where == Where::Bridge) reply(c, false, 0, "unknown command kind %d", c.kind);
+    else (this->*spec->apply)(c, st, online);
   }
 
-  void track_blocks(const cli::GroupStatus& st, OnlineAccess& online) {
+  // ---- one handler per command kind (the table: MotionSide::command)
+  void on_power(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
+    const bool on = c.kind == Msg::POWER_ON;
+    if (!on) {
+      put(exec_[kMove], false);
+      put(exec_[kHome], false);
+      put(exec_[kJog], false);
+    }
+    put(power_cmd_, on);  // FB_GroupPower.Enable (level)
+    take(power_, c, "power command");
+  }
+  void on_home(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) { start_block(kHome, c); }
+  void on_auto(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
+    if (slots_[kMove].active) {
+      reply(c, false, kErrGroupBusy, "auto is already running");
+      return;
+    }
+    auto_vars_.write(c.use_taught ? nullptr : c.p1, c.use_taught ? nullptr : c.p2, c.height, c.motion_time, c.dwell,
+                     c.cycles);
+    start_block(kMove, c);  // parameters and the edge in the same cycle
+  }
+  void on_stop(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
+    put(exec_[kJog], false);
+    start_block(kStop, c);
+  }
+  void on_reset(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+    int delay = 0;
+    if (soft_estop_) {  // releasing the software e-stop: the PLC must see the circuit closed first
+      online.release("G_EStopOk");
+      soft_estop_ = false;
+      delay = 5;
+    }
+    start_block(kReset, c, delay);
+  }
+  void on_estop(const Cmd& c, const cli::GroupStatus&, OnlineAccess& online) {
+    online.force_value<bool>("G_EStopOk", false);  // the e-stop input as a pressed button: the PLC's supervision
+    soft_estop_ = true;
+    take(estop_, c, "e-stop");
+  }
+  void on_jog(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
+    if (slots_[kJog].active && !jog_released_) {
+      jog_refresh_ns_ = now_;  // hold-to-run: the host repeats the jog while the button is held
+      reply(c, true, 0, "jog held");
+      return;
+    }
+    if (slots_[kJog].active) {
+      reply(c, false, kErrGroupBusy, "the previous jog is still ramping down");
+      return;
+    }
+    put_bits(jog_mode_, c.jog_mode == Msg::JOG_CARTESIAN ? 1 : 0);  // E_JogMode: JogJoint, JogCartesian
+    put(jog_axis_, static_cast<iec::INT>(c.jog_axis));
+    put(jog_velocity_, c.jog_velocity);
+    jog_refresh_ns_ = now_;
+    jog_released_ = false;
+    start_block(kJog, c);
+  }
+  void on_jog_stop(const Cmd& c, const cli::GroupStatus&, OnlineAccess&) {
+    put(exec_[kJog], false);
+    jog_released_ = true;
+    reply(c, true, 0, slots_[kJog].active ? "jog released" : "no jog was held");
+  }
+  void on_teach(const Cmd& c, const cli::GroupStatus& st, OnlineAccess&) {
+    if (c.teach_slot != 1 && c.teach_slot != 2) {
+      reply(c, false, 0, "teach: slot must be 1 (P1) or 2 (P2)");
+      return;
+    }
+    if (!st.homed) {
+      reply(c, false, kErrNotHomed, "teach needs a homed robot (the measured position is unknown)");
+      return;
+    }
+    for (int i = 0; i < 3; ++i) put(c.teach_slot == 1 ? p1_[i] : p2_[i], st.pos[i]);
+    reply(c, true, 0, "P%d = [%.4f, %.4f, %.4f] m", c.teach_slot, st.pos[0], st.pos[1], st.pos[2]);
+  }
+  void on_deadman(const Cmd&, const cli::GroupStatus&, OnlineAccess&) {
+    deadman_pending_ = true;
+    deadman_age_ = 0;
+  }
+
+  void track_blocks(const cli::GroupStatus& st) {
     for (int k = 0; k < kBlocks; ++k) {
       Slot& s = slots_[k];
       if (!s.active) continue;
       if (s.delay > 0) {
-        if (--s.delay == 0) online.set<bool>(kExec[k], true);
+        if (--s.delay == 0) put(exec_[k], true);
         continue;
       }
       if (s.age++ == 0) continue;  // the write reaches the program at the next cycle
@@ -361,7 +374,7 @@ class MotionSide {
         if (k == kMove && (busy || done)) auto_owner_ = s.cmd.host;
       }
       if (done || err || ab || timeout) {
-        if (k != kJog || !jog_released_) online.set<bool>(kExec[k], false);
+        if (k != kJog || !jog_released_) put(exec_[k], false);
         if (k == kJog) jog_released_ = true;
         if (k == kMove) auto_owner_ = -1;
         s.active = false;
@@ -397,7 +410,7 @@ class MotionSide {
 
   // Deadman: a controlled stop at the end of the current stroke, i.e. once FB_PickPlaceCycle dwells
   // at P1 or P2 (Busy, not Moving); at once while planning; at the latest after 10 s.
-  void deadman(const cli::GroupStatus& st, OnlineAccess& online) {
+  void deadman(const cli::GroupStatus& st) {
     ++deadman_age_;
     const bool in_auto = st.phase == kPhaseAuto;
     const bool at_end = in_auto && cycle_busy_->load().as_bool() && !cycle_moving_->load().as_bool();
@@ -409,7 +422,7 @@ class MotionSide {
       Cmd c;
       c.kind = Msg::STOP;
       c.host = -1;
-      if (!slots_[kStop].active) start_block(kStop, c, online);
+      if (!slots_[kStop].active) start_block(kStop, c);
       deadman_pending_ = false;
     }
   }
@@ -445,6 +458,7 @@ class MotionSide {
     s.plan_af = st.plan_af;
     s.motion_cycles = st.motion_cycles;
     s.auto_owner = auto_owner_;
+    s.jog_host = slots_[kJog].active ? slots_[kJog].cmd.host : -1;
     snapshots.push(s);
   }
 
@@ -453,6 +467,9 @@ class MotionSide {
   const Variable *power_error_ = nullptr, *power_error_id_ = nullptr, *height_ = nullptr;
   const Variable *cycle_busy_ = nullptr, *cycle_moving_ = nullptr;
   const Variable *q_[3]{}, *qd_[3]{}, *p1_[3]{}, *p2_[3]{};
+  const Variable *exec_[kBlocks]{}, *power_cmd_ = nullptr, *jog_mode_ = nullptr, *jog_axis_ = nullptr,
+                 *jog_velocity_ = nullptr;
+  cli::AutoRequestVars auto_vars_;
   Slot slots_[kBlocks];
   Slot power_, estop_;
   bool soft_estop_ = false, jog_released_ = true, deadman_pending_ = false;
@@ -461,7 +478,36 @@ class MotionSide {
   std::int16_t auto_owner_ = -1;
 };
 
+const MotionSide::CommandSpec* MotionSide::command(int kind) noexcept {
+  static constexpr CommandSpec kCommands[] = {
+      {Msg::POWER_ON, "power on", Where::Motion, &MotionSide::on_power},
+      {Msg::POWER_OFF, "power off", Where::Motion, &MotionSide::on_power},
+      {Msg::HOME, "home", Where::Motion, &MotionSide::on_home},
+      {Msg::AUTO, "auto", Where::Motion, &MotionSide::on_auto},
+      {Msg::STOP, "stop", Where::Motion, &MotionSide::on_stop},
+      {Msg::ESTOP, "e-stop", Where::Motion, &MotionSide::on_estop},
+      {Msg::RESET, "reset", Where::Motion, &MotionSide::on_reset},
+      {Msg::JOG, "jog", Where::Motion, &MotionSide::on_jog},
+      {Msg::JOG_STOP, "jog stop", Where::Motion, &MotionSide::on_jog_stop},
+      {Msg::TEACH, "teach", Where::Motion, &MotionSide::on_teach},
+      {Msg::ACK_ALARM, "acknowledge", Where::Bridge, nullptr},
+      {kDeadmanStop, "deadman stop", Where::Internal, &MotionSide::on_deadman},
+  };
+  for (const CommandSpec& c : kCommands)
+    if (c.kind == kind) return &c;
+  return nullptr;
+}
+
 // ===================================================================================== bridge thread
+// With --cpu N the motion task owns CPU N: the bridge thread (LCM, JSON-free but allocating) runs on
+// the others, as the runtime's watchdog thread does. Nothing to do without pinning or on one CPU.
+void keep_off_cpu(int cpu) {
+  cpu_set_t set;
+  if (cpu < 0 || sched_getaffinity(0, sizeof set, &set) != 0 || !CPU_ISSET(cpu, &set) || CPU_COUNT(&set) < 2) return;
+  CPU_CLR(cpu, &set);
+  pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+}
+
 struct Bridge::Impl {
   Impl(cli::DeltaApplication& a, Runtime& r, BridgeOptions o)
       : app(a), rt(r), opt(std::move(o)), motion(r.variables(), opt) {
@@ -511,6 +557,8 @@ struct Bridge::Impl {
   std::vector<::deltaplc::task_stats_t> tasks;
   std::int64_t next_slow_ns = 0;
   std::int16_t deadman_for = -1;  // the auto owner the deadman already fired for
+  std::uint32_t forwarded_beat = 0;
+  std::int64_t last_forward_ns = 0;
   bool fault_alarm = false;
 
   // ---- input checks: size, fingerprint + exact length, host, sequence number, rate
@@ -588,7 +636,20 @@ struct Bridge::Impl {
     const int h = admit(m.host, m.seq);
     if (h < 0) return;
     ++counters.rx_commands;
-    if (m.kind == Msg::ACK_ALARM) {
+    const MotionSide::CommandSpec* spec = MotionSide::command(m.kind);
+    if (!spec || spec->where == MotionSide::Where::Internal) {
+      publish_reply(m.host, m.seq, m.kind, false, 0, "unknown command kind " + std::to_string(m.kind));
+      return;
+    }
+    // Hold-to-run needs a live host: a jog (or its refresh) from a host whose heartbeat has been
+    // missing longer than the deadman time is refused, so the jog ends 300 ms later.
+    if (m.kind == Msg::JOG &&
+        mono_ns() - hosts[static_cast<std::size_t>(h)].last_heartbeat_ns > static_cast<std::int64_t>(opt.deadman_ms) * 1000000) {
+      publish_reply(m.host, m.seq, m.kind, false, 0,
+                    "jog refused: no heartbeat from this host for > " + std::to_string(opt.deadman_ms) + " ms");
+      return;
+    }
+    if (spec->where == MotionSide::Where::Bridge) {  // alarm acknowledge
       auto it = alarms.find(m.alarm_id);
       if (it == alarms.end()) {
         publish_reply(m.host, m.seq, m.kind, false, 0, "no alarm " + std::to_string(m.alarm_id));
@@ -598,10 +659,6 @@ struct Bridge::Impl {
       publish_alarm(m.alarm_id, ::deltaplc::alarm_t::ACKNOWLEDGED, it->second, m.user.empty() ? m.host : m.user);
       if (!it->second.active) alarms.erase(it);
       publish_reply(m.host, m.seq, m.kind, true, 0, "alarm acknowledged");
-      return;
-    }
-    if (m.kind < Msg::POWER_ON || m.kind > Msg::TEACH) {
-      publish_reply(m.host, m.seq, m.kind, false, 0, "unknown command kind " + std::to_string(m.kind));
       return;
     }
     Cmd c;
@@ -635,8 +692,24 @@ struct Bridge::Impl {
       ++counters.rx_malformed;
       return;
     }
-    hosts[static_cast<std::size_t>(h)].last_heartbeat_ns = mono_ns();
+    const std::int64_t now = mono_ns();
+    hosts[static_cast<std::size_t>(h)].last_heartbeat_ns = now;
     ++counters.rx_heartbeats;
+    forward_heartbeat(h, now);
+  }
+
+  // The PLC's own host supervision (G_HostCmd.Heartbeat -> G_HostAlive, the jog's dead-man) sees
+  // the heartbeat of the host that holds the jog, else of the host that owns auto, else of any
+  // host — at most every 50 ms. Written from this thread: nothing of it on the motion task's.
+  void forward_heartbeat(int h, std::int64_t now) {
+    const std::int16_t holder = !have_last ? -1 : last.jog_host >= 0 ? last.jog_host : last.auto_owner;
+    if ((holder >= 0 && holder != h) || now - last_forward_ns < 50'000'000) return;
+    try {
+      rt.online().set<iec::UDINT>("G_HostCmd.Heartbeat", ++forwarded_beat);
+      last_forward_ns = now;
+      ++counters.heartbeats_forwarded;
+    } catch (const std::exception&) {  // the write queue is full: the next heartbeat tries again
+    }
   }
 
   void on_var_request(const lcm::ReceiveBuffer* rb, const std::string&) {
@@ -857,6 +930,7 @@ struct Bridge::Impl {
     sigaddset(&stop_signals, SIGINT);
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+    keep_off_cpu(rt.options().cpu);
     pollfd pfd{lcm->getFileno(), POLLIN, 0};
     while (running.load(std::memory_order_relaxed)) {
       const int rc = ::poll(&pfd, 1, 1);  // 1 ms: the status rate is up to 1 kHz
@@ -907,6 +981,15 @@ void Bridge::stop() {
 }
 
 const BridgeCounters& Bridge::counters() const noexcept { return impl_->counters; }
+
+std::string Bridge::report() const {
+  const LatencyHistogram& h = impl_->motion.hook_ns;
+  char line[200];
+  std::snprintf(line, sizeof line, "LCM bridge on the motion task's thread: %llu cycles, p50 %lld ns, p99 %lld ns, max %lld ns",
+                static_cast<unsigned long long>(h.count()), static_cast<long long>(h.percentile(50)),
+                static_cast<long long>(h.percentile(99)), static_cast<long long>(h.max()));
+  return line;
+}
 const std::string& Bridge::url() const noexcept { return impl_->opt.url; }
 
 }  // namespace deltaplc::runtime::lcm_bridge

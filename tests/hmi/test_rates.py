@@ -1,5 +1,5 @@
 """deltaplc-runtime's --lcm options are checked before anything runs; status at 1 kHz arrives
-complete (own network namespace)."""
+complete; the PLC's host supervision sees real hosts' heartbeats only (own network namespace)."""
 import json
 import os
 import subprocess
@@ -8,7 +8,7 @@ import time
 import pytest
 
 from conftest import BUILD, OUT, RUNTIME, Proc, add_user, start_gateway, start_runtime
-from lcm_host import Host
+from lcm_host import Host, var_request_t
 
 
 @pytest.mark.parametrize("args,message", [
@@ -96,3 +96,57 @@ def test_a_recorded_session_replays_into_the_hmi_with_commands_off():
     assert seen["hello"]["replay"] is True
     assert seen["status"]["s"]["state_name"] == "GroupDisabled"  # the recorded robot
     assert not seen["reply"]["accepted"] and seen["reply"]["error"] == "Replay"
+
+
+def read_vars(h, *names):
+    r = h.var(var_request_t.READ, names=list(names))
+    assert r.ok, r.error
+    return dict(zip(r.names, r.values))
+
+
+def poll_vars(h, pred, timeout, what):
+    """Reads G_HostCmd.Heartbeat and G_HostAlive until pred holds (a paced runtime may lag the wall
+    clock on a loaded machine)."""
+    end = time.time() + timeout
+    while True:
+        v = read_vars(h, "G_HostCmd.Heartbeat", "G_HostAlive")
+        v["beat"] = int(v["G_HostCmd.Heartbeat"])
+        if pred(v):
+            return v
+        assert time.time() < end, f"{what}: not within {timeout} s: {v}"
+        time.sleep(0.05)
+
+
+def test_the_plc_sees_the_heartbeat_of_real_hosts_only():
+    """G_HostCmd.Heartbeat (-> G_HostAlive, the PLC's jog dead-man) beats only while a host does:
+    the runtime beats itself only while its own --auto sequence commands the robot."""
+    rt = start_runtime("heartbeat")
+    reader = beater = None
+    try:
+        reader = Host("silent-reader", heartbeat=False)
+        reader.wait_for(lambda s: True, 10, "first status")
+        v0 = poll_vars(reader, lambda v: v["G_HostAlive"] == "FALSE", 10, "no host alive")  # after HostTimeout, 1 s
+        time.sleep(0.4)
+        v1 = poll_vars(reader, lambda v: True, 1, "read")
+        assert v1["beat"] == v0["beat"] and v1["G_HostAlive"] == "FALSE", (v0, v1)  # nobody beats
+        beater = Host("beating-host")  # a heartbeat every 100 ms, forwarded by the bridge
+        v2 = poll_vars(reader, lambda v: v["G_HostAlive"] == "TRUE" and v["beat"] > v1["beat"], 5, "host alive")
+        poll_vars(reader, lambda v: v["G_HostAlive"] == "TRUE" and v["beat"] >= v2["beat"] + 3, 5, "beats go on")
+        beater.heartbeat_on = False
+        v3 = poll_vars(reader, lambda v: v["G_HostAlive"] == "FALSE", 10, "the beating host went silent")
+        time.sleep(0.4)
+        assert poll_vars(reader, lambda v: True, 1, "read")["beat"] == v3["beat"]
+    finally:
+        for h in (reader, beater):
+            if h:
+                h.close()
+        assert rt.stop() == 0
+    own = start_runtime("heartbeat-auto", "--auto", "--pick", "0.15,0,0.75", "--place", "-0.15,0,0.75")
+    try:
+        reader = Host("silent-reader-2", heartbeat=False)
+        reader.wait_for(lambda s: s.phase_name.startswith("PhaseHoming"), 15, "homing")  # the runtime's own sequence
+        a = poll_vars(reader, lambda v: True, 1, "read")["beat"]
+        poll_vars(reader, lambda v: v["beat"] >= a + 3 and v["G_HostAlive"] == "TRUE", 5, "the runtime beats")
+        reader.close()
+    finally:
+        assert own.stop() == 0
