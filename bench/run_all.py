@@ -55,8 +55,8 @@ GOALS = [
     # issue 15 (bench/hmi): status at 1 kHz for 60 s, none lost (a count), runtime -> browser p99 <= 50 ms
     ("BM_HmiStatusLost", 0.0),
     ("BM_HmiLatencyP99", 50e6),
-    # issue 10: bus load of the configured PDO mapping at 1 kHz with three drives, % of 1 Mbit/s (the
-    # value is stored as "ns": 70 % -> 70), from the capture of bench/canopen
+    # issue 10: bus load of the default (compact) PDO mapping at 1 kHz with three drives, % of 1 Mbit/s
+    # (the value is stored as "ns": 70 % -> 70), from the capture of bench/canopen
     ("BM_CanBusLoad1kHzTask_percent", 70.0),
     # issue 12: one torque-rate limited spline plan (FB_SplineTimeScaling, path 1) within 5 ms of CPU
     ("BM_Plan_Spline", 5.0e6),

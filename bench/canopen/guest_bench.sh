@@ -13,10 +13,10 @@ B=$DELTAPLC_BUILD; O=$DELTAPLC_OUT; N=${DELTAPLC_CYCLES:-10000}
 sleep 0.3
 "$B/bench/canopen/deltaplc-canopen-probe" --can vcan0 --mode both --cycles "$N" >> "$O/bench.jsonl" 2>> "$O/bench.err"
 kill -INT $SIM; wait $SIM
-# The compact mapping (velocity derived by the master): its bus load.
+# The full mapping (0x606C in TPDO2): its bus load, for comparison with the default (compact).
 "$B/sim/drive_sim/deltaplc-drive-sim" --can vcan0 --nodes 1,2,3 > /dev/null 2>&1 & SIM=$!
 sleep 0.3
-"$B/bench/canopen/deltaplc-canopen-probe" --can vcan0 --mode task --mapping compact --cycles 2000 | sed 's/"mode": "task"/"mode": "compact"/' >> "$O/bench.jsonl" 2>> "$O/bench.err"
+"$B/bench/canopen/deltaplc-canopen-probe" --can vcan0 --mode task --mapping full --cycles 2000 | sed 's/"mode": "task"/"mode": "full"/' >> "$O/bench.jsonl" 2>> "$O/bench.err"
 kill -INT $SIM; wait $SIM
 "$B/bench/canopen/deltaplc-canopen-probe" --cyclictest "$N" >> "$O/bench.jsonl" 2>> "$O/bench.err"
 echo DELTAPLC-BENCH-DONE

@@ -128,7 +128,7 @@ std::string run_cyclictest(int loops) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string iface = "vcan0", mode = "task", mapping = "full";
+  std::string iface = "vcan0", mode = "task", mapping = "compact";
   int cycles = 10000, ct = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -137,6 +137,10 @@ int main(int argc, char** argv) {
     else if (a == "--cycles") cycles = std::atoi(v.c_str());
     else if (a == "--cyclictest") ct = std::atoi(v.c_str());
     else if (a == "--mapping") mapping = v;
+  }
+  if (mapping != "compact" && mapping != "full") {
+    std::fprintf(stderr, "--mapping must be compact or full, not '%s'\n", mapping.c_str());
+    return 2;
   }
   mlockall(MCL_CURRENT | MCL_FUTURE);
   try {

@@ -4,7 +4,8 @@ master on the real-time clock for DELTAPLC_CAN_BENCH_CYCLES (default 10000) cycl
 SYNC from the task and from CAN_BCM, each against the drive simulator in its own process, and
 cyclictest for as many loops — and writes Google Benchmark JSON for bench/run_all.py: SYNC period
 jitter |Δt − 1 ms| and SYNC → last synchronous TPDO (p50/p99/max, µs, kernel receive timestamps),
-cyclictest's latency in the same kernel, their ratios, and the bus load at 1 Mbit/s (goal ≤ 70 %).
+cyclictest's latency in the same kernel, their ratios, and the bus load at 1 Mbit/s of the default
+(compact) mapping (goal ≤ 70 %) and, for comparison, of the full one.
 usage: uml_bench.py BUILD [--benchmark_out=FILE]"""
 import json
 import os
@@ -58,8 +59,8 @@ def main():
         add(f"BM_CanBusLoad1kHz{m}_percent", r["bus_load_percent_1mbit"], "ns")
         print(f"  {mode}: {r['syncs']} SYNCs, {r['unanswered_syncs']} not fully answered, task overruns {r['task_overruns']}, "
               f"SCHED_FIFO {r['sched_fifo']}")
-    if "compact" in res and "bus_load_percent_1mbit" in res["compact"]:
-        add("BM_CanBusLoad1kHzCompact_percent", res["compact"]["bus_load_percent_1mbit"], "ns")
+    if "full" in res and "bus_load_percent_1mbit" in res["full"]:  # informational: not the default
+        add("BM_CanBusLoad1kHzFull_percent", res["full"]["bus_load_percent_1mbit"], "ns")
     for k in ("p50", "p99", "max"):
         add(f"BM_CyclictestUml_{k}", ct[k + "_us"])
     for mode in ("task", "bcm"):

@@ -297,6 +297,11 @@ IoDriver& DeltaApplication::io_driver() {
   return null_io_;
 }
 
+const sim::plant::Plant* DeltaApplication::truth_plant() const {
+  if (io_) return &io_->plant();
+  return bus_ ? bus_->simulated_plant() : nullptr;
+}
+
 SimulatedPlant* DeltaApplication::plant() {
   make_driver();
   if (bus_) return bus_->clock();
@@ -463,19 +468,21 @@ void DeltaApplication::io_cycle_done(OnlineAccess& online, std::int64_t release_
       break;
     }
 
-  if (io_) {
+  if (const sim::plant::Plant* truth = truth_plant()) {
     // The plant has not been advanced yet: its pose is the one the inputs of this cycle sampled,
-    // the pose the setpoint CmdPos of this cycle is compared with by the controller.
+    // the pose the setpoint CmdPos of this cycle is compared with by the controller (also over the
+    // in-process bus: the drive simulator steps at the next SYNC).
+    const Eigen::Vector3d xt = truth->platform_position();
     if (st_.phase == kPhaseAuto) {
-      const Eigen::Vector3d x = io_->plant().platform_position();
-      const double e = std::sqrt(std::pow(x.x() - st_.cmd_pos[0], 2) + std::pow(x.y() - st_.cmd_pos[1], 2) +
-                                 std::pow(x.z() - st_.cmd_pos[2], 2));
+      const double e = std::sqrt(std::pow(xt.x() - st_.cmd_pos[0], 2) + std::pow(xt.y() - st_.cmd_pos[1], 2) +
+                                 std::pow(xt.z() - st_.cmd_pos[2], 2));
       m_.track_max = std::max(m_.track_max, e);
       m_.track_sum += e;
       ++m_.track_samples;
     }
-    const Eigen::Vector3d xt = io_->plant().platform_position();
     for (int i = 0; i < 3; ++i) truth_[i].store(xt[i]);
+  }
+  if (io_) {
     const double peak = io_->peak_joint_torque();  // over the drive cycles since the last I/O cycle
     m_.peak_torque = std::max(m_.peak_torque, peak);
     if (st_.phase == kPhaseAuto) m_.peak_torque_auto = std::max(m_.peak_torque_auto, peak);
@@ -501,7 +508,7 @@ std::string DeltaApplication::status_line(const Runtime& rt) {
   const TaskStatistics s = rt.statistics(rt.io_task());
   std::uint64_t overruns = 0;
   for (std::size_t i = 0; i < rt.task_count(); ++i) overruns += i == rt.io_task() ? s.overruns : rt.statistics(i).overruns;
-  const Vec3 x = io_ ? Vec3{truth_[0].load(), truth_[1].load(), truth_[2].load()} : st_.pos;  // where the platform is (the plant's; without one the PLC's)
+  const Vec3 x = truth_plant() ? Vec3{truth_[0].load(), truth_[1].load(), truth_[2].load()} : st_.pos;  // where the platform is (the plant's; without one the PLC's)
   char line[480];
   std::snprintf(line, sizeof line,
                 "[%.2f s]  %s/%s%s%s  x %+.3f %+.3f %.3f m  round trips %d  host %s  "
@@ -520,8 +527,8 @@ std::string DeltaApplication::summary_json(const Runtime& rt) {
   std::uint64_t overruns = 0;
   for (std::size_t i = 0; i < rt.task_count(); ++i) overruns += rt.statistics(i).overruns;
   Vec3 truth{};
-  if (io_) {
-    const Eigen::Vector3d x = io_->plant().platform_position();
+  if (const sim::plant::Plant* p = truth_plant()) {
+    const Eigen::Vector3d x = p->platform_position();
     truth = {x.x(), x.y(), x.z()};
   }
   std::ostringstream o;

@@ -137,6 +137,7 @@ class DeltaApplication final : public HostedApplication {
  private:
   struct Plc;   // the generated configuration and the resolved online variables
   void make_driver();
+  const sim::plant::Plant* truth_plant() const;  // the simulated plant (--io sim, canopen-sim), else nullptr
   void read_status(OnlineAccess& online);
   void sequence(OnlineAccess& online, std::int64_t t);
   void watch_answers(std::int64_t t);

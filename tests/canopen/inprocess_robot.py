@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The whole robot over the CANopen stack in one process (--io canopen-sim: master, in-process bus,
 drive simulator) against the in-process plant (--io sim): power-up, homing, 10 pick-and-place
-cycles, stop. The PLC must see the same numbers through the bus, so the runs must agree exactly."""
+cycles, stop. With --can-mapping full (0x606C in TPDO2) the PLC sees the same numbers through the
+bus, so the runs must agree exactly; the default compact mapping (one TPDO per drive and SYNC, the
+master derives the velocity from 0x6064) runs the same sequence with its own tracking cost."""
 import json
 import subprocess
 import sys
@@ -16,23 +18,32 @@ def run(io, *extra):
     return json.loads(p.stdout)["application_summary"]
 
 
-bus, sim = run("canopen-sim"), run("sim")
+def bus_clean(s, tpdos_per_sync):
+    assert s["picks_completed"] == 10, s["picks_completed"]
+    assert s["faults"]["error_stops"] == 0 and s["faults"]["command_errors"] == 0, s["faults"]
+    b = s["bus"]
+    assert b["malformed"] == 0 and b["unknown_cob_id"] == 0 and b["lockstep_timeouts"] == 0, b
+    assert b["transport"]["send_errors"] == 0 and b["transport"]["rx_dropped"] == 0, b
+    for n in b["nodes"]:
+        assert n["phase"] == "operational" and n["mode_confirmed"] and n["comm_fault"] == 0, n
+        # every SYNC answered (the first went out before the mode check); the on-change TPDOs
+        # (inputs, probe) add a few, but never another synchronous one per SYNC
+        assert tpdos_per_sync * (b["syncs"] - 1) <= n["tpdo_received"] < (tpdos_per_sync + 0.2) * b["syncs"] + 100, (n, b["syncs"])
+    return b
+
+
+sim, full, compact = run("sim"), run("canopen-sim", "--can-mapping", "full"), run("canopen-sim")
 for k in ["picks_completed", "time_to_ready_s", "stroke_time_s", "motion_cycles", "error_id",
-          "commanded_position_m", "group_state", "command_errors"]:
-    assert bus[k] == sim[k], (k, bus[k], sim[k])
-assert bus["picks_completed"] == 10, bus["picks_completed"]
-assert bus["faults"]["error_stops"] == 0 and bus["faults"]["command_errors"] == 0, bus["faults"]
-b = bus["bus"]
-assert b["malformed"] == 0 and b["unknown_cob_id"] == 0 and b["lockstep_timeouts"] == 0, b
-assert b["transport"]["send_errors"] == 0 and b["transport"]["rx_dropped"] == 0, b
-for n in b["nodes"]:
-    assert n["phase"] == "operational" and n["mode_confirmed"] and n["comm_fault"] == 0, n
-    # two synchronous TPDOs per SYNC answered (the first SYNC went out before the mode check)
-    assert n["tpdo_received"] >= 2 * (b["syncs"] - 1), (n, b["syncs"])
-# The compact mapping (one TPDO per drive and SYNC, velocity derived from 0x6064 by the master):
-# not bit-identical (the velocity is a 1 ms instead of a 125 us difference), but the same sequence.
-c = run("canopen-sim", "--can-mapping", "compact")
-assert c["picks_completed"] == 10 and c["faults"]["error_stops"] == 0 and not c["command_errors"], c
-assert abs(c["time_to_ready_s"] - sim["time_to_ready_s"]) < 0.05, (c["time_to_ready_s"], sim["time_to_ready_s"])
-assert all(n["tpdo_received"] < 1.2 * c["bus"]["syncs"] + 100 for n in c["bus"]["nodes"]), "TPDO2 must not be configured"
-print("ok: ready at %.3f s, %d picks, %d SYNCs, identical to --io sim" % (bus["time_to_ready_s"], bus["picks_completed"], b["syncs"]))
+          "commanded_position_m", "group_state", "command_errors", "tracking_error_mm"]:
+    assert full[k] == sim[k], (k, full[k], sim[k])
+b = bus_clean(full, 2)
+bus_clean(compact, 1)
+assert compact["tracking_error_mm"]["samples"] == sim["tracking_error_mm"]["samples"] > 1000, compact["tracking_error_mm"]
+# The derived velocity is a 1 ms instead of the drive's 125 us difference: measured 0.96 vs 0.80 mm
+# max, 0.204 vs 0.194 mm mean (the same as the PLC's own VelFromPosition). Bound it with margin.
+ct, st = compact["tracking_error_mm"], sim["tracking_error_mm"]
+assert ct["max"] <= 1.3 * st["max"] and ct["mean"] <= 1.1 * st["mean"], (ct, st)
+assert abs(compact["time_to_ready_s"] - sim["time_to_ready_s"]) < 0.05, (compact["time_to_ready_s"], sim["time_to_ready_s"])
+print("ok: full mapping identical to --io sim (ready at %.3f s, %d picks, %d SYNCs, tracking max %.3f mm); "
+      "compact (default) tracking max %.3f mean %.3f mm vs %.3f / %.3f" %
+      (full["time_to_ready_s"], full["picks_completed"], b["syncs"], st["max"], ct["max"], ct["mean"], st["max"], st["mean"]))

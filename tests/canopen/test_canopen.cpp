@@ -282,6 +282,18 @@ struct System {
     io.advance(1'000'000);
   }
   std::uint16_t statusword(int d) const { return static_cast<std::uint16_t>(image.data(runtime::IoArea::Input)[32 * d] | (image.data(runtime::IoArea::Input)[32 * d + 1] << 8)); }
+  std::int32_t input32(int d, int at) const {
+    const std::uint8_t* p = image.data(runtime::IoArea::Input) + 32 * d + at;
+    return static_cast<std::int32_t>(p[0] | (p[1] << 8) | (p[2] << 16) | (static_cast<std::uint32_t>(p[3]) << 24));
+  }
+  std::int32_t position(int d) const { return input32(d, 4); }
+  std::int32_t velocity(int d) const { return input32(d, 8); }
+  void enable_all() {
+    for (std::uint16_t cw : {0x06, 0x07, 0x0F}) {
+      for (int d = 0; d < 3; ++d) controlword(d, cw);
+      for (int k = 0; k < 200; ++k) cycle();  // enable waits for the holding brake to open
+    }
+  }
   std::uint16_t error_code(int d) const { return static_cast<std::uint16_t>(image.data(runtime::IoArea::Input)[32 * d + 14] | (image.data(runtime::IoArea::Input)[32 * d + 15] << 8)); }
   void controlword(int d, std::uint16_t cw) {
     image.data(runtime::IoArea::Output)[16 * d] = static_cast<std::uint8_t>(cw);
@@ -302,6 +314,7 @@ TEST(Master, StartupConfiguresEveryNodeAndTheDrivesAnswerEverySync) {
     EXPECT_EQ(s.sim.node(d).od().get(0x1A00, 0), 3);
     EXPECT_EQ(s.sim.node(d).od().get(0x1A00, 1), 0x60410010);
     EXPECT_EQ(s.sim.node(d).od().get(0x1800, 1), 0x181 + d);
+    EXPECT_EQ(s.sim.node(d).od().get(0x1801, 1), kCobIdInvalid | (0x281 + d));  // compact: no TPDO2
     EXPECT_EQ(s.sim.node(d).od().get(0x1017, 0), 50);
     EXPECT_EQ(s.sim.node(d).od().get(0x6060, 0), 10);
   }
@@ -309,14 +322,10 @@ TEST(Master, StartupConfiguresEveryNodeAndTheDrivesAnswerEverySync) {
   for (int d = 0; d < 3; ++d) {
     EXPECT_TRUE(s.io.master().node(d).mode_confirmed);
     EXPECT_EQ(s.io.master().node(d).comm_fault, 0);
-    EXPECT_GE(s.io.master().node(d).tpdo_received, 2u * 49);
+    EXPECT_GE(s.io.master().node(d).tpdo_received, 49u);
     EXPECT_EQ(s.statusword(d) & 0x4F, 0x40);  // switch on disabled
   }
-  // CiA 402 through the bus: shutdown → switch on → enable operation.
-  for (std::uint16_t cw : {0x06, 0x07, 0x0F}) {
-    for (int d = 0; d < 3; ++d) s.controlword(d, cw);
-    for (int k = 0; k < 200; ++k) s.cycle();  // enable waits for the holding brake to open
-  }
+  s.enable_all();  // CiA 402 through the bus: shutdown → switch on → enable operation
   for (int d = 0; d < 3; ++d) EXPECT_EQ(s.statusword(d) & 0x6F, 0x27) << d;  // operation enabled
   EXPECT_EQ(s.io.master().stats().unknown_cob, 0u);
 }
@@ -425,6 +434,32 @@ TEST(Master, DriveFaultArrivesAsStatuswordAndEmcy) {
   EXPECT_EQ(s.io.master().node(0).last_emcy, 0x2310);
   EXPECT_EQ(s.io.master().node(0).emcy_count, 1u);
   EXPECT_EQ(s.io.master().node(0).comm_fault, 0);  // a drive fault, not a bus fault
+}
+
+// The default (compact) mapping: 0x606C is not on the bus, the image's velocity is the master's
+// 1 ms difference of 0x6064; the full mapping carries the drive's own 0x606C in TPDO2.
+TEST(Master, CompactMappingDerivesVelocityFullMappingCarriesTheDrives) {
+  for (bool compact : {true, false}) {
+    MasterConfig cfg;
+    cfg.derive_velocity = compact;
+    System s(cfg);
+    ASSERT_TRUE(s.io.start()) << s.io.error();
+    s.enable_all();  // the arms hang on the motors at zero torque: they move
+    int moving = 0;
+    std::int32_t prev[3] = {s.position(0), s.position(1), s.position(2)};
+    for (int k = 0; k < 100; ++k) {
+      s.cycle();
+      for (int d = 0; d < 3; ++d) {
+        const std::int32_t p = s.position(d), v = s.velocity(d);
+        if (compact) EXPECT_EQ(v, (p - prev[d]) * 1000) << d << " " << k;  // counts per 1 ms SYNC period
+        else EXPECT_EQ(v, s.sim.node(d).od().get(0x606C, 0)) << d << " " << k;
+        moving += v != 0;
+        prev[d] = p;
+      }
+    }
+    EXPECT_GT(moving, 100) << compact;
+    for (int d = 0; d < 3; ++d) EXPECT_EQ((s.sim.node(d).od().get(0x1801, 1) & kCobIdInvalid) != 0, compact);
+  }
 }
 
 TEST(Nmt, StopSilencesPdosAndBootupAfterResetIsSeen) {

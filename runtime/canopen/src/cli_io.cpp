@@ -98,6 +98,7 @@ class InProcessBusIo final : public BusIo {
   CanopenIo& canopen_io() override { return io_; }
   InProcessBus* inprocess_bus() override { return &bus_; }
   drive_sim::DriveSim* simulator() override { return &sim_; }
+  const sim::plant::Plant* simulated_plant() const override { return &sim_.plant(); }
 
  private:
   static drive_sim::DriveSimConfig sim_config(const BusCliOptions& o) {
@@ -149,11 +150,11 @@ void add_bus_options(const AddOption& add, BusCliOptions& o) {
   add("can-tpdo-missing", "N", "cycles without a drive's TPDOs before it is faulted (default 10)", [&o](const std::string& v) {
     o.tpdo_missing_limit = static_cast<int>(parse_int(v, "--can-tpdo-missing", 1, 100000));
   });
-  add("can-mapping", "full|compact", "full: 0x606C in TPDO2 (default); compact: one TPDO per drive and SYNC, velocity from 0x6064",
+  add("can-mapping", "compact|full", "compact (default): one TPDO per drive and SYNC, velocity from 0x6064; full: 0x606C in TPDO2 (87 % of 1 Mbit/s at 1 kHz)",
       [&o](const std::string& v) {
         if (v == "full") o.compact_mapping = false;
         else if (v == "compact") o.compact_mapping = true;
-        else throw std::invalid_argument("--can-mapping must be full or compact, not '" + v + "'");
+        else throw std::invalid_argument("--can-mapping must be compact or full, not '" + v + "'");
       });
   add("can-wait", "T", "wait this long for the drives' answer to each SYNC (default 200ms on the simulated clock, 0 on real time)",
       [&o](const std::string& v) { o.lockstep_wait_ns = parse_duration_ns(v, "--can-wait"); });

@@ -53,7 +53,7 @@ const char* to_string(NodePhase p) {
   return "?";
 }
 
-std::vector<PdoConfig> default_tpdos() {
+std::vector<PdoConfig> full_tpdos() {
   using I = InputObject;
   return {
       PdoConfig{1, true, 1, 0, {in(I::statusword), in(I::position), in(I::torque)}},
@@ -64,7 +64,7 @@ std::vector<PdoConfig> default_tpdos() {
 }
 
 std::vector<PdoConfig> compact_tpdos() {
-  std::vector<PdoConfig> t = default_tpdos();
+  std::vector<PdoConfig> t = full_tpdos();
   t.erase(t.begin() + 1);  // TPDO2 (0x606C)
   return t;
 }
@@ -88,7 +88,7 @@ std::vector<SdoStep> scaling_checks() {
 }
 
 Master::Master(Transport& bus, MasterConfig config) : bus_(bus), cfg_(std::move(config)) {
-  if (cfg_.tpdos.empty()) cfg_.tpdos = cfg_.derive_velocity ? compact_tpdos() : default_tpdos();
+  if (cfg_.tpdos.empty()) cfg_.tpdos = cfg_.derive_velocity ? compact_tpdos() : full_tpdos();
   if (cfg_.rpdos.empty()) cfg_.rpdos = default_rpdos();
   for (std::uint8_t id : cfg_.nodes) nodes_.emplace_back(bus_, id, cfg_.sdo_timeout_ns);
   out_.assign(nodes_.size(), {});

@@ -97,9 +97,10 @@ def check_robot(d):
     syncs = [i for i, f in enumerate(frames) if f[1] == 0x080]
     check(len(syncs) == bus["syncs"], f"capture holds every SYNC ({len(syncs)} of {bus['syncs']})")
     check(all(frames[i][3] == 0 for i in syncs), "SYNC frames carry no data (no counter configured)")
-    # Every SYNC answered by all three drives' synchronous TPDOs (TPDO1 statusword/position/torque,
-    # TPDO2 velocity) before the next SYNC.
-    want = {0x181, 0x182, 0x183, 0x281, 0x282, 0x283}
+    # Every SYNC answered by all three drives' synchronous TPDO (the default compact mapping: TPDO1
+    # statusword/position/torque, no TPDO2) before the next SYNC.
+    want = {0x181, 0x182, 0x183}
+    check(not any(f[1] in (0x281, 0x282, 0x283) for f in frames), "no TPDO2 on the bus (compact mapping)")
     unanswered = 0
     # The last two: the runtime's shutdown writes the safe outputs once more right after its last
     # cycle (RPDOs + SYNC without a read in between).
@@ -109,7 +110,7 @@ def check_robot(d):
         if sorted(got) != sorted(want):
             unanswered += 1
     counts = {i: sum(1 for f in frames if f[1] == i) for i in want}
-    check(all(c == len(syncs) for c in counts.values()), f"every SYNC answered by TPDO1+TPDO2 of all three drives ({counts}, {len(syncs)} SYNCs)")
+    check(all(c == len(syncs) for c in counts.values()), f"every SYNC answered by TPDO1 of all three drives ({counts}, {len(syncs)} SYNCs)")
     # Before the next SYNC, unless the master's lock-step wait timed out (a VM stall over 200 ms).
     check(unanswered <= bus["lockstep_timeouts"], f"answers before the next SYNC ({unanswered} late, {bus['lockstep_timeouts']} lock-step timeouts)")
     # SYNC period: one SYNC per MotionTask cycle (task time 1 ms; on the simulated clock the bus is
@@ -119,7 +120,8 @@ def check_robot(d):
     cyc = frames[syncs[0]:syncs[-1]] if len(syncs) > 1 else []
     bits = sum(47 + 8 * f[3] for f in cyc)
     load_pct = 100.0 * bits / (1000.0 * (len(syncs) - 1)) if len(syncs) > 1 else 0.0
-    print(f"  info bus load at 1 kHz, 1 Mbit/s: {load_pct:.1f} % ({bits / max(len(syncs) - 1, 1):.0f} bits per cycle)")
+    check(0 < load_pct <= 70.0, f"bus load at 1 kHz, 1 Mbit/s of the default mapping <= 70 %: {load_pct:.1f} % "
+          f"({bits / max(len(syncs) - 1, 1):.0f} bits per cycle)")
     with open(os.path.join(d, "busload.json"), "w") as f:
         json.dump({"bus_load_percent_1khz_1mbit": load_pct, "bits_per_cycle": bits / max(len(syncs) - 1, 1)}, f)
 

@@ -14,6 +14,7 @@
 #include "deltaplc/runtime/io.hpp"
 
 namespace deltaplc::drive_sim { class DriveSim; }
+namespace deltaplc::sim::plant { class Plant; }
 
 namespace deltaplc::canopen {
 
@@ -26,7 +27,7 @@ struct BusCliOptions {
   std::int64_t heartbeat_timeout_ns = 200'000'000;
   std::uint16_t heartbeat_ms = 50;
   int tpdo_missing_limit = 10;
-  bool compact_mapping = false;                ///< --can-mapping compact: no TPDO2, velocity derived
+  bool compact_mapping = true;                 ///< --can-mapping compact (default): no TPDO2, velocity derived; full: 0x606C in TPDO2
   std::int64_t lockstep_wait_ns = -1;          ///< -1: 50 ms on the simulated clock, 0 on real time
 };
 
@@ -43,6 +44,8 @@ class BusIo {
   /// canopen-sim only (tests inject bus and drive faults): the bus and the simulator; else nullptr.
   virtual InProcessBus* inprocess_bus() { return nullptr; }
   virtual drive_sim::DriveSim* simulator() { return nullptr; }
+  /// canopen-sim only: the simulator's plant (the host measures tracking against it); else nullptr.
+  virtual const sim::plant::Plant* simulated_plant() const { return nullptr; }
 };
 
 /// "socketcan:IFACE" or "canopen-sim".

@@ -52,19 +52,20 @@ struct MasterConfig {
   int tpdo_missing_limit = 10;                     ///< consecutive cycles without the sync TPDOs → 0x8100
   std::int64_t sdo_timeout_ns = 500'000'000;  // generous: a loaded host stalls a VM for 100 ms
   std::int64_t mode_check_timeout_ns = 1'000'000'000;  ///< 0x6061 must show 10 within this after NMT start
-  std::vector<PdoConfig> tpdos;                    ///< default_tpdos()
+  std::vector<PdoConfig> tpdos;                    ///< compact_tpdos() (derive_velocity) or full_tpdos()
   std::vector<PdoConfig> rpdos;                    ///< default_rpdos()
   std::vector<SdoStep> extra_steps;                ///< appended to the start-up (before NMT start)
   bool check_scaling = true;                       ///< read 0x608F, 0x6091, 0x6076 and compare
-  /// Compact mapping (the bus-load goal): 0x606C is not mapped (no TPDO2); the master derives the
-  /// velocity from consecutive 0x6064 over the SYNC period (counts/s, wrap-safe).
-  bool derive_velocity = false;
+  /// Compact mapping (default, the bus-load goal: 62.8 % instead of 86.6 % of 1 Mbit/s at 1 kHz):
+  /// 0x606C is not mapped (no TPDO2); the master derives the velocity from consecutive 0x6064 over
+  /// the SYNC period (counts/s, wrap-safe). false: the full mapping, 0x606C in TPDO2.
+  bool derive_velocity = true;
 };
 
-/// TPDO1 0x6041 + 0x6064 + 0x6077 (8 bytes, every SYNC); TPDO2 0x606C (every SYNC); TPDO3 0x60FD +
+/// The full mapping: TPDO1 0x6041 + 0x6064 + 0x6077 (8 bytes, every SYNC); TPDO2 0x606C (every SYNC); TPDO3 0x60FD +
 /// 0x60B9 + 0x6061 and TPDO4 0x60BA + 0x603F on change (type 254, event timer 100 ms).
-[[nodiscard]] std::vector<PdoConfig> default_tpdos();
-/// default_tpdos() without TPDO2 (velocity derived by the master): one 8-byte TPDO per SYNC.
+[[nodiscard]] std::vector<PdoConfig> full_tpdos();
+/// The default: full_tpdos() without TPDO2 (velocity derived by the master), one 8-byte TPDO per SYNC.
 [[nodiscard]] std::vector<PdoConfig> compact_tpdos();
 /// RPDO1 0x6040 + 0x6071 (every SYNC); RPDO2 0x60B8 on change.
 [[nodiscard]] std::vector<PdoConfig> default_rpdos();

@@ -87,6 +87,7 @@ class DriveSim {
   void tick(std::int64_t wall_ns);
 
   sim::plant::Plant& plant() { return plant_; }
+  const sim::plant::Plant& plant() const { return plant_; }
   DriveNode& node(std::size_t axis) { return *nodes_[axis]; }
   std::size_t node_count() const { return nodes_.size(); }
   std::uint64_t syncs() const { return syncs_; }
