@@ -13,8 +13,8 @@ namespace {
 constexpr std::uint16_t U8 = 0x0005, U16 = 0x0006, U32 = 0x0007, I8 = 0x0002, I16 = 0x0003, I32 = 0x0004;
 }  // namespace
 
-DriveNode::DriveNode(Transport& bus, std::uint8_t id, int axis, sim::plant::Plant& plant)
-    : bus_(bus), id_(id), axis_(axis), plant_(plant), sdo_(bus, id, od_) {
+DriveNode::DriveNode(Transport& bus, std::uint8_t id, int axis, sim::plant::Plant& plant, std::int64_t sync_timeout_ns)
+    : bus_(bus), id_(id), axis_(axis), plant_(plant), sdo_(bus, id, od_), sync_timeout_ns_(sync_timeout_ns) {
   build_od();
 }
 
@@ -22,6 +22,7 @@ void DriveNode::build_od() {
   od_ = ObjectDictionary{};
   od_.add(0x1000, 0, "Device type", U32, Access::ro, 0x00020192);  // CiA 402, servo drive
   od_.add(0x1001, 0, "Error register", U8, Access::ro, 0, true);
+  od_.add(0x1006, 0, "Communication cycle period", U32, Access::rw, 0);  // us; != 0 arms the SYNC timeout
   od_.add(0x1017, 0, "Producer heartbeat time", U16, Access::rw, 0);
   od_.add(0x1018, 0, "Highest sub-index supported", U8, Access::constant, 4);
   od_.add(0x1018, 1, "Vendor-ID", U32, Access::ro, 0);
@@ -33,7 +34,7 @@ void DriveNode::build_od() {
       const auto comm = static_cast<std::uint16_t>((tx ? 0x1800 : 0x1400) + k);
       const auto map = static_cast<std::uint16_t>((tx ? 0x1A00 : 0x1600) + k);
       const std::uint32_t cob = (tx ? kCobTpdo : kCobRpdo)[k] + id_;
-      od_.add(comm, 0, "Highest sub-index supported", U8, Access::constant, tx ? 5 : 2);
+      od_.add(comm, 0, "Highest sub-index supported", U8, Access::constant, 5);
       OdEntry& c = od_.add(comm, 1, "COB-ID used by PDO", U32, Access::rw, kCobIdInvalid | cob);
       c.on_write = [this, comm](const std::vector<std::uint8_t>& d) -> std::uint32_t {
         const auto v = static_cast<std::uint32_t>(decode_le(d.data(), 4, false));
@@ -48,10 +49,9 @@ void DriveNode::build_od() {
         return (d[0] <= 240 || d[0] >= 252) ? 0 : sdo_abort::kInvalidValue;
       };
       t.after_write = [this] { rebuild_pdos(); };
-      if (tx) {
-        od_.add(comm, 3, "Inhibit time", U16, Access::rw, 0);
-        od_.add(comm, 5, "Event timer", U16, Access::rw, 0).after_write = [this] { rebuild_pdos(); };
-      }
+      if (tx) od_.add(comm, 3, "Inhibit time", U16, Access::rw, 0);
+      // TPDO: event timer; RPDO: deadline monitoring (CiA 301 4.2), ms without the RPDO → EMCY 0x8250
+      od_.add(comm, 5, "Event timer", U16, Access::rw, 0).after_write = [this] { rebuild_pdos(); };
       OdEntry& n = od_.add(map, 0, "Number of mapped objects", U8, Access::rw, 0);
       n.max = 8;
       n.on_write = [this, comm, map, tx](const std::vector<std::uint8_t>& d) -> std::uint32_t {
@@ -74,6 +74,11 @@ void DriveNode::build_od() {
       }
     }
   }
+  od_.add(0x6007, 0, "Abort connection option code", I16, Access::rw, 1).on_write =
+      [](const std::vector<std::uint8_t>& d) -> std::uint32_t {
+    const auto v = decode_le(d.data(), 2, true);  // 0 none, 1 fault, 2 disable voltage, 3 quick stop
+    return v >= 0 && v <= 3 ? 0 : sdo_abort::kInvalidValue;
+  };
   od_.add(0x603F, 0, "Error code", U16, Access::ro, 0, true);
   od_.add(0x6040, 0, "Controlword", U16, Access::rw, 0, true);
   od_.add(0x6041, 0, "Statusword", U16, Access::ro, 0, true);
@@ -130,7 +135,7 @@ void DriveNode::rebuild_pdos() {
       a.cfg.number = k + 1;
       a.cfg.transmit = tx != 0;
       a.cfg.transmission_type = static_cast<std::uint8_t>(od_.get(comm, 2));
-      a.cfg.event_timer_ms = tx ? static_cast<std::uint16_t>(od_.get(comm, 5)) : 0;
+      a.cfg.event_timer_ms = static_cast<std::uint16_t>(od_.get(comm, 5));
       a.cfg.entries.clear();
       for (int s = 1; s <= od_.get(map, 0); ++s) {
         PdoEntry e = entry_from_mapping(static_cast<std::uint32_t>(od_.get(map, static_cast<std::uint8_t>(s))));
@@ -139,6 +144,7 @@ void DriveNode::rebuild_pdos() {
       }
       if (a.cfg.entries.empty()) a.valid = false;
       a.last.clear();
+      if (!tx) a.last_ns = -1;  // RPDO deadline monitoring starts with the first RPDO
     }
   }
 }
@@ -153,6 +159,9 @@ void DriveNode::boot(std::int64_t wall_ns) {
   od_.set(0x1017, 0, hb);
   nmt_ = NmtState::preoperational;
   hb_wall_ = wall_ns;
+  last_sync_wall_ = -1;
+  rpdo_lost_ = sync_lost_ = false;
+  forced_controlword_ = -1;
   send(make_frame(kCobHeartbeat + id_, {0x00}));  // boot-up
 }
 
@@ -171,18 +180,46 @@ void DriveNode::on_frame(const CanFrame& f, std::int64_t wall_ns) {
     return;
   }
   if (nmt_ != NmtState::stopped && sdo_.on_frame(f, wall_ns)) return;
-  if (nmt_ != NmtState::operational) return;
+  if (nmt_ != NmtState::operational || rpdos_lost_) return;
   for (Active& r : rpdo_) {
     if (!r.valid || f.id != r.cob || f.ext || f.rtr) continue;
     std::int64_t v[8];
     if (!unpack_pdo(r.cfg.entries, f, v)) { ++c_.rpdo_malformed; return; }  // CiA 301: not processed (EMCY 0x8210)
     for (std::size_t k = 0; k < r.cfg.entries.size(); ++k) od_.set(r.cfg.entries[k].index, r.cfg.entries[k].sub, v[k]);
     ++c_.rpdos;
+    r.last_ns = plant_now_;
+    rpdo_lost_ = false;
     return;
   }
 }
 
-void DriveNode::actuate() {
+void DriveNode::connection_lost(std::uint16_t code) {
+  ++(code == emcy::kRpdoTimeout ? c_.rpdo_timeouts : c_.sync_timeouts);
+  ++c_.emcys;
+  // error register 0x11: generic + communication
+  send(make_frame(kCobEmcy + id_, {static_cast<std::uint8_t>(code), static_cast<std::uint8_t>(code >> 8), 0x11, 0, 0, 0, 0, 0}));
+  const sim::plant::DriveState s = plant_.drive(axis_).state();
+  if (s == sim::plant::DriveState::fault || s == sim::plant::DriveState::fault_reaction_active) return;  // already reacting
+  switch (od_.get(0x6007, 0)) {
+    case 1:  // fault signal: Fault reaction → Fault, 0x603F = code; cleared by the fault reset
+      plant_.inject_drive_fault(axis_, code);
+      last_error_ = code;  // this EMCY was the one for the new error code
+      break;
+    case 2: forced_controlword_ = 0x0000; break;  // disable voltage
+    case 3: forced_controlword_ = 0x0002; break;  // quick stop
+    default: break;
+  }
+}
+
+void DriveNode::actuate(std::int64_t wall_ns) {
+  if (!silent_) {
+    if (nmt_ == NmtState::operational && od_.get(0x1006, 0) != 0) last_sync_wall_ = wall_ns;
+    sync_lost_ = false;
+  }
+  if (forced_controlword_ >= 0) {  // taken once: the master must command the drive out of it again
+    od_.set(0x6040, 0, forced_controlword_);
+    forced_controlword_ = -1;
+  }
   sim::plant::RxPdo& rx = plant_.rxpdo(axis_);
   rx.controlword = static_cast<std::uint16_t>(od_.get(0x6040, 0));
   rx.target_torque = static_cast<std::int16_t>(od_.get(0x6071, 0));
@@ -200,6 +237,7 @@ void DriveNode::heartbeat(std::int64_t plant_ns, std::int64_t wall_ns) {
 }
 
 void DriveNode::publish(std::int64_t plant_ns, std::int64_t wall_ns) {
+  plant_now_ = plant_ns;
   const sim::plant::TxPdo& tx = plant_.txpdo(axis_);
   od_.set(0x6041, 0, tx.statusword);
   od_.set(0x6061, 0, tx.modes_of_operation_display);
@@ -243,11 +281,27 @@ void DriveNode::publish(std::int64_t plant_ns, std::int64_t wall_ns) {
       }
     }
   }
+  // RPDO deadline in plant time (SYNCs come, the RPDO does not); after the EMCY check above, which
+  // compares this step's 0x603F: the injected fault shows from the next step on.
+  if (nmt_ == NmtState::operational && !rpdo_lost_) {
+    for (const Active& r : rpdo_) {
+      if (r.valid && r.cfg.event_timer_ms && r.last_ns >= 0 && plant_ns - r.last_ns > std::int64_t{r.cfg.event_timer_ms} * 1'000'000) {
+        rpdo_lost_ = true;
+        connection_lost(emcy::kRpdoTimeout);
+        break;
+      }
+    }
+  }
   const std::int64_t hb = od_.get(0x1017, 0) * 1'000'000;
   if (hb > 0 && plant_ns - hb_plant_ >= hb) heartbeat(plant_ns, wall_ns);
 }
 
 void DriveNode::tick(std::int64_t wall_ns, bool syncs_running) {
+  if (nmt_ != NmtState::operational || od_.get(0x1006, 0) == 0) last_sync_wall_ = -1;  // disarmed
+  else if (last_sync_wall_ >= 0 && !sync_lost_ && wall_ns - last_sync_wall_ > sync_timeout_ns_) {
+    sync_lost_ = true;
+    connection_lost(emcy::kSyncLost);
+  }
   const std::int64_t hb = od_.get(0x1017, 0) * 1'000'000;
   if (hb > 0 && !syncs_running && wall_ns - hb_wall_ >= hb) heartbeat(hb_plant_, wall_ns);
   sdo_.poll(wall_ns);
@@ -256,7 +310,7 @@ void DriveNode::tick(std::int64_t wall_ns, bool syncs_running) {
 // ------------------------------------------------------------------------------------ DriveSim
 DriveSim::DriveSim(Transport& bus, DriveSimConfig config) : bus_(bus), cfg_(std::move(config)), plant_(cfg_.plant) {
   for (std::size_t i = 0; i < cfg_.nodes.size() && i < 3; ++i)
-    nodes_.push_back(std::make_unique<DriveNode>(bus_, cfg_.nodes[i], static_cast<int>(i), plant_));
+    nodes_.push_back(std::make_unique<DriveNode>(bus_, cfg_.nodes[i], static_cast<int>(i), plant_, cfg_.sync_timeout_ns));
   for (auto& n : nodes_) n->boot(0);
 }
 
@@ -270,7 +324,7 @@ std::size_t DriveSim::pump(std::int64_t wall_ns) {
     if (f.id == kCobSync && !f.rtr) {
       last_sync_wall_ = wall_ns;
       ++syncs_;
-      for (auto& n : nodes_) n->actuate();
+      for (auto& n : nodes_) n->actuate(wall_ns);
       const std::int64_t steps = cfg_.sync_period_ns / 125'000;
       for (std::int64_t k = 0; k < steps; ++k)
         if (plant_.step() != sim::plant::StepStatus::ok) ++failed_;
@@ -304,6 +358,7 @@ std::string DriveSim::summary_json() const {
     os << (i ? ", " : "") << "{\"id\": " << int(n.id()) << ", \"nmt\": \"" << to_string(n.nmt_state())
        << "\", \"rpdos\": " << c.rpdos << ", \"rpdo_malformed\": " << c.rpdo_malformed << ", \"tpdos\": " << c.tpdos
        << ", \"heartbeats\": " << c.heartbeats << ", \"emcys\": " << c.emcys
+       << ", \"rpdo_timeouts\": " << c.rpdo_timeouts << ", \"sync_timeouts\": " << c.sync_timeouts
        << ", \"sdo_requests\": " << n.sdo().stats().requests << ", \"sdo_aborts\": " << n.sdo().stats().aborts_sent
        << ", \"state\": \"" << sim::plant::to_string(plant_.drive(static_cast<int>(i)).state()) << "\"}";
   }

@@ -28,14 +28,14 @@ int usage(const std::string& why) {
                "deltaplc-drive-sim: %s\n"
                "usage: deltaplc-drive-sim --can IFACE [--nodes 1,2,3] [--sync-period 1ms] [--friction on|off] [--initial-joints A,B,C]\n"
                "                          [--inject T:silent:NODE] [--inject T:fault:NODE:CODE] [--inject T:talk:NODE]\n"
-               "                          [--json] [--write-eds FILE]\n",
+               "                          [--inject T:rpdo-lost:NODE] [--sync-timeout 200ms] [--json] [--write-eds FILE]\n",
                why.c_str());
   return 2;
 }
 
 struct Injection {
   std::int64_t t_ns;   // plant time
-  std::string kind;    // silent | talk | fault | clear
+  std::string kind;    // silent | talk | fault | clear | rpdo-lost
   std::size_t axis;
   unsigned code;
   bool done = false;
@@ -98,13 +98,15 @@ int main(int argc, char** argv) {
       Injection in{};
       if (p.size() < 3 || !parse_ns(p[0], in.t_ns)) return usage("--inject: '" + v + "' is not T:KIND:NODE[:CODE]");
       in.kind = p[1];
-      if (in.kind != "silent" && in.kind != "talk" && in.kind != "fault" && in.kind != "clear") return usage("--inject: unknown kind '" + in.kind + "'");
+      if (in.kind != "silent" && in.kind != "talk" && in.kind != "fault" && in.kind != "clear" && in.kind != "rpdo-lost") return usage("--inject: unknown kind '" + in.kind + "'");
       const long node = std::strtol(p[2].c_str(), nullptr, 10);
       in.axis = 99;
       for (std::size_t k = 0; k < cfg.nodes.size(); ++k) if (cfg.nodes[k] == node) in.axis = k;
       if (in.axis == 99) return usage("--inject: node " + p[2] + " is not one of --nodes");
       in.code = p.size() > 3 ? static_cast<unsigned>(std::strtoul(p[3].c_str(), nullptr, 0)) : 0x1000u;
       inject.push_back(in);
+    } else if (a == "--sync-timeout") {
+      if (!value(v) || !parse_ns(v, cfg.sync_timeout_ns) || cfg.sync_timeout_ns < 1'000'000) return usage("--sync-timeout must be a duration of at least 1ms");
     } else if (a == "--json") json = true;
     else if (a == "--write-eds") { if (!value(eds_out)) return usage("--write-eds needs a file"); }
     else if (a == "--help" || a == "-h") { usage("the simulated robot's drives on a CAN bus"); return 0; }
@@ -136,6 +138,7 @@ int main(int argc, char** argv) {
         in.done = true;
         if (in.kind == "silent") sim.node(in.axis).set_silent(true);
         else if (in.kind == "talk") sim.node(in.axis).set_silent(false);
+        else if (in.kind == "rpdo-lost") sim.node(in.axis).set_rpdos_lost(true);
         else if (in.kind == "fault") sim.plant().inject_drive_fault(static_cast<int>(in.axis), static_cast<std::uint16_t>(in.code));
         else sim.plant().clear_drive_fault_condition(static_cast<int>(in.axis));
         std::fprintf(stderr, "deltaplc-drive-sim: %s node %d at %.3f s\n", in.kind.c_str(), cfg.nodes[in.axis], sim.plant_ns() * 1e-9);

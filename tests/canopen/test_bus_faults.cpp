@@ -174,3 +174,24 @@ TEST(BusFault, GarbageBurstIsCountedAndTheRobotKeepsRunning) {
   EXPECT_GE(r.master().stats().malformed, 1000u);
   for (int d = 0; d < 3; ++d) EXPECT_EQ(r.master().node(d).comm_fault, 0);
 }
+
+TEST(BusFault, LostRpdoFaultsTheDriveItselfWithinItsDeadlineAndResetRecovers) {
+  BusRig r;
+  r.to_auto();
+  r.bus().set_wire_filter([](const canopen::CanFrame& f) { return f.id != 0x202; });  // RPDO1 of drive 2 lost
+  const std::int64_t t = r.time_to_error_stop(1 * kS);
+  ASSERT_GE(t, 0);
+  // The drive's deadline (0x1400:5 = 10 ms, plant time), its fault reaction, the TPDO to the PLC.
+  EXPECT_GE(t, 10 * kMs);
+  EXPECT_LE(t, 10 * kMs + 4 * kMs);
+  EXPECT_EQ(std::string(DeltaApplication::error_name(r.app.status().error_id)), "ErrDriveFault");
+  EXPECT_EQ(r.read("G_Drive2ErrorCode"), canopen::emcy::kRpdoTimeout);
+  EXPECT_EQ(r.master().node(1).last_emcy, canopen::emcy::kRpdoTimeout);
+  EXPECT_EQ(r.master().node(1).comm_fault, 0);  // the master still hears the drive
+  EXPECT_EQ(r.sim().plant().drive(1).state(), sim::plant::DriveState::fault);
+  EXPECT_EQ(r.nonzero_torque_in_error_stop, 0);
+  r.bus().set_wire_filter(nullptr);
+  r.rt->run_for(20 * kMs);
+  EXPECT_TRUE(r.reset());
+  EXPECT_EQ(r.sim().node(1).counters().rpdo_timeouts, 1u);
+}

@@ -528,3 +528,85 @@ TEST(Master, OverloadThatLosesTpdosFaultsWithCanOverrunAndRecovers) {
   cycle();
   for (int d = 0; d < 3; ++d) EXPECT_EQ(io.master().node(d).comm_fault, 0) << d;
 }
+
+// The drive's side of the communication supervision (CiA 301 RPDO deadline 0x1400:5, SYNC timeout
+// armed by 0x1006) and its reaction per 0x6007 (CiA 402 abort connection option code), written by
+// the master's SDO start-up like any other parameter.
+TEST(DriveSim, RpdoLossReactsPer6007AndTheFaultResets) {
+  using sim::plant::DriveState;
+  const DriveState expect[4] = {DriveState::operation_enabled, DriveState::fault, DriveState::switch_on_disabled,
+                                DriveState::quick_stop_active};
+  for (std::int16_t option = 0; option <= 3; ++option) {
+    MasterConfig cfg;
+    cfg.extra_steps.push_back(SdoStep{false, 0x6007, 0, option, 2});
+    System s(cfg);
+    ASSERT_TRUE(s.io.start()) << s.io.error();
+    EXPECT_EQ(s.sim.node(1).od().get(0x1400, 5), 10);    // the master's deadline, ms
+    EXPECT_EQ(s.sim.node(1).od().get(0x1006, 0), 1000);  // SYNC period, us
+    s.enable_all();
+    ASSERT_EQ(s.sim.plant().drive(1).state(), DriveState::operation_enabled);
+    s.bus.set_wire_filter([](const CanFrame& f) { return f.id != 0x202; });  // drive 2's RPDO1 lost
+    int n = 0;
+    while (s.sim.node(1).counters().rpdo_timeouts == 0 && n < 100) { s.cycle(); ++n; }
+    EXPECT_GE(n, 10) << option;  // the deadline, not earlier
+    EXPECT_LE(n, 12) << option;
+    s.cycle();
+    s.cycle();
+    EXPECT_EQ(s.io.master().node(1).last_emcy, emcy::kRpdoTimeout) << option;
+    EXPECT_EQ(s.sim.plant().drive(1).state(), expect[option]) << option << " " << sim::plant::to_string(s.sim.plant().drive(1).state());
+    EXPECT_EQ(s.sim.plant().drive(0).state(), DriveState::operation_enabled);  // the others unaffected
+    EXPECT_EQ(s.io.master().node(1).comm_fault, 0);  // its TPDOs keep coming: not a master-side fault
+    for (int k = 0; k < 30; ++k) s.cycle();
+    EXPECT_EQ(s.sim.node(1).counters().rpdo_timeouts, 1u) << "one reaction per loss";
+    if (option == 1) {
+      EXPECT_EQ(s.statusword(1) & 0x4F, 0x08);
+      EXPECT_EQ(s.error_code(1), emcy::kRpdoTimeout);
+      s.bus.set_wire_filter(nullptr);
+      s.controlword(1, 0x80);  // fault reset edge
+      for (int k = 0; k < 5; ++k) s.cycle();
+      EXPECT_EQ(s.statusword(1) & 0x4F, 0x40);  // switch on disabled
+      EXPECT_EQ(s.io.master().node(1).last_emcy, 0x0000);  // error reset
+    }
+  }
+}
+
+TEST(Master, DriveWithoutTheOptionalSupervisionObjectsIsConfiguredWithoutThem) {
+  System s;
+  // Node 2 as an older CiA 301 drive: no 0x1006, no RPDO deadline (sub 5 of 0x1400).
+  s.sim.node(1).od().find(0x1006, 0)->on_write = [](const std::vector<std::uint8_t>&) { return sdo_abort::kNoObject; };
+  s.sim.node(1).od().find(0x1400, 5)->on_write = [](const std::vector<std::uint8_t>&) { return sdo_abort::kNoSubindex; };
+  ASSERT_TRUE(s.io.start()) << s.io.error();
+  EXPECT_EQ(s.io.master().node(1).skipped_optional, 2u);
+  EXPECT_EQ(s.io.master().node(0).skipped_optional, 0u);
+  EXPECT_EQ(s.sim.node(1).od().get(0x1400, 5), 0);
+  EXPECT_EQ(s.sim.node(0).od().get(0x1400, 5), 10);
+  // Another refusal of the same objects is still a start-up error.
+  System t;
+  t.sim.node(2).od().find(0x1006, 0)->on_write = [](const std::vector<std::uint8_t>&) { return sdo_abort::kInvalidValue; };
+  EXPECT_FALSE(t.io.start());
+  EXPECT_NE(t.io.error().find("node 3: SDO abort 0x06090030"), std::string::npos) << t.io.error();
+}
+
+TEST(DriveSim, SyncLossAfterItsTimeoutFaultsEveryDriveOnlyWhenArmed) {
+  for (bool armed : {true, false}) {
+    System s;
+    ASSERT_TRUE(s.io.start());
+    s.enable_all();  // the drive simulator's wall clock is 0 at every SYNC here
+    if (!armed)
+      for (int d = 0; d < 3; ++d) s.sim.node(d).od().set(0x1006, 0, 0);
+    s.sim.tick(190'000'000);  // the master stopped: no SYNC for 190 ms (timeout 200 ms)
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, 0u);
+    s.sim.tick(210'000'000);
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, armed ? 1u : 0u) << d;
+    s.sim.tick(400'000'000);
+    s.io.master().poll(0);
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, armed ? 1u : 0u) << d;
+      EXPECT_EQ(s.io.master().node(d).last_emcy, armed ? emcy::kSyncLost : 0) << d;
+    }
+    s.cycle();  // SYNC again: the fault reaction (0x6007 = 1) before any new torque is applied
+    s.cycle();
+    for (int d = 0; d < 3; ++d)
+      EXPECT_EQ(s.sim.plant().drive(d).state(), armed ? sim::plant::DriveState::fault : sim::plant::DriveState::operation_enabled) << d;
+  }
+}

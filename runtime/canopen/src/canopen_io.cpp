@@ -93,6 +93,7 @@ std::string CanopenIo::summary_json() const {
     os << (i ? ", " : "") << "{\"id\": " << int(s.id) << ", \"phase\": \"" << to_string(s.phase)
        << "\", \"nmt\": \"" << to_string(s.nmt) << "\", \"mode_confirmed\": " << (s.mode_confirmed ? "true" : "false")
        << ", \"comm_fault\": " << s.comm_fault << ", \"comm_faults_raised\": " << s.comm_faults_raised
+       << ", \"skipped_optional\": " << s.skipped_optional
        << ", \"emcy_count\": " << s.emcy_count << ", \"last_emcy\": " << s.last_emcy
        << ", \"tpdo_received\": " << s.tpdo_received << ", \"tpdo_malformed\": " << s.tpdo_malformed
        << ", \"heartbeats\": " << s.heartbeats << ", \"bootups\": " << s.bootups << "}";

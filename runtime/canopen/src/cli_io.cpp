@@ -56,6 +56,7 @@ class SocketCanBusIo final : public BusIo {
   runtime::SimulatedPlant* clock() override { return &io_; }
   void start(bool simulated) override {
     io_.set_lockstep_wait(wait_for(opt_, simulated));
+    io_.master().set_announce_cycle_period(!simulated || opt_.sync_bcm);  // a periodic SYNC the drives may supervise
     if (!io_.start()) throw std::runtime_error("--io socketcan:" + can_.interface_name() + ": drive start-up failed: " + io_.error());
     if (opt_.sync_bcm) can_.start_bcm_sync(io_.master().config().sync_period_ns);
   }
@@ -86,7 +87,7 @@ class InProcessBusIo final : public BusIo {
   runtime::SimulatedPlant* clock() override { return &io_; }
   void start(bool simulated) override {
     io_.set_lockstep_wait(wait_for(opt_, true) > 0 ? wait_for(opt_, true) : 200'000'000);
-    (void)simulated;
+    io_.master().set_announce_cycle_period(!simulated);
     if (!io_.start()) throw std::runtime_error("--io canopen-sim: drive start-up failed: " + io_.error());
   }
   void set_estop_pressed(bool p) override { io_.set_estop_pressed(p); }

@@ -99,6 +99,7 @@ Master::Master(Transport& bus, MasterConfig config) : bus_(bus), cfg_(std::move(
 std::vector<SdoStep> Master::startup_steps() const {
   std::vector<SdoStep> s;
   s.push_back({false, 0x1017, 0, cfg_.heartbeat_producer_ms, 2});
+  s.push_back({false, 0x1006, 0, cfg_.announce_cycle_period ? cfg_.sync_period_ns / 1000 : 0, 4, true});  // cycle period, us
   if (cfg_.check_scaling)
     for (const SdoStep& c : scaling_checks()) s.push_back(c);
   for (int tx = 0; tx < 2; ++tx) {
@@ -121,6 +122,7 @@ std::vector<SdoStep> Master::startup_steps() const {
       s.push_back({false, map, 0, static_cast<std::int64_t>(p->entries.size()), 1});
       s.push_back({false, comm, 2, p->transmission_type, 1});
       if (tx && p->event_timer_ms) s.push_back({false, comm, 5, p->event_timer_ms, 2});
+      if (!tx && p->synchronous() && cfg_.rpdo_deadline_ms) s.push_back({false, comm, 5, cfg_.rpdo_deadline_ms, 2, true});
       s.push_back({false, comm, 1, cob_base, 4});
     }
   }
@@ -139,6 +141,7 @@ void Master::begin_config(Node& n, std::int64_t now) {
   n.st.phase = NodePhase::configuring;
   n.st.mode_confirmed = false;
   n.st.startup_error.clear();
+  n.st.skipped_optional = 0;
   n.sdo.clear();
   n.started_ns = now;
   n.last_modes = 10;
@@ -167,7 +170,12 @@ void Master::run_sdo(Node& n, std::int64_t now) {
   if (c.busy()) return;
   char where[96];
   if (n.st.phase == NodePhase::configuring) {
-    if (c.status() == SdoStatus::aborted) {
+    if (c.status() == SdoStatus::aborted && n.steps[n.step].optional &&
+        (c.abort_code() == sdo_abort::kNoObject || c.abort_code() == sdo_abort::kNoSubindex)) {
+      ++n.st.skipped_optional;  // the drive has no such object: configured without it
+      ++n.step;
+      c.clear();
+    } else if (c.status() == SdoStatus::aborted) {
       const SdoStep& s = n.steps[n.step];
       std::snprintf(where, sizeof where, "SDO abort 0x%08X (%s) at 0x%04X:%02X", c.abort_code(),
                     sdo_abort_text(c.abort_code()), s.index, s.sub);

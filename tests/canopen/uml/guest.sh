@@ -49,6 +49,25 @@ scenario_drivefault() {
   timed "$RT" --io socketcan:vcan0 --run-for 1.3s --auto --json > "$D/rt.json" 2> "$D/rt.err"
   sim_stop
 }
+# Drive 2's RPDO lost from 1.2 s on (everything else arrives): the drive faults itself after its
+# deadline (0x1400:5, written by the master) per 0x6007, the PLC sees the drive fault.
+scenario_rpdoloss() {
+  sim_start --inject 1.2s:rpdo-lost:2
+  timed "$RT" --io socketcan:vcan0 --run-for 1.4s --auto --json > "$D/rt.json" 2> "$D/rt.err"
+  sim_stop
+}
+# The master dies (SIGKILL, no controlled stop) while the robot homes on the real-time clock: SYNC
+# stops, every drive detects it after its SYNC timeout (0x1006, announced by the master on the
+# real-time clock only) and reacts per 0x6007 (EMCY 0x8100).
+scenario_masterloss() {
+  capture_start "$D/candump.log"
+  sim_start
+  "$RT" --io socketcan:vcan0 --clock realtime --run-for 60s --auto > /dev/null 2> "$D/rt.err" & RTP=$!
+  sleep 3; kill -KILL $RTP; wait $RTP; echo "$? 0" > "$D/rc"
+  sleep 1
+  sim_stop
+  capture_stop
+}
 # Garbage from before the start-up to the end: an unknown COB-ID and TPDO1 of node 1 with DLC 3.
 scenario_garbage() {
   sim_start

@@ -15,7 +15,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
-ALL = "robot,heartbeat,drivefault,garbage,linkdown,pymaster,pyslaves"
+ALL = "robot,heartbeat,drivefault,rpdoloss,masterloss,garbage,linkdown,pymaster,pyslaves"
 FAILS = []
 
 
@@ -85,6 +85,8 @@ def check_robot(d):
     if sim:
         check(sim["syncs"] == bus["syncs"], f"the drive simulator saw every SYNC ({sim['syncs']} of {bus['syncs']})")
         check(sim["transport"]["rx_dropped"] == 0, "the drive simulator dropped nothing")
+        check(all(n["rpdo_timeouts"] == 0 and n["sync_timeouts"] == 0 for n in sim["nodes"]),
+              "no drive saw a communication loss (lock-stepped SYNC: 0x1006 = 0, no SYNC timeout)")
     frames = capture(os.path.join(d, "candump.log"))
     drops = open(os.path.join(d, "candump.log.err")).read() if os.path.exists(os.path.join(d, "candump.log.err")) else ""
     check("DROPCOUNT" not in drops and "DROPCOUNT" not in open(os.path.join(d, "candump.log")).read(), "candump lost no frame")
@@ -152,6 +154,38 @@ def check_drivefault(d):
     t = first_error_t(a)
     check(t is not None and 1.2 <= t <= 1.2 + 0.005, f"error stop within 5 ms of the drive fault at 1.2 s (at {t} s)")
     check(n1["emcy_count"] >= 1, f"EMCY received ({n1['emcy_count']})")
+
+
+def check_rpdoloss(d):
+    a = rt_summary(d, "rpdoloss")
+    if a is None:
+        return
+    n2 = a["bus"]["nodes"][1]
+    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"GroupErrorStop, ErrDriveFault ({a['group_state']}, {a['error_id']})")
+    check(n2["last_emcy"] == 0x8250 and n2["comm_fault"] == 0, f"drive 2 faulted itself: EMCY 0x8250 RPDO timeout, no master-side fault ({n2['last_emcy']:#x}, {n2['comm_fault']:#x})")
+    t = first_error_t(a)
+    check(t is not None and 1.2 + 0.010 <= t <= 1.2 + 0.010 + 0.005, f"error stop within the 10 ms RPDO deadline (+ 5 ms) of the loss at 1.2 s (at {t} s)")
+    sim = load(os.path.join(d, "sim.json"))
+    if sim:
+        check([n["rpdo_timeouts"] for n in sim["nodes"]] == [0, 1, 0], f"only drive 2 detected the loss ({[n['rpdo_timeouts'] for n in sim['nodes']]})")
+
+
+def check_masterloss(d):
+    rc, _ = rc_of(d)
+    print(f"masterloss: runtime exit {rc} (SIGKILL)", flush=True)
+    check(rc == 137, f"the runtime was killed (exit {rc})")
+    sim = load(os.path.join(d, "sim.json"))
+    if sim:
+        check(sim["syncs"] > 100 and all(n["sync_timeouts"] == 1 and n["nmt"] == "operational" for n in sim["nodes"]),
+              f"every drive detected the SYNC loss once ({[n['sync_timeouts'] for n in sim['nodes']]}, {sim['syncs']} SYNCs)")
+    frames = capture(os.path.join(d, "candump.log"))
+    syncs = [f[0] for f in frames if f[1] == 0x080]
+    emcy = {f[1]: f[0] for f in frames if f[1] in (0x081, 0x082, 0x083) and f[4].upper().startswith("008111")}
+    check(bool(syncs) and sorted(emcy) == [0x081, 0x082, 0x083], f"EMCY 0x8100 (error register 0x11) from all three drives ({sorted(hex(i) for i in emcy)})")
+    if syncs and emcy:
+        late = [round(t - syncs[-1], 3) for t in emcy.values()]
+        # the drive simulator's timeout (200 ms) after the last SYNC, its 5 ms poll, a VM's stalls
+        check(all(0.2 <= x <= 0.45 for x in late), f"EMCYs 200 ms after the last SYNC (after {late} s)")
 
 
 def check_garbage(d):

@@ -41,6 +41,9 @@ struct SdoStep {
   std::uint8_t sub = 0;
   std::int64_t value = 0;
   std::size_t size = 0;
+  /// Optional in CiA 301 (0x1006, the RPDO deadline 0x1400:5 of 4.2): a drive without the object
+  /// (abort 0x06020000 / 0x06090011) is configured without it, counted in skipped_optional.
+  bool optional = false;
 };
 
 struct MasterConfig {
@@ -50,6 +53,13 @@ struct MasterConfig {
   std::uint16_t heartbeat_producer_ms = 50;        ///< written to each node's 0x1017
   std::int64_t heartbeat_timeout_ns = 200'000'000; ///< consumer: no heartbeat this long → 0x8130
   int tpdo_missing_limit = 10;                     ///< consecutive cycles without the sync TPDOs → 0x8100
+  /// The drives' side of the supervision: 0x1006 = the SYNC period (arms their SYNC timeout) and
+  /// the synchronous RPDOs' deadline 0x1400:5 (ms, 0 = none); on a loss the drive reacts per its
+  /// 0x6007 abort connection option code (EMCY 0x8100 / 0x8250, default: Fault).
+  std::uint16_t rpdo_deadline_ms = 10;
+  /// false: 0x1006 = 0 — the SYNC is lock-stepped to a simulated clock, it has no wall-clock period
+  /// a drive could time out on (a stalled host would fault it).
+  bool announce_cycle_period = true;
   std::int64_t sdo_timeout_ns = 500'000'000;  // generous: a loaded host stalls a VM for 100 ms
   std::int64_t mode_check_timeout_ns = 1'000'000'000;  ///< 0x6061 must show 10 within this after NMT start
   std::vector<PdoConfig> tpdos;                    ///< compact_tpdos() (derive_velocity) or full_tpdos()
@@ -89,6 +99,7 @@ struct NodeStatus {
   std::uint64_t tpdo_received = 0, tpdo_malformed = 0, heartbeats = 0, bootups = 0;
   int missed_cycles = 0;               ///< consecutive cycles without this node's sync TPDOs
   std::uint64_t comm_faults_raised = 0;
+  std::uint64_t skipped_optional = 0;  ///< optional start-up objects the drive does not have
   std::int64_t inputs[kInputCount] = {};
 };
 
@@ -128,6 +139,8 @@ class Master {
   const MasterConfig& config() const { return cfg_; }
   /// Switch the SYNC source (CAN_BCM started/stopped by the caller).
   void set_sync_from_task(bool on) { cfg_.sync_from_task = on; }
+  /// Before start(): whether 0x1006 tells the drives the SYNC period (see announce_cycle_period).
+  void set_announce_cycle_period(bool on) { cfg_.announce_cycle_period = on; }
   Transport& bus() { return bus_; }
   /// NMT command to one node (0: all).
   void nmt(NmtCommand c, std::uint8_t node);

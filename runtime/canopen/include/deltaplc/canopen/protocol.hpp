@@ -57,6 +57,8 @@ inline constexpr std::uint16_t kHeartbeat = 0x8130;      // life guard / heartbe
 inline constexpr std::uint16_t kBusOff = 0x8140;         // interface down / bus off
 inline constexpr std::uint16_t kPdoLength = 0x8210;      // PDO not processed due to length error
 inline constexpr std::uint16_t kParameter = 0x6320;      // a parameter the drive refused (start-up)
+inline constexpr std::uint16_t kRpdoTimeout = 0x8250;    // drive: RPDO deadline (0x1400:5) expired
+inline constexpr std::uint16_t kSyncLost = 0x8100;       // drive: no SYNC (0x1006 set) for its SYNC timeout
 }  // namespace emcy
 
 }  // namespace deltaplc::canopen

@@ -28,26 +28,35 @@ struct DriveSimConfig {
   std::vector<std::uint8_t> nodes{1, 2, 3};     ///< node ID of axis 0, 1, 2
   std::int64_t sync_period_ns = 1'000'000;      ///< plant time per SYNC
   sim::plant::PlantConfig plant = sim::plant::plant_config(sim::plant::ParameterSet::robot, true);
+  /// SYNC loss (active once 0x1006 is set and a SYNC came while operational): wall time since the
+  /// last SYNC. A real drive allows a few periods; the simulator on a shared host allows for stalls.
+  std::int64_t sync_timeout_ns = 200'000'000;
 };
 
 struct NodeCounters {
   std::uint64_t syncs = 0, rpdos = 0, rpdo_malformed = 0, tpdos = 0, heartbeats = 0, emcys = 0, nmt = 0;
+  std::uint64_t rpdo_timeouts = 0, sync_timeouts = 0;  ///< communication losses detected (0x6007 reaction)
 };
 
 /// One CiA 402 drive node (axis of the shared plant).
 class DriveNode {
  public:
-  DriveNode(canopen::Transport& bus, std::uint8_t id, int axis, sim::plant::Plant& plant);
+  DriveNode(canopen::Transport& bus, std::uint8_t id, int axis, sim::plant::Plant& plant,
+            std::int64_t sync_timeout_ns = 200'000'000);
   void on_frame(const canopen::CanFrame& f, std::int64_t wall_ns);
   /// At a SYNC, before the plant step: the RPDO values (and 0x6060) to the drive.
-  void actuate();
-  /// After the step: the drive's TxPDO into the OD, EMCY on an error-code change, TPDOs.
+  void actuate(std::int64_t wall_ns = 0);
+  /// After the step: the drive's TxPDO into the OD, EMCY on an error-code change, the RPDO
+  /// deadline check, TPDOs.
   void publish(std::int64_t plant_ns, std::int64_t wall_ns);
+  /// Heartbeats when no SYNC comes, the SYNC timeout, the SDO server's timeout.
   void tick(std::int64_t wall_ns, bool syncs_running);
   void boot(std::int64_t wall_ns);  ///< power-on / reset communication: defaults, boot-up message
   /// Unplugged: neither receives nor sends (the drive keeps its last commands).
   void set_silent(bool s) { silent_ = s; sdo_.set_silent(s); }
   bool silent() const { return silent_; }
+  /// Its RPDOs are lost (a wrong COB-ID, a filter): everything else still arrives.
+  void set_rpdos_lost(bool lost) { rpdos_lost_ = lost; }
 
   canopen::ObjectDictionary& od() { return od_; }
   canopen::NmtState nmt_state() const { return nmt_; }
@@ -62,6 +71,8 @@ class DriveNode {
   struct Active { canopen::PdoConfig cfg; std::uint32_t cob = 0; bool valid = false; std::vector<std::uint8_t> last; std::int64_t last_ns = -1; };
   void rebuild_pdos();
   std::uint32_t check_mapping_entry(bool transmit, std::uint32_t v) const;
+  /// Communication loss (RPDO deadline, SYNC timeout): EMCY, then the reaction of 0x6007.
+  void connection_lost(std::uint16_t code);
 
   canopen::Transport& bus_;
   std::uint8_t id_;
@@ -71,11 +82,16 @@ class DriveNode {
   canopen::SdoServer sdo_;
   canopen::NmtState nmt_ = canopen::NmtState::preoperational;
   Active tpdo_[4], rpdo_[4];
-  bool silent_ = false;
+  bool silent_ = false, rpdos_lost_ = false;
   std::uint16_t last_error_ = 0;
   std::int64_t hb_plant_ = 0, hb_wall_ = 0;
   std::uint64_t sync_count_ = 0;
   NodeCounters c_;
+  std::int64_t sync_timeout_ns_;
+  std::int64_t plant_now_ = 0;         // plant time of the last publish (RPDO reception stamps)
+  std::int64_t last_sync_wall_ = -1;   // -1: SYNC monitoring not armed
+  bool rpdo_lost_ = false, sync_lost_ = false;  // one reaction per loss, re-armed by the next frame
+  int forced_controlword_ = -1;        // 0x6007 = 2 / 3: the command taken at the next SYNC
 };
 
 class DriveSim {
