@@ -108,8 +108,10 @@ def check_robot(d):
     # cycle (RPDOs + SYNC without a read in between).
     for k, i in enumerate(syncs[:-2]):
         end = syncs[k + 1]
-        got = [f[1] for f in frames[i + 1:end] if f[1] in want]
-        if sorted(got) != sorted(want):
+        got = {f[1] for f in frames[i + 1:end] if f[1] in want}
+        # a drive missing; not: two answers in one interval (the late one of a lock-step timeout
+        # and the next, which the count per COB-ID below still checks)
+        if got != want:
             unanswered += 1
     counts = {i: sum(1 for f in frames if f[1] == i) for i in want}
     check(all(c == len(syncs) for c in counts.values()), f"every SYNC answered by TPDO1 of all three drives ({counts}, {len(syncs)} SYNCs)")
