@@ -211,6 +211,13 @@ void DriveNode::connection_lost(std::uint16_t code) {
   }
 }
 
+void DriveNode::overrun() {
+  if (nmt_ == NmtState::stopped) return;  // EMCY is not sent while stopped
+  ++c_.overruns;
+  ++c_.emcys;
+  send(make_frame(kCobEmcy + id_, {static_cast<std::uint8_t>(emcy::kCanOverrun), static_cast<std::uint8_t>(emcy::kCanOverrun >> 8), 0x11, 0, 0, 0, 0, 0}));
+}
+
 void DriveNode::actuate(std::int64_t wall_ns) {
   if (!silent_) {
     if (nmt_ == NmtState::operational && od_.get(0x1006, 0) != 0) last_sync_wall_ = wall_ns;
@@ -339,6 +346,13 @@ std::size_t DriveSim::pump(std::int64_t wall_ns) {
     }
     if (!mine) ++unknown_;
   }
+  if (handled) {  // SocketCAN reports the drops with the frames read: the count is current now
+    const std::uint64_t drops = bus_.stats().rx_dropped;
+    if (drops > drops_seen_ && !overrun_episode_)
+      for (auto& n : nodes_) n->overrun();
+    overrun_episode_ = drops > drops_seen_;
+    drops_seen_ = drops;
+  }
   return handled;
 }
 
@@ -358,7 +372,7 @@ std::string DriveSim::summary_json() const {
     os << (i ? ", " : "") << "{\"id\": " << int(n.id()) << ", \"nmt\": \"" << to_string(n.nmt_state())
        << "\", \"rpdos\": " << c.rpdos << ", \"rpdo_malformed\": " << c.rpdo_malformed << ", \"tpdos\": " << c.tpdos
        << ", \"heartbeats\": " << c.heartbeats << ", \"emcys\": " << c.emcys
-       << ", \"rpdo_timeouts\": " << c.rpdo_timeouts << ", \"sync_timeouts\": " << c.sync_timeouts
+       << ", \"rpdo_timeouts\": " << c.rpdo_timeouts << ", \"sync_timeouts\": " << c.sync_timeouts << ", \"overruns\": " << c.overruns
        << ", \"sdo_requests\": " << n.sdo().stats().requests << ", \"sdo_aborts\": " << n.sdo().stats().aborts_sent
        << ", \"state\": \"" << sim::plant::to_string(plant_.drive(static_cast<int>(i)).state()) << "\"}";
   }

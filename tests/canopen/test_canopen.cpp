@@ -610,3 +610,38 @@ TEST(DriveSim, SyncLossAfterItsTimeoutFaultsEveryDriveOnlyWhenArmed) {
       EXPECT_EQ(s.sim.plant().drive(d).state(), armed ? sim::plant::DriveState::fault : sim::plant::DriveState::operation_enabled) << d;
   }
 }
+
+TEST(DriveSim, ReceiveQueueOverflowIsReportedByEmcy8110OncePerEpisode) {
+  // Overload seen from the drives: their receive queue overflows (frames lost, SO_RXQ_OVFL on a
+  // real socket); each drive sends EMCY 0x8110 once per episode — a warning, the robot runs on.
+  InProcessBus bus;
+  auto m = bus.attach(), s = bus.attach(64), flood = bus.attach();
+  drive_sim::DriveSim sim{*s};
+  bool flooding = false;
+  m->set_wait_hook([&] {
+    if (flooding)
+      for (int j = 0; j < 100; ++j) flood->send(make_frame(0x7E0, {0, 0, 0, 0, 0, 0, 0, 0}));
+    sim.pump(0);
+  });
+  CanopenIoOptions o;
+  o.lockstep_wait_ns = 20'000'000;
+  CanopenIo io(*m, o);
+  runtime::IoImage image{97, 48, 0};
+  auto cycle = [&] { io.read_inputs(image); io.write_outputs(image); io.advance(1'000'000); };
+  ASSERT_TRUE(io.start());
+  for (int k = 0; k < 20; ++k) cycle();
+  for (int d = 0; d < 3; ++d) ASSERT_EQ(sim.node(d).counters().overruns, 0u);
+  for (int episode = 1; episode <= 2; ++episode) {
+    flooding = true;
+    for (int k = 0; k < 20; ++k) cycle();
+    flooding = false;
+    for (int k = 0; k < 5; ++k) cycle();
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_EQ(sim.node(d).counters().overruns, static_cast<std::uint64_t>(episode)) << d;
+      EXPECT_EQ(io.master().node(d).last_emcy, emcy::kCanOverrun) << d;
+      EXPECT_EQ(io.master().node(d).comm_fault, 0) << d;  // its RPDOs and SYNC came first: no loss
+    }
+  }
+  EXPECT_GT(s->stats().rx_dropped, 0u);
+  EXPECT_EQ(m->stats().rx_dropped, 0u);
+}

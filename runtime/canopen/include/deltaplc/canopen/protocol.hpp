@@ -52,7 +52,7 @@ inline constexpr std::uint32_t kDeviceState = 0x08000022;       // not possible 
 // reach the PLC as 0x603F with a Fault statusword (runtime/canopen/README.md).
 namespace emcy {
 inline constexpr std::uint16_t kCommunication = 0x8100;  // synchronous TPDO missing
-inline constexpr std::uint16_t kCanOverrun = 0x8110;     // received frames lost (queue overflow)
+inline constexpr std::uint16_t kCanOverrun = 0x8110;     // received frames lost (queue overflow); drives send it too
 inline constexpr std::uint16_t kHeartbeat = 0x8130;      // life guard / heartbeat error
 inline constexpr std::uint16_t kBusOff = 0x8140;         // interface down / bus off
 inline constexpr std::uint16_t kPdoLength = 0x8210;      // PDO not processed due to length error

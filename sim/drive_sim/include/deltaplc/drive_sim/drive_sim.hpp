@@ -36,6 +36,7 @@ struct DriveSimConfig {
 struct NodeCounters {
   std::uint64_t syncs = 0, rpdos = 0, rpdo_malformed = 0, tpdos = 0, heartbeats = 0, emcys = 0, nmt = 0;
   std::uint64_t rpdo_timeouts = 0, sync_timeouts = 0;  ///< communication losses detected (0x6007 reaction)
+  std::uint64_t overruns = 0;  ///< receive-queue overflows (bus overload) reported by EMCY 0x8110
 };
 
 /// One CiA 402 drive node (axis of the shared plant).
@@ -52,6 +53,8 @@ class DriveNode {
   /// Heartbeats when no SYNC comes, the SYNC timeout, the SDO server's timeout.
   void tick(std::int64_t wall_ns, bool syncs_running);
   void boot(std::int64_t wall_ns);  ///< power-on / reset communication: defaults, boot-up message
+  /// Frames were lost from the receive queue (overload): EMCY 0x8110, a warning (no 0x6007 reaction).
+  void overrun();
   /// Unplugged: neither receives nor sends (the drive keeps its last commands).
   void set_silent(bool s) { silent_ = s; sdo_.set_silent(s); }
   bool silent() const { return silent_; }
@@ -118,6 +121,8 @@ class DriveSim {
   sim::plant::Plant plant_;
   std::vector<std::unique_ptr<DriveNode>> nodes_;
   std::uint64_t syncs_ = 0, failed_ = 0, unknown_ = 0;
+  std::uint64_t drops_seen_ = 0;  // the transport's rx_dropped at the last pump
+  bool overrun_episode_ = false;  // frames lost at the last pump too: one EMCY per overload episode
   std::int64_t plant_ns_ = 0, last_sync_wall_ = -1;
 };
 
