@@ -494,39 +494,51 @@ TEST(Eds, CommittedFileIsTheSimulatorsObjectDictionary) {
   EXPECT_NE(eds.find("DefaultValue=$NODEID+0x80000180"), std::string::npos);
 }
 
+// The master and the drive simulator with a third node flooding the bus (100 frames of flood_id per
+// cycle, from the master's wait hook, ahead of the drives' answers); small queues overflow.
+struct FloodRig {
+  InProcessBus bus;
+  std::unique_ptr<InProcessEndpoint> m, s, flood;
+  drive_sim::DriveSim sim;
+  CanopenIo io;
+  runtime::IoImage image{97, 48, 0};
+  bool flooding = false;
+  FloodRig(std::size_t master_queue, std::size_t drive_queue, std::uint32_t flood_id)
+      : m(bus.attach(master_queue)), s(bus.attach(drive_queue)), flood(bus.attach()), sim(*s), io(*m, options()) {
+    m->set_wait_hook([this, flood_id] {
+      if (flooding)
+        for (int j = 0; j < 100; ++j) flood->send(make_frame(flood_id, {0, 0, 0, 0, 0, 0, 0, 0}));
+      sim.pump(0);
+    });
+  }
+  static CanopenIoOptions options() {
+    CanopenIoOptions o;
+    o.lockstep_wait_ns = 20'000'000;
+    return o;
+  }
+  void cycle() { io.read_inputs(image); io.write_outputs(image); io.advance(1'000'000); }
+};
+
 TEST(Master, OverloadThatLosesTpdosFaultsWithCanOverrunAndRecovers) {
   // A saturated bus: more frames arrive than the master's receive queue holds, ahead of the drives'
   // answers, so TPDOs are lost (counted as dropped) — after tpdo_missing_limit cycles: 0x8110.
-  InProcessBus bus;
-  auto m = bus.attach(64), s = bus.attach(), flood = bus.attach();
-  drive_sim::DriveSim sim{*s};
-  bool flooding = false;
-  m->set_wait_hook([&] {
-    if (flooding)
-      for (int j = 0; j < 100; ++j) flood->send(make_frame(0x001, {0, 0, 0, 0, 0, 0, 0, 0}));
-    sim.pump(0);
-  });
-  CanopenIoOptions o;
-  o.lockstep_wait_ns = 20'000'000;
-  CanopenIo io(*m, o);
-  runtime::IoImage image{97, 48, 0};
-  auto cycle = [&] { io.read_inputs(image); io.write_outputs(image); io.advance(1'000'000); };
-  ASSERT_TRUE(io.start());
-  for (int k = 0; k < 20; ++k) cycle();
-  ASSERT_EQ(io.master().node(0).comm_fault, 0);
-  flooding = true;
+  FloodRig r(64, 4096, 0x001);
+  ASSERT_TRUE(r.io.start());
+  for (int k = 0; k < 20; ++k) r.cycle();
+  ASSERT_EQ(r.io.master().node(0).comm_fault, 0);
+  r.flooding = true;
   int n = 0;
-  while (io.master().node(0).comm_fault == 0 && n < 50) { cycle(); ++n; }
-  EXPECT_LE(n, o.master.tpdo_missing_limit + 2);
-  EXPECT_EQ(io.master().node(0).comm_fault, emcy::kCanOverrun);
-  EXPECT_GT(m->stats().rx_dropped, 0u);
-  io.read_inputs(image);
-  EXPECT_EQ(image.data(runtime::IoArea::Input)[0], 0x08);  // reads as Fault
-  flooding = false;
-  for (int k = 0; k < 5; ++k) cycle();
-  for (int d = 0; d < 3; ++d) image.data(runtime::IoArea::Output)[16 * d] = 0x80;  // fault reset edge
-  cycle();
-  for (int d = 0; d < 3; ++d) EXPECT_EQ(io.master().node(d).comm_fault, 0) << d;
+  while (r.io.master().node(0).comm_fault == 0 && n < 50) { r.cycle(); ++n; }
+  EXPECT_LE(n, r.io.master().config().tpdo_missing_limit + 2);
+  EXPECT_EQ(r.io.master().node(0).comm_fault, emcy::kCanOverrun);
+  EXPECT_GT(r.m->stats().rx_dropped, 0u);
+  r.io.read_inputs(r.image);
+  EXPECT_EQ(r.image.data(runtime::IoArea::Input)[0], 0x08);  // reads as Fault
+  r.flooding = false;
+  for (int k = 0; k < 5; ++k) r.cycle();
+  for (int d = 0; d < 3; ++d) r.image.data(runtime::IoArea::Output)[16 * d] = 0x80;  // fault reset edge
+  r.cycle();
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(r.io.master().node(d).comm_fault, 0) << d;
 }
 
 // The drive's side of the communication supervision (CiA 301 RPDO deadline 0x1400:5, SYNC timeout
@@ -614,34 +626,21 @@ TEST(DriveSim, SyncLossAfterItsTimeoutFaultsEveryDriveOnlyWhenArmed) {
 TEST(DriveSim, ReceiveQueueOverflowIsReportedByEmcy8110OncePerEpisode) {
   // Overload seen from the drives: their receive queue overflows (frames lost, SO_RXQ_OVFL on a
   // real socket); each drive sends EMCY 0x8110 once per episode — a warning, the robot runs on.
-  InProcessBus bus;
-  auto m = bus.attach(), s = bus.attach(64), flood = bus.attach();
-  drive_sim::DriveSim sim{*s};
-  bool flooding = false;
-  m->set_wait_hook([&] {
-    if (flooding)
-      for (int j = 0; j < 100; ++j) flood->send(make_frame(0x7E0, {0, 0, 0, 0, 0, 0, 0, 0}));
-    sim.pump(0);
-  });
-  CanopenIoOptions o;
-  o.lockstep_wait_ns = 20'000'000;
-  CanopenIo io(*m, o);
-  runtime::IoImage image{97, 48, 0};
-  auto cycle = [&] { io.read_inputs(image); io.write_outputs(image); io.advance(1'000'000); };
-  ASSERT_TRUE(io.start());
-  for (int k = 0; k < 20; ++k) cycle();
-  for (int d = 0; d < 3; ++d) ASSERT_EQ(sim.node(d).counters().overruns, 0u);
+  FloodRig r(4096, 64, 0x7E0);
+  ASSERT_TRUE(r.io.start());
+  for (int k = 0; k < 20; ++k) r.cycle();
+  for (int d = 0; d < 3; ++d) ASSERT_EQ(r.sim.node(d).counters().overruns, 0u);
   for (int episode = 1; episode <= 2; ++episode) {
-    flooding = true;
-    for (int k = 0; k < 20; ++k) cycle();
-    flooding = false;
-    for (int k = 0; k < 5; ++k) cycle();
+    r.flooding = true;
+    for (int k = 0; k < 20; ++k) r.cycle();
+    r.flooding = false;
+    for (int k = 0; k < 5; ++k) r.cycle();
     for (int d = 0; d < 3; ++d) {
-      EXPECT_EQ(sim.node(d).counters().overruns, static_cast<std::uint64_t>(episode)) << d;
-      EXPECT_EQ(io.master().node(d).last_emcy, emcy::kCanOverrun) << d;
-      EXPECT_EQ(io.master().node(d).comm_fault, 0) << d;  // its RPDOs and SYNC came first: no loss
+      EXPECT_EQ(r.sim.node(d).counters().overruns, static_cast<std::uint64_t>(episode)) << d;
+      EXPECT_EQ(r.io.master().node(d).last_emcy, emcy::kCanOverrun) << d;
+      EXPECT_EQ(r.io.master().node(d).comm_fault, 0) << d;  // its RPDOs and SYNC came first: no loss
     }
   }
-  EXPECT_GT(s->stats().rx_dropped, 0u);
-  EXPECT_EQ(m->stats().rx_dropped, 0u);
+  EXPECT_GT(r.s->stats().rx_dropped, 0u);
+  EXPECT_EQ(r.m->stats().rx_dropped, 0u);
 }

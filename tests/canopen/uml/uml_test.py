@@ -134,12 +134,16 @@ def first_error_t(a):
     return min((c["t_s"] for c in a["command_errors"]), default=None)
 
 
+def drive_fault_stop(a, what="GroupErrorStop, ErrDriveFault"):
+    return check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"{what} ({a['group_state']}, {a['error_id']})")
+
+
 def check_heartbeat(d):
     a = rt_summary(d, "heartbeat")
     if a is None:
         return
     n2 = a["bus"]["nodes"][1]
-    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"GroupErrorStop, ErrDriveFault ({a['group_state']}, {a['error_id']})")
+    drive_fault_stop(a)
     check(n2["comm_fault"] == 0x8130, f"node 2 raised 0x8130 heartbeat error (got {n2['comm_fault']:#x})")
     t = first_error_t(a)
     check(t is not None and 1.2 <= t <= 1.2 + 0.200 + 0.050 + 0.005,
@@ -151,7 +155,7 @@ def check_drivefault(d):
     if a is None:
         return
     n1 = a["bus"]["nodes"][0]
-    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"GroupErrorStop, ErrDriveFault ({a['group_state']}, {a['error_id']})")
+    drive_fault_stop(a)
     check(n1["last_emcy"] == 0x2310 and n1["comm_fault"] == 0, f"EMCY 0x2310 from node 1, not a bus fault ({n1['last_emcy']:#x})")
     t = first_error_t(a)
     check(t is not None and 1.2 <= t <= 1.2 + 0.005, f"error stop within 5 ms of the drive fault at 1.2 s (at {t} s)")
@@ -163,7 +167,7 @@ def check_rpdoloss(d):
     if a is None:
         return
     n2 = a["bus"]["nodes"][1]
-    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"GroupErrorStop, ErrDriveFault ({a['group_state']}, {a['error_id']})")
+    drive_fault_stop(a)
     check(n2["last_emcy"] == 0x8250 and n2["comm_fault"] == 0, f"drive 2 faulted itself: EMCY 0x8250 RPDO timeout, no master-side fault ({n2['last_emcy']:#x}, {n2['comm_fault']:#x})")
     t = first_error_t(a)
     check(t is not None and 1.2 + 0.010 <= t <= 1.2 + 0.010 + 0.005, f"error stop within the 10 ms RPDO deadline (+ 5 ms) of the loss at 1.2 s (at {t} s)")
@@ -205,7 +209,7 @@ def check_linkdown(d):
     if a is None:
         return
     b = a["bus"]
-    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"interface down: GroupErrorStop ({a['group_state']}, {a['error_id']})")
+    drive_fault_stop(a, "interface down: GroupErrorStop")
     check(all(n["comm_fault"] == 0x8140 for n in b["nodes"]), f"every node raised 0x8140 ({[hex(n['comm_fault']) for n in b['nodes']]})")
     check(b["transport"]["send_errors"] > 0, f"sends refused while down ({b['transport']['send_errors']})")
 
