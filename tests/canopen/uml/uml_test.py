@@ -150,27 +150,28 @@ def check_heartbeat(d):
           f"error stop within the 200 ms consumer time (+ one 50 ms heartbeat period) of the loss at 1.2 s (at {t} s)")
 
 
-def check_drivefault(d):
-    a = rt_summary(d, "drivefault")
+def drive_reported(d, scenario, node, code, t0, t1, what):
+    """A fault the drive itself reports (statusword + EMCY), not the master: error stop in [t0, t1] s."""
+    a = rt_summary(d, scenario)
     if a is None:
-        return
-    n1 = a["bus"]["nodes"][0]
+        return None
+    n = a["bus"]["nodes"][node - 1]
     drive_fault_stop(a)
-    check(n1["last_emcy"] == 0x2310 and n1["comm_fault"] == 0, f"EMCY 0x2310 from node 1, not a bus fault ({n1['last_emcy']:#x})")
+    check(n["last_emcy"] == code and n["comm_fault"] == 0, f"EMCY {code:#06x} from node {node}, no master-side fault ({n['last_emcy']:#x}, {n['comm_fault']:#x})")
     t = first_error_t(a)
-    check(t is not None and 1.2 <= t <= 1.2 + 0.005, f"error stop within 5 ms of the drive fault at 1.2 s (at {t} s)")
-    check(n1["emcy_count"] >= 1, f"EMCY received ({n1['emcy_count']})")
+    check(t is not None and t0 <= t <= t1, f"error stop within {what} (at {t} s)")
+    check(n["emcy_count"] >= 1, f"EMCY received ({n['emcy_count']})")
+    return a
+
+
+def check_drivefault(d):
+    drive_reported(d, "drivefault", 1, 0x2310, 1.2, 1.2 + 0.005, "5 ms of the drive fault at 1.2 s")
 
 
 def check_rpdoloss(d):
-    a = rt_summary(d, "rpdoloss")
-    if a is None:
+    # drive 2 faulted itself: RPDO timeout
+    if drive_reported(d, "rpdoloss", 2, 0x8250, 1.2 + 0.010, 1.2 + 0.010 + 0.005, "the 10 ms RPDO deadline (+ 5 ms) of the loss at 1.2 s") is None:
         return
-    n2 = a["bus"]["nodes"][1]
-    drive_fault_stop(a)
-    check(n2["last_emcy"] == 0x8250 and n2["comm_fault"] == 0, f"drive 2 faulted itself: EMCY 0x8250 RPDO timeout, no master-side fault ({n2['last_emcy']:#x}, {n2['comm_fault']:#x})")
-    t = first_error_t(a)
-    check(t is not None and 1.2 + 0.010 <= t <= 1.2 + 0.010 + 0.005, f"error stop within the 10 ms RPDO deadline (+ 5 ms) of the loss at 1.2 s (at {t} s)")
     sim = load(os.path.join(d, "sim.json"))
     if sim:
         check([n["rpdo_timeouts"] for n in sim["nodes"]] == [0, 1, 0], f"only drive 2 detected the loss ({[n['rpdo_timeouts'] for n in sim['nodes']]})")
