@@ -60,6 +60,7 @@ class ObjectDictionary {
 [[nodiscard]] bool data_type_signed(std::uint16_t data_type);
 
 inline std::int64_t decode_le(const std::uint8_t* p, std::size_t n, bool is_signed) {
+  if (n > 8) n = 8;  // a longer (domain, string) value: its first 8 bytes; a shift by 64 is undefined
   std::uint64_t v = 0;
   for (std::size_t i = 0; i < n; ++i) v |= static_cast<std::uint64_t>(p[i]) << (8 * i);
   if (is_signed && n < 8 && n > 0 && (v >> (8 * n - 1)) & 1u) v |= ~std::uint64_t{0} << (8 * n);
