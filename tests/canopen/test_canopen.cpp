@@ -282,6 +282,18 @@ struct System {
     io.advance(1'000'000);
   }
   std::uint16_t statusword(int d) const { return static_cast<std::uint16_t>(image.data(runtime::IoArea::Input)[32 * d] | (image.data(runtime::IoArea::Input)[32 * d + 1] << 8)); }
+  std::int32_t input32(int d, int at) const {
+    const std::uint8_t* p = image.data(runtime::IoArea::Input) + 32 * d + at;
+    return static_cast<std::int32_t>(p[0] | (p[1] << 8) | (p[2] << 16) | (static_cast<std::uint32_t>(p[3]) << 24));
+  }
+  std::int32_t position(int d) const { return input32(d, 4); }
+  std::int32_t velocity(int d) const { return input32(d, 8); }
+  void enable_all() {
+    for (std::uint16_t cw : {0x06, 0x07, 0x0F}) {
+      for (int d = 0; d < 3; ++d) controlword(d, cw);
+      for (int k = 0; k < 200; ++k) cycle();  // enable waits for the holding brake to open
+    }
+  }
   std::uint16_t error_code(int d) const { return static_cast<std::uint16_t>(image.data(runtime::IoArea::Input)[32 * d + 14] | (image.data(runtime::IoArea::Input)[32 * d + 15] << 8)); }
   void controlword(int d, std::uint16_t cw) {
     image.data(runtime::IoArea::Output)[16 * d] = static_cast<std::uint8_t>(cw);
@@ -302,6 +314,7 @@ TEST(Master, StartupConfiguresEveryNodeAndTheDrivesAnswerEverySync) {
     EXPECT_EQ(s.sim.node(d).od().get(0x1A00, 0), 3);
     EXPECT_EQ(s.sim.node(d).od().get(0x1A00, 1), 0x60410010);
     EXPECT_EQ(s.sim.node(d).od().get(0x1800, 1), 0x181 + d);
+    EXPECT_EQ(s.sim.node(d).od().get(0x1801, 1), kCobIdInvalid | (0x281 + d));  // compact: no TPDO2
     EXPECT_EQ(s.sim.node(d).od().get(0x1017, 0), 50);
     EXPECT_EQ(s.sim.node(d).od().get(0x6060, 0), 10);
   }
@@ -309,14 +322,10 @@ TEST(Master, StartupConfiguresEveryNodeAndTheDrivesAnswerEverySync) {
   for (int d = 0; d < 3; ++d) {
     EXPECT_TRUE(s.io.master().node(d).mode_confirmed);
     EXPECT_EQ(s.io.master().node(d).comm_fault, 0);
-    EXPECT_GE(s.io.master().node(d).tpdo_received, 2u * 49);
+    EXPECT_GE(s.io.master().node(d).tpdo_received, 49u);
     EXPECT_EQ(s.statusword(d) & 0x4F, 0x40);  // switch on disabled
   }
-  // CiA 402 through the bus: shutdown → switch on → enable operation.
-  for (std::uint16_t cw : {0x06, 0x07, 0x0F}) {
-    for (int d = 0; d < 3; ++d) s.controlword(d, cw);
-    for (int k = 0; k < 200; ++k) s.cycle();  // enable waits for the holding brake to open
-  }
+  s.enable_all();  // CiA 402 through the bus: shutdown → switch on → enable operation
   for (int d = 0; d < 3; ++d) EXPECT_EQ(s.statusword(d) & 0x6F, 0x27) << d;  // operation enabled
   EXPECT_EQ(s.io.master().stats().unknown_cob, 0u);
 }
@@ -427,6 +436,32 @@ TEST(Master, DriveFaultArrivesAsStatuswordAndEmcy) {
   EXPECT_EQ(s.io.master().node(0).comm_fault, 0);  // a drive fault, not a bus fault
 }
 
+// The default (compact) mapping: 0x606C is not on the bus, the image's velocity is the master's
+// 1 ms difference of 0x6064; the full mapping carries the drive's own 0x606C in TPDO2.
+TEST(Master, CompactMappingDerivesVelocityFullMappingCarriesTheDrives) {
+  for (bool compact : {true, false}) {
+    MasterConfig cfg;
+    cfg.derive_velocity = compact;
+    System s(cfg);
+    ASSERT_TRUE(s.io.start()) << s.io.error();
+    s.enable_all();  // the arms hang on the motors at zero torque: they move
+    int moving = 0;
+    std::int32_t prev[3] = {s.position(0), s.position(1), s.position(2)};
+    for (int k = 0; k < 100; ++k) {
+      s.cycle();
+      for (int d = 0; d < 3; ++d) {
+        const std::int32_t p = s.position(d), v = s.velocity(d);
+        if (compact) EXPECT_EQ(v, (p - prev[d]) * 1000) << d << " " << k;  // counts per 1 ms SYNC period
+        else EXPECT_EQ(v, s.sim.node(d).od().get(0x606C, 0)) << d << " " << k;
+        moving += v != 0;
+        prev[d] = p;
+      }
+    }
+    EXPECT_GT(moving, 100) << compact;
+    for (int d = 0; d < 3; ++d) EXPECT_EQ((s.sim.node(d).od().get(0x1801, 1) & kCobIdInvalid) != 0, compact);
+  }
+}
+
 TEST(Nmt, StopSilencesPdosAndBootupAfterResetIsSeen) {
   System s;
   ASSERT_TRUE(s.io.start());
@@ -459,37 +494,153 @@ TEST(Eds, CommittedFileIsTheSimulatorsObjectDictionary) {
   EXPECT_NE(eds.find("DefaultValue=$NODEID+0x80000180"), std::string::npos);
 }
 
+// The master and the drive simulator with a third node flooding the bus (100 frames of flood_id per
+// cycle, from the master's wait hook, ahead of the drives' answers); small queues overflow.
+struct FloodRig {
+  InProcessBus bus;
+  std::unique_ptr<InProcessEndpoint> m, s, flood;
+  drive_sim::DriveSim sim;
+  CanopenIo io;
+  runtime::IoImage image{97, 48, 0};
+  bool flooding = false;
+  FloodRig(std::size_t master_queue, std::size_t drive_queue, std::uint32_t flood_id)
+      : m(bus.attach(master_queue)), s(bus.attach(drive_queue)), flood(bus.attach()), sim(*s), io(*m, options()) {
+    m->set_wait_hook([this, flood_id] {
+      if (flooding)
+        for (int j = 0; j < 100; ++j) flood->send(make_frame(flood_id, {0, 0, 0, 0, 0, 0, 0, 0}));
+      sim.pump(0);
+    });
+  }
+  static CanopenIoOptions options() {
+    CanopenIoOptions o;
+    o.lockstep_wait_ns = 20'000'000;
+    return o;
+  }
+  void cycle() { io.read_inputs(image); io.write_outputs(image); io.advance(1'000'000); }
+};
+
 TEST(Master, OverloadThatLosesTpdosFaultsWithCanOverrunAndRecovers) {
   // A saturated bus: more frames arrive than the master's receive queue holds, ahead of the drives'
   // answers, so TPDOs are lost (counted as dropped) — after tpdo_missing_limit cycles: 0x8110.
-  InProcessBus bus;
-  auto m = bus.attach(64), s = bus.attach(), flood = bus.attach();
-  drive_sim::DriveSim sim{*s};
-  bool flooding = false;
-  m->set_wait_hook([&] {
-    if (flooding)
-      for (int j = 0; j < 100; ++j) flood->send(make_frame(0x001, {0, 0, 0, 0, 0, 0, 0, 0}));
-    sim.pump(0);
-  });
-  CanopenIoOptions o;
-  o.lockstep_wait_ns = 20'000'000;
-  CanopenIo io(*m, o);
-  runtime::IoImage image{97, 48, 0};
-  auto cycle = [&] { io.read_inputs(image); io.write_outputs(image); io.advance(1'000'000); };
-  ASSERT_TRUE(io.start());
-  for (int k = 0; k < 20; ++k) cycle();
-  ASSERT_EQ(io.master().node(0).comm_fault, 0);
-  flooding = true;
+  FloodRig r(64, 4096, 0x001);
+  ASSERT_TRUE(r.io.start());
+  for (int k = 0; k < 20; ++k) r.cycle();
+  ASSERT_EQ(r.io.master().node(0).comm_fault, 0);
+  r.flooding = true;
   int n = 0;
-  while (io.master().node(0).comm_fault == 0 && n < 50) { cycle(); ++n; }
-  EXPECT_LE(n, o.master.tpdo_missing_limit + 2);
-  EXPECT_EQ(io.master().node(0).comm_fault, emcy::kCanOverrun);
-  EXPECT_GT(m->stats().rx_dropped, 0u);
-  io.read_inputs(image);
-  EXPECT_EQ(image.data(runtime::IoArea::Input)[0], 0x08);  // reads as Fault
-  flooding = false;
-  for (int k = 0; k < 5; ++k) cycle();
-  for (int d = 0; d < 3; ++d) image.data(runtime::IoArea::Output)[16 * d] = 0x80;  // fault reset edge
-  cycle();
-  for (int d = 0; d < 3; ++d) EXPECT_EQ(io.master().node(d).comm_fault, 0) << d;
+  while (r.io.master().node(0).comm_fault == 0 && n < 50) { r.cycle(); ++n; }
+  EXPECT_LE(n, r.io.master().config().tpdo_missing_limit + 2);
+  EXPECT_EQ(r.io.master().node(0).comm_fault, emcy::kCanOverrun);
+  EXPECT_GT(r.m->stats().rx_dropped, 0u);
+  r.io.read_inputs(r.image);
+  EXPECT_EQ(r.image.data(runtime::IoArea::Input)[0], 0x08);  // reads as Fault
+  r.flooding = false;
+  for (int k = 0; k < 5; ++k) r.cycle();
+  for (int d = 0; d < 3; ++d) r.image.data(runtime::IoArea::Output)[16 * d] = 0x80;  // fault reset edge
+  r.cycle();
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(r.io.master().node(d).comm_fault, 0) << d;
+}
+
+// The drive's side of the communication supervision (CiA 301 RPDO deadline 0x1400:5, SYNC timeout
+// armed by 0x1006) and its reaction per 0x6007 (CiA 402 abort connection option code), written by
+// the master's SDO start-up like any other parameter.
+TEST(DriveSim, RpdoLossReactsPer6007AndTheFaultResets) {
+  using sim::plant::DriveState;
+  const DriveState expect[4] = {DriveState::operation_enabled, DriveState::fault, DriveState::switch_on_disabled,
+                                DriveState::quick_stop_active};
+  for (std::int16_t option = 0; option <= 3; ++option) {
+    MasterConfig cfg;
+    cfg.extra_steps.push_back(SdoStep{false, 0x6007, 0, option, 2});
+    System s(cfg);
+    ASSERT_TRUE(s.io.start()) << s.io.error();
+    EXPECT_EQ(s.sim.node(1).od().get(0x1400, 5), 10);    // the master's deadline, ms
+    EXPECT_EQ(s.sim.node(1).od().get(0x1006, 0), 1000);  // SYNC period, us
+    s.enable_all();
+    ASSERT_EQ(s.sim.plant().drive(1).state(), DriveState::operation_enabled);
+    s.bus.set_wire_filter([](const CanFrame& f) { return f.id != 0x202; });  // drive 2's RPDO1 lost
+    int n = 0;
+    while (s.sim.node(1).counters().rpdo_timeouts == 0 && n < 100) { s.cycle(); ++n; }
+    EXPECT_GE(n, 10) << option;  // the deadline, not earlier
+    EXPECT_LE(n, 12) << option;
+    s.cycle();
+    s.cycle();
+    EXPECT_EQ(s.io.master().node(1).last_emcy, emcy::kRpdoTimeout) << option;
+    EXPECT_EQ(s.sim.plant().drive(1).state(), expect[option]) << option << " " << sim::plant::to_string(s.sim.plant().drive(1).state());
+    EXPECT_EQ(s.sim.plant().drive(0).state(), DriveState::operation_enabled);  // the others unaffected
+    EXPECT_EQ(s.io.master().node(1).comm_fault, 0);  // its TPDOs keep coming: not a master-side fault
+    for (int k = 0; k < 30; ++k) s.cycle();
+    EXPECT_EQ(s.sim.node(1).counters().rpdo_timeouts, 1u) << "one reaction per loss";
+    if (option == 1) {
+      EXPECT_EQ(s.statusword(1) & 0x4F, 0x08);
+      EXPECT_EQ(s.error_code(1), emcy::kRpdoTimeout);
+      s.bus.set_wire_filter(nullptr);
+      s.controlword(1, 0x80);  // fault reset edge
+      for (int k = 0; k < 5; ++k) s.cycle();
+      EXPECT_EQ(s.statusword(1) & 0x4F, 0x40);  // switch on disabled
+      EXPECT_EQ(s.io.master().node(1).last_emcy, 0x0000);  // error reset
+    }
+  }
+}
+
+TEST(Master, DriveWithoutTheOptionalSupervisionObjectsIsConfiguredWithoutThem) {
+  System s;
+  // Node 2 as an older CiA 301 drive: no 0x1006, no RPDO deadline (sub 5 of 0x1400).
+  s.sim.node(1).od().find(0x1006, 0)->on_write = [](const std::vector<std::uint8_t>&) { return sdo_abort::kNoObject; };
+  s.sim.node(1).od().find(0x1400, 5)->on_write = [](const std::vector<std::uint8_t>&) { return sdo_abort::kNoSubindex; };
+  ASSERT_TRUE(s.io.start()) << s.io.error();
+  EXPECT_EQ(s.io.master().node(1).skipped_optional, 2u);
+  EXPECT_EQ(s.io.master().node(0).skipped_optional, 0u);
+  EXPECT_EQ(s.sim.node(1).od().get(0x1400, 5), 0);
+  EXPECT_EQ(s.sim.node(0).od().get(0x1400, 5), 10);
+  // Another refusal of the same objects is still a start-up error.
+  System t;
+  t.sim.node(2).od().find(0x1006, 0)->on_write = [](const std::vector<std::uint8_t>&) { return sdo_abort::kInvalidValue; };
+  EXPECT_FALSE(t.io.start());
+  EXPECT_NE(t.io.error().find("node 3: SDO abort 0x06090030"), std::string::npos) << t.io.error();
+}
+
+TEST(DriveSim, SyncLossAfterItsTimeoutFaultsEveryDriveOnlyWhenArmed) {
+  for (bool armed : {true, false}) {
+    System s;
+    ASSERT_TRUE(s.io.start());
+    s.enable_all();  // the drive simulator's wall clock is 0 at every SYNC here
+    if (!armed)
+      for (int d = 0; d < 3; ++d) s.sim.node(d).od().set(0x1006, 0, 0);
+    s.sim.tick(190'000'000);  // the master stopped: no SYNC for 190 ms (timeout 200 ms)
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, 0u);
+    s.sim.tick(210'000'000);
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, armed ? 1u : 0u) << d;
+    s.sim.tick(400'000'000);
+    s.io.master().poll(0);
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, armed ? 1u : 0u) << d;
+      EXPECT_EQ(s.io.master().node(d).last_emcy, armed ? emcy::kSyncLost : 0) << d;
+    }
+    s.cycle();  // SYNC again: the fault reaction (0x6007 = 1) before any new torque is applied
+    s.cycle();
+    for (int d = 0; d < 3; ++d)
+      EXPECT_EQ(s.sim.plant().drive(d).state(), armed ? sim::plant::DriveState::fault : sim::plant::DriveState::operation_enabled) << d;
+  }
+}
+
+TEST(DriveSim, ReceiveQueueOverflowIsReportedByEmcy8110OncePerEpisode) {
+  // Overload seen from the drives: their receive queue overflows (frames lost, SO_RXQ_OVFL on a
+  // real socket); each drive sends EMCY 0x8110 once per episode — a warning, the robot runs on.
+  FloodRig r(4096, 64, 0x7E0);
+  ASSERT_TRUE(r.io.start());
+  for (int k = 0; k < 20; ++k) r.cycle();
+  for (int d = 0; d < 3; ++d) ASSERT_EQ(r.sim.node(d).counters().overruns, 0u);
+  for (int episode = 1; episode <= 2; ++episode) {
+    r.flooding = true;
+    for (int k = 0; k < 20; ++k) r.cycle();
+    r.flooding = false;
+    for (int k = 0; k < 5; ++k) r.cycle();
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_EQ(r.sim.node(d).counters().overruns, static_cast<std::uint64_t>(episode)) << d;
+      EXPECT_EQ(r.io.master().node(d).last_emcy, emcy::kCanOverrun) << d;
+      EXPECT_EQ(r.io.master().node(d).comm_fault, 0) << d;  // its RPDOs and SYNC came first: no loss
+    }
+  }
+  EXPECT_GT(r.s->stats().rx_dropped, 0u);
+  EXPECT_EQ(r.m->stats().rx_dropped, 0u);
 }

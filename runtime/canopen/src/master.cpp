@@ -53,7 +53,7 @@ const char* to_string(NodePhase p) {
   return "?";
 }
 
-std::vector<PdoConfig> default_tpdos() {
+std::vector<PdoConfig> full_tpdos() {
   using I = InputObject;
   return {
       PdoConfig{1, true, 1, 0, {in(I::statusword), in(I::position), in(I::torque)}},
@@ -64,7 +64,7 @@ std::vector<PdoConfig> default_tpdos() {
 }
 
 std::vector<PdoConfig> compact_tpdos() {
-  std::vector<PdoConfig> t = default_tpdos();
+  std::vector<PdoConfig> t = full_tpdos();
   t.erase(t.begin() + 1);  // TPDO2 (0x606C)
   return t;
 }
@@ -88,7 +88,7 @@ std::vector<SdoStep> scaling_checks() {
 }
 
 Master::Master(Transport& bus, MasterConfig config) : bus_(bus), cfg_(std::move(config)) {
-  if (cfg_.tpdos.empty()) cfg_.tpdos = cfg_.derive_velocity ? compact_tpdos() : default_tpdos();
+  if (cfg_.tpdos.empty()) cfg_.tpdos = cfg_.derive_velocity ? compact_tpdos() : full_tpdos();
   if (cfg_.rpdos.empty()) cfg_.rpdos = default_rpdos();
   for (std::uint8_t id : cfg_.nodes) nodes_.emplace_back(bus_, id, cfg_.sdo_timeout_ns);
   out_.assign(nodes_.size(), {});
@@ -99,6 +99,7 @@ Master::Master(Transport& bus, MasterConfig config) : bus_(bus), cfg_(std::move(
 std::vector<SdoStep> Master::startup_steps() const {
   std::vector<SdoStep> s;
   s.push_back({false, 0x1017, 0, cfg_.heartbeat_producer_ms, 2});
+  s.push_back({false, 0x1006, 0, cfg_.announce_cycle_period ? cfg_.sync_period_ns / 1000 : 0, 4, true});  // cycle period, us
   if (cfg_.check_scaling)
     for (const SdoStep& c : scaling_checks()) s.push_back(c);
   for (int tx = 0; tx < 2; ++tx) {
@@ -121,6 +122,7 @@ std::vector<SdoStep> Master::startup_steps() const {
       s.push_back({false, map, 0, static_cast<std::int64_t>(p->entries.size()), 1});
       s.push_back({false, comm, 2, p->transmission_type, 1});
       if (tx && p->event_timer_ms) s.push_back({false, comm, 5, p->event_timer_ms, 2});
+      if (!tx && p->synchronous() && cfg_.rpdo_deadline_ms) s.push_back({false, comm, 5, cfg_.rpdo_deadline_ms, 2, true});
       s.push_back({false, comm, 1, cob_base, 4});
     }
   }
@@ -139,6 +141,7 @@ void Master::begin_config(Node& n, std::int64_t now) {
   n.st.phase = NodePhase::configuring;
   n.st.mode_confirmed = false;
   n.st.startup_error.clear();
+  n.st.skipped_optional = 0;
   n.sdo.clear();
   n.started_ns = now;
   n.last_modes = 10;
@@ -167,7 +170,12 @@ void Master::run_sdo(Node& n, std::int64_t now) {
   if (c.busy()) return;
   char where[96];
   if (n.st.phase == NodePhase::configuring) {
-    if (c.status() == SdoStatus::aborted) {
+    if (c.status() == SdoStatus::aborted && n.steps[n.step].optional &&
+        (c.abort_code() == sdo_abort::kNoObject || c.abort_code() == sdo_abort::kNoSubindex)) {
+      ++n.st.skipped_optional;  // the drive has no such object: configured without it
+      ++n.step;
+      c.clear();
+    } else if (c.status() == SdoStatus::aborted) {
       const SdoStep& s = n.steps[n.step];
       std::snprintf(where, sizeof where, "SDO abort 0x%08X (%s) at 0x%04X:%02X", c.abort_code(),
                     sdo_abort_text(c.abort_code()), s.index, s.sub);

@@ -15,7 +15,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
-ALL = "robot,heartbeat,drivefault,garbage,linkdown,pymaster,pyslaves"
+ALL = "robot,heartbeat,drivefault,rpdoloss,masterloss,garbage,linkdown,pymaster,pyslaves"
 FAILS = []
 
 
@@ -85,6 +85,8 @@ def check_robot(d):
     if sim:
         check(sim["syncs"] == bus["syncs"], f"the drive simulator saw every SYNC ({sim['syncs']} of {bus['syncs']})")
         check(sim["transport"]["rx_dropped"] == 0, "the drive simulator dropped nothing")
+        check(all(n["rpdo_timeouts"] == 0 and n["sync_timeouts"] == 0 for n in sim["nodes"]),
+              "no drive saw a communication loss (lock-stepped SYNC: 0x1006 = 0, no SYNC timeout)")
     frames = capture(os.path.join(d, "candump.log"))
     drops = open(os.path.join(d, "candump.log.err")).read() if os.path.exists(os.path.join(d, "candump.log.err")) else ""
     check("DROPCOUNT" not in drops and "DROPCOUNT" not in open(os.path.join(d, "candump.log")).read(), "candump lost no frame")
@@ -97,19 +99,22 @@ def check_robot(d):
     syncs = [i for i, f in enumerate(frames) if f[1] == 0x080]
     check(len(syncs) == bus["syncs"], f"capture holds every SYNC ({len(syncs)} of {bus['syncs']})")
     check(all(frames[i][3] == 0 for i in syncs), "SYNC frames carry no data (no counter configured)")
-    # Every SYNC answered by all three drives' synchronous TPDOs (TPDO1 statusword/position/torque,
-    # TPDO2 velocity) before the next SYNC.
-    want = {0x181, 0x182, 0x183, 0x281, 0x282, 0x283}
+    # Every SYNC answered by all three drives' synchronous TPDO (the default compact mapping: TPDO1
+    # statusword/position/torque, no TPDO2) before the next SYNC.
+    want = {0x181, 0x182, 0x183}
+    check(not any(f[1] in (0x281, 0x282, 0x283) for f in frames), "no TPDO2 on the bus (compact mapping)")
     unanswered = 0
     # The last two: the runtime's shutdown writes the safe outputs once more right after its last
     # cycle (RPDOs + SYNC without a read in between).
     for k, i in enumerate(syncs[:-2]):
         end = syncs[k + 1]
-        got = [f[1] for f in frames[i + 1:end] if f[1] in want]
-        if sorted(got) != sorted(want):
+        got = {f[1] for f in frames[i + 1:end] if f[1] in want}
+        # a drive missing; not: two answers in one interval (the late one of a lock-step timeout
+        # and the next, which the count per COB-ID below still checks)
+        if got != want:
             unanswered += 1
     counts = {i: sum(1 for f in frames if f[1] == i) for i in want}
-    check(all(c == len(syncs) for c in counts.values()), f"every SYNC answered by TPDO1+TPDO2 of all three drives ({counts}, {len(syncs)} SYNCs)")
+    check(all(c == len(syncs) for c in counts.values()), f"every SYNC answered by TPDO1 of all three drives ({counts}, {len(syncs)} SYNCs)")
     # Before the next SYNC, unless the master's lock-step wait timed out (a VM stall over 200 ms).
     check(unanswered <= bus["lockstep_timeouts"], f"answers before the next SYNC ({unanswered} late, {bus['lockstep_timeouts']} lock-step timeouts)")
     # SYNC period: one SYNC per MotionTask cycle (task time 1 ms; on the simulated clock the bus is
@@ -119,7 +124,8 @@ def check_robot(d):
     cyc = frames[syncs[0]:syncs[-1]] if len(syncs) > 1 else []
     bits = sum(47 + 8 * f[3] for f in cyc)
     load_pct = 100.0 * bits / (1000.0 * (len(syncs) - 1)) if len(syncs) > 1 else 0.0
-    print(f"  info bus load at 1 kHz, 1 Mbit/s: {load_pct:.1f} % ({bits / max(len(syncs) - 1, 1):.0f} bits per cycle)")
+    check(0 < load_pct <= 70.0, f"bus load at 1 kHz, 1 Mbit/s of the default mapping <= 70 %: {load_pct:.1f} % "
+          f"({bits / max(len(syncs) - 1, 1):.0f} bits per cycle)")
     with open(os.path.join(d, "busload.json"), "w") as f:
         json.dump({"bus_load_percent_1khz_1mbit": load_pct, "bits_per_cycle": bits / max(len(syncs) - 1, 1)}, f)
 
@@ -128,28 +134,65 @@ def first_error_t(a):
     return min((c["t_s"] for c in a["command_errors"]), default=None)
 
 
+def drive_fault_stop(a, what="GroupErrorStop, ErrDriveFault"):
+    return check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"{what} ({a['group_state']}, {a['error_id']})")
+
+
 def check_heartbeat(d):
     a = rt_summary(d, "heartbeat")
     if a is None:
         return
     n2 = a["bus"]["nodes"][1]
-    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"GroupErrorStop, ErrDriveFault ({a['group_state']}, {a['error_id']})")
+    drive_fault_stop(a)
     check(n2["comm_fault"] == 0x8130, f"node 2 raised 0x8130 heartbeat error (got {n2['comm_fault']:#x})")
     t = first_error_t(a)
     check(t is not None and 1.2 <= t <= 1.2 + 0.200 + 0.050 + 0.005,
           f"error stop within the 200 ms consumer time (+ one 50 ms heartbeat period) of the loss at 1.2 s (at {t} s)")
 
 
-def check_drivefault(d):
-    a = rt_summary(d, "drivefault")
+def drive_reported(d, scenario, node, code, t0, t1, what):
+    """A fault the drive itself reports (statusword + EMCY), not the master: error stop in [t0, t1] s."""
+    a = rt_summary(d, scenario)
     if a is None:
-        return
-    n1 = a["bus"]["nodes"][0]
-    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"GroupErrorStop, ErrDriveFault ({a['group_state']}, {a['error_id']})")
-    check(n1["last_emcy"] == 0x2310 and n1["comm_fault"] == 0, f"EMCY 0x2310 from node 1, not a bus fault ({n1['last_emcy']:#x})")
+        return None
+    n = a["bus"]["nodes"][node - 1]
+    drive_fault_stop(a)
+    check(n["last_emcy"] == code and n["comm_fault"] == 0, f"EMCY {code:#06x} from node {node}, no master-side fault ({n['last_emcy']:#x}, {n['comm_fault']:#x})")
     t = first_error_t(a)
-    check(t is not None and 1.2 <= t <= 1.2 + 0.005, f"error stop within 5 ms of the drive fault at 1.2 s (at {t} s)")
-    check(n1["emcy_count"] >= 1, f"EMCY received ({n1['emcy_count']})")
+    check(t is not None and t0 <= t <= t1, f"error stop within {what} (at {t} s)")
+    check(n["emcy_count"] >= 1, f"EMCY received ({n['emcy_count']})")
+    return a
+
+
+def check_drivefault(d):
+    drive_reported(d, "drivefault", 1, 0x2310, 1.2, 1.2 + 0.005, "5 ms of the drive fault at 1.2 s")
+
+
+def check_rpdoloss(d):
+    # drive 2 faulted itself: RPDO timeout
+    if drive_reported(d, "rpdoloss", 2, 0x8250, 1.2 + 0.010, 1.2 + 0.010 + 0.005, "the 10 ms RPDO deadline (+ 5 ms) of the loss at 1.2 s") is None:
+        return
+    sim = load(os.path.join(d, "sim.json"))
+    if sim:
+        check([n["rpdo_timeouts"] for n in sim["nodes"]] == [0, 1, 0], f"only drive 2 detected the loss ({[n['rpdo_timeouts'] for n in sim['nodes']]})")
+
+
+def check_masterloss(d):
+    rc, _ = rc_of(d)
+    print(f"masterloss: runtime exit {rc} (SIGKILL)", flush=True)
+    check(rc == 137, f"the runtime was killed (exit {rc})")
+    sim = load(os.path.join(d, "sim.json"))
+    if sim:
+        check(sim["syncs"] > 100 and all(n["sync_timeouts"] == 1 and n["nmt"] == "operational" for n in sim["nodes"]),
+              f"every drive detected the SYNC loss once ({[n['sync_timeouts'] for n in sim['nodes']]}, {sim['syncs']} SYNCs)")
+    frames = capture(os.path.join(d, "candump.log"))
+    syncs = [f[0] for f in frames if f[1] == 0x080]
+    emcy = {f[1]: f[0] for f in frames if f[1] in (0x081, 0x082, 0x083) and f[4].upper().startswith("008111")}
+    check(bool(syncs) and sorted(emcy) == [0x081, 0x082, 0x083], f"EMCY 0x8100 (error register 0x11) from all three drives ({sorted(hex(i) for i in emcy)})")
+    if syncs and emcy:
+        late = [round(t - syncs[-1], 3) for t in emcy.values()]
+        # the drive simulator's timeout (200 ms) after the last SYNC, its 5 ms poll, a VM's stalls
+        check(all(0.2 <= x <= 0.45 for x in late), f"EMCYs 200 ms after the last SYNC (after {late} s)")
 
 
 def check_garbage(d):
@@ -167,7 +210,7 @@ def check_linkdown(d):
     if a is None:
         return
     b = a["bus"]
-    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"interface down: GroupErrorStop ({a['group_state']}, {a['error_id']})")
+    drive_fault_stop(a, "interface down: GroupErrorStop")
     check(all(n["comm_fault"] == 0x8140 for n in b["nodes"]), f"every node raised 0x8140 ({[hex(n['comm_fault']) for n in b['nodes']]})")
     check(b["transport"]["send_errors"] > 0, f"sends refused while down ({b['transport']['send_errors']})")
 
