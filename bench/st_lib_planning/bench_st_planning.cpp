@@ -151,6 +151,7 @@ void BM_Plan_SplineEval(benchmark::State& state) {
   constexpr int samples = static_cast<int>(decltype(ST_SplineBasisTable::B)::upper);
   for (int k = 0; k <= samples; ++k) bt.B[k] = F_SplineBasisAt(double(k) / samples);
   iec::Array<iec::LREAL, 1, 26> x, g;  // T_SplineFree
+  static iec::Array<iec::Array<iec::LREAL, 1, 26>, 1, 26> h;  // T_SplineHess
   for (int k = 1; k <= 26; ++k) x[k] = double(k) / 27.0;
   ST_PlanModel m{};
   m.TauLim = 54.537;
@@ -159,7 +160,7 @@ void BM_Plan_SplineEval(benchmark::State& state) {
   double sum = 0.0;
   for (auto _ : state) {
     ST_SplineProfile prof = F_SplineFromFree(x);
-    sum += F_SplineObjectiveAt(tab, bt, prof, g, m, 2000.0, 300, 0.25).Smooth;
+    sum += F_SplineObjectiveAt(tab, bt, prof, g, h, m, 2000.0, 300, 0.25, 300, 1).Smooth;
     x[13] += 1e-9;
     benchmark::DoNotOptimize(sum);
   }

@@ -9,12 +9,14 @@
 
    Method: T(S) is the largest required T over 301 samples of u
    (F_SplineObjectiveAt, closed form per sample).  Its p-norm mean is
-   minimised over the 26 free coefficients by BFGS with its exact gradient
-   and a backtracking line search, for P = 20, 80, 300, 1000, 3000, 10000 in turn
-   (continuation: a smooth stand-in that approaches the maximum); the best
-   shape by the exact maximum seen is kept.  T is then recomputed on 1001
-   samples (between the planner's samples the bounds hold to ~1e-4, which
-   the margin covers), and the peaks at that T.
+   minimised over the 26 free coefficients by Levenberg-Marquardt steps on
+   the Gauss-Newton matrix of the p-norm (exact gradient; F_SplineLmStep),
+   for P = 20, 80, 320, 1280, 5120, 10000 in turn (continuation: a smooth
+   stand-in that approaches the maximum; the first three on every 4th
+   sample); the best shape by the exact maximum seen is kept.  A warm start
+   (WarmStart, StartProfile: e.g. the previous plan) begins at P = 1280.
+   T is then recomputed on 1001 samples (between them the bounds hold to
+   ~1e-4), and the peaks at that T on the 301 samples.
 
    Background task use: each call does at most StepsPerCall steps (one
    step = one path node, the basis table, or one evaluation of a shape:
@@ -35,6 +37,8 @@ VAR_INPUT
     Limits        : ST_PlanLimits;     (* bounds of eq. 3-65 (N*m, rad/s, rad/s^2) and margin *)
     TorqueRateMax : LREAL := 2000.0;   (* bound of |dtau/dt| per joint, N*m/s *)
     StepsPerCall  : INT;               (* work per call (<= 0: all) *)
+    WarmStart     : BOOL;              (* start from StartProfile (e.g. the previous plan) when it is valid *)
+    StartProfile  : ST_SplineProfile;  (* start shape of a warm start *)
 END_VAR
 VAR_OUTPUT
     Done        : BOOL;              (* the time scaling is available *)
@@ -44,7 +48,7 @@ VAR_OUTPUT
     Progress    : LREAL;             (* fraction of the work done, 0..1 *)
     MotionTime  : LREAL;             (* T, s *)
     Profile     : ST_SplineProfile;  (* the time scaling S(u), for FB_PickPlaceTrajectory *)
-    PeakTorque  : T_Joint3;          (* max |tau| per joint at T (1001 samples), N*m *)
+    PeakTorque  : T_Joint3;          (* max |tau| per joint at T (the 301 planner samples), N*m *)
     PeakTorqueRate : T_Joint3;       (* max |dtau/dt| per joint at T, N*m/s *)
     Evaluations : INT;               (* shape evaluations (301 samples each) *)
 END_VAR
@@ -66,15 +70,14 @@ VAR
     Smp     : ST_SplineSample;
     Obj     : ST_SplineObjective;
     Shape   : ST_SplineProfile;
-    Xv, Xt, Xold, Gv, Gold, GTrial, Dv, BestX, XCand, GCand : T_SplineFree;
-    FCand, Dd : LREAL;               (* line search: best longer step so far, slope at the trial *)
-    HaveCand, Reduced : BOOL;
-    Accept  : INT;                   (* 0 go on, 1 the trial, 2 the candidate *)
-    H       : T_SplineHess;          (* inverse Hessian estimate *)
-    PStage  : INT;                   (* 1..6: P = 20, 80, 300, 1000, 3000, 10000 *)
+    Xv, Xt, Gv, GTrial, Dv, BestX : T_SplineFree;
+    Hv, HTrial : T_SplineHess;       (* Gauss-Newton matrices at Xv and at the trial *)
+    Lambda  : LREAL;                 (* Levenberg-Marquardt damping, - *)
+    PStage  : INT;                   (* 1..6: P = 20, 80, 320, 1280, 5120, 10000 *)
     PExp    : INT;                   (* exponent of the p-norm *)
+    Stride  : INT;                   (* every Stride-th planner sample in this stage *)
     TRef    : LREAL;                 (* its scale, s *)
-    F0, Ft, FPrev, Slope, Alpha, BestT, TFine, U, Xinv : LREAL;
+    F0, Ft, FPrev, BestT, TFine, U, Xinv : LREAL;
     Iter, I, J, K : INT;
     StepsDone : INT;
     Budget  : INT;
@@ -86,8 +89,13 @@ VAR CONSTANT
     GC_PlanNodes : INT := 32;        (* table size, see PlanTypes.st *)
     GC_SplineSamples : INT := 300;   (* intervals of the planner's samples *)
     GC_SplineFine : INT := 1000;     (* intervals of the final check *)
-    MaxIter : INT := 400;            (* BFGS iterations per stage at most *)
-    FirstStep : LREAL := 0.02;       (* length of the first step in coefficient space, - *)
+    CoarseStages : INT := 3;         (* stages 1..3 (P <= 320) on every 4th sample (76 of 301) *)
+    CoarseStride : INT := 4;
+    WarmStage : INT := 4;            (* a warm start begins at P = 1280 *)
+    PLast : INT := 10000;            (* the last stage's P *)
+    StageIter : INT := 100;          (* accepted steps per stage at most *)
+    StageTol : LREAL := 1.0E-5;      (* a stage ends when a step gains less than this fraction of F *)
+    LambdaStart : LREAL := 1.0E-3;   (* damping at the start of a stage, - *)
 END_VAR
 
 Trig(CLK := Execute);
@@ -186,34 +194,36 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             U := U / 5.0;
             Xv[K] := U * U * U * U * (35.0 + U * (-84.0 + U * (70.0 - 20.0 * U)));
         END_FOR;
+        PStage := 1;
+        IF WarmStart AND F_SplineProfileValid(StartProfile) THEN
+            FOR K := 1 TO 26 DO
+                Xv[K] := StartProfile.Coef[K + 2];
+            END_FOR;
+            PStage := WarmStage;
+        END_IF;
         BestX := Xv;
         BestT := 1.0E30;
-        PStage := 1;
         State := 3;
-    3:  (* start of a stage: objective and gradient at the current point, first direction *)
-        IF PStage = 1 THEN
-            PExp := 20;
-        ELSIF PStage = 2 THEN
-            PExp := 80;
-        ELSIF PStage = 3 THEN
-            PExp := 300;
-        ELSIF PStage = 4 THEN
-            PExp := 1000;
-        ELSIF PStage = 5 THEN
-            PExp := 3000;
-        ELSE
-            PExp := 10000;
-        END_IF;
+    3:  (* start of a stage: objective, gradient and Gauss-Newton matrix at the current point, first step *)
+        PExp := 20;
+        FOR I := 2 TO PStage DO
+            PExp := MIN(PExp * 4, PLast);
+        END_FOR;
         Shape := F_SplineFromFree(Xv);
-        IF PStage = 1 THEN
-            Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Model := Model,
-                                       RateLim := RateLim, PInt := 1, TRef := 1.0);
+        IF PStage <= CoarseStages THEN
+            Stride := CoarseStride;
+        ELSE
+            Stride := 1;
+        END_IF;
+        IF BestT > 1.0E29 THEN
+            Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Hess := Hv, Model := Model,
+                                       RateLim := RateLim, PInt := 1, TRef := 1.0, Samples := GC_SplineSamples, Stride := Stride);
             TRef := Obj.TMax;
         ELSE
             TRef := BestT;
         END_IF;
-        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Model := Model,
-                                   RateLim := RateLim, PInt := PExp, TRef := TRef);
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Hess := Hv, Model := Model,
+                                   RateLim := RateLim, PInt := PExp, TRef := TRef, Samples := GC_SplineSamples, Stride := Stride);
         Evaluations := Evaluations + 1;
         IF Obj.Infeasible THEN
             Finish := PlanInfeasible;
@@ -225,79 +235,46 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             END_IF;
             F0 := Obj.Smooth;
             Iter := 0;
-            Slope := F_SplineBfgsDir(H := H, Xv := Xv, Xold := Xold, Gv := Gv, Gold := Gold, Dv := Dv,
-                                     Iter := Iter, FirstStep := FirstStep);
-            IF NOT (Slope < 0.0) THEN
-                NextStage := TRUE;  (* zero gradient *)
-            ELSE
-                Alpha := 1.0;
-                HaveCand := FALSE;
-                Reduced := FALSE;
+            Lambda := LambdaStart;
+            IF F_SplineLmStep(H := Hv, Gv := Gv, Dv := Dv, Lambda := Lambda) THEN
                 State := 5;
+            ELSE
+                NextStage := TRUE;  (* zero gradient *)
             END_IF;
         END_IF;
-    5:  (* one trial of the line search: backtracking (Armijo) from Alpha = 1, or doubling
-           while the slope at the trial is still steep (weak Wolfe condition not met) *)
+    5:  (* one Levenberg-Marquardt trial: accepted when F decreases (then less damping), else more damping *)
         FOR I := 1 TO 26 DO
-            Xt[I] := Xv[I] + Alpha * Dv[I];
+            Xt[I] := Xv[I] + Dv[I];
         END_FOR;
         Shape := F_SplineFromFree(Xt);
-        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := GTrial, Model := Model,
-                                   RateLim := RateLim, PInt := PExp, TRef := TRef);
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := GTrial, Hess := HTrial, Model := Model,
+                                   RateLim := RateLim, PInt := PExp, TRef := TRef, Samples := GC_SplineSamples, Stride := Stride);
         Evaluations := Evaluations + 1;
         Ft := Obj.Smooth;
         IF (NOT Obj.Infeasible) AND (Obj.TMax < BestT) THEN
             BestT := Obj.TMax;
             BestX := Xt;
         END_IF;
-        Accept := 0;
-        IF (NOT Obj.Infeasible) AND (Ft <= F0 + 1.0E-4 * Alpha * Slope) AND ((NOT HaveCand) OR (Ft < FCand)) THEN
-            Dd := 0.0;
-            FOR I := 1 TO 26 DO
-                Dd := Dd + GTrial[I] * Dv[I];
-            END_FOR;
-            IF (Dd < 0.9 * Slope) AND (NOT Reduced) AND (Alpha < 1000.0) THEN
-                HaveCand := TRUE;
-                XCand := Xt;
-                GCand := GTrial;
-                FCand := Ft;
-                Alpha := 2.0 * Alpha;
-            ELSE
-                Accept := 1;
-            END_IF;
-        ELSIF HaveCand THEN
-            Accept := 2;
-        ELSE
-            Alpha := 0.5 * Alpha;
-            Reduced := TRUE;
-            IF Alpha < 1.0E-6 THEN
-                NextStage := TRUE;
-            END_IF;
-        END_IF;
-        IF Accept > 0 THEN
-            IF Accept = 2 THEN
-                Xt := XCand;
-                GTrial := GCand;
-                Ft := FCand;
-            END_IF;
-            Xold := Xv;
-            Gold := Gv;
+        IF (NOT Obj.Infeasible) AND (Ft < F0) THEN
             Xv := Xt;
             Gv := GTrial;
+            Hv := HTrial;
             FPrev := F0;
             F0 := Ft;
             Iter := Iter + 1;
-            Alpha := 1.0;
-            HaveCand := FALSE;
-            Reduced := FALSE;
-            IF (Iter >= MaxIter) OR (FPrev - F0 < 1.0E-9 * F0) THEN
+            Lambda := MAX(Lambda / 4.0, 1.0E-9);
+            IF (Iter >= StageIter) OR (FPrev - F0 < StageTol * F0) THEN
                 NextStage := TRUE;
-            ELSE
-                Slope := F_SplineBfgsDir(H := H, Xv := Xv, Xold := Xold, Gv := Gv, Gold := Gold, Dv := Dv,
-                                         Iter := Iter, FirstStep := FirstStep);
-                IF NOT (Slope < 0.0) THEN
-                    NextStage := TRUE;
-                END_IF;
+            END_IF;
+        ELSE
+            Lambda := Lambda * 8.0;
+            IF Lambda > 1.0E6 THEN
+                NextStage := TRUE;
+            END_IF;
+        END_IF;
+        IF NOT NextStage THEN
+            IF NOT F_SplineLmStep(H := Hv, Gv := Gv, Dv := Dv, Lambda := Lambda) THEN
+                NextStage := TRUE;
             END_IF;
         END_IF;
     6:  (* T on the fine grid with the best shape *)
@@ -315,11 +292,10 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         ELSE
             State := 7;
         END_IF;
-    7:  (* peaks at T *)
+    7:  (* peaks at T, on the planner's samples *)
         Xinv := 1.0 / TFine;
-        FOR K := 0 TO GC_SplineFine DO
-            Basis := F_SplineBasisAt(INT_TO_LREAL(K) / INT_TO_LREAL(GC_SplineFine));
-            Smp := F_SplineSampleAt(Tab := Tab, Basis := Basis, Prof := Shape, Model := Model, RateLim := RateLim,
+        FOR K := 0 TO GC_SplineSamples DO
+            Smp := F_SplineSampleAt(Tab := Tab, Basis := Bt.B[K], Prof := Shape, Model := Model, RateLim := RateLim,
                                     X := Xinv, TRef := 0.0, PInt := 1);
             FOR I := 1 TO 3 DO
                 PeakTorque[I] := MAX(PeakTorque[I], Smp.Tau[I]);
@@ -331,7 +307,7 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         State := 8;
     END_CASE;
     IF NextStage THEN
-        IF PStage >= 6 THEN
+        IF PExp >= PLast THEN
             State := 6;
         ELSE
             PStage := PStage + 1;
@@ -352,7 +328,7 @@ ELSIF State = 9 THEN
     ErrorID := Finish;
     ShownLow := NOT Execute;
 ELSE
-    (* about GC_PlanNodes + 1 node steps and some 200 evaluations *)
-    Progress := MIN(0.99, INT_TO_LREAL(StepsDone) / INT_TO_LREAL(GC_PlanNodes + 250));
+    (* about GC_PlanNodes + 1 node steps and some 100 evaluations *)
+    Progress := MIN(0.99, INT_TO_LREAL(StepsDone) / INT_TO_LREAL(GC_PlanNodes + 120));
 END_IF;
 END_FUNCTION_BLOCK

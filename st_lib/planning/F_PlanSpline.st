@@ -48,6 +48,58 @@ END_WHILE;
 F_SplinePowInt := R;
 END_FUNCTION
 
+(* F_SplineAddBound - adds one bound c of a sample (its required T_c and
+   A = dT_c/d(S, S', S'', S''')) to the sums of the p-norm, r = T_c/TRef:
+   PSum += r^P, G += r^(P-1)*A/TRef, and the Gauss-Newton matrix
+   M += r^(P-2)*A*A'/TRef^2 *)
+FUNCTION F_SplineAddBound : BOOL
+VAR_IN_OUT
+    Res : ST_SplineSample;  (* sample being summed *)
+END_VAR
+VAR_INPUT
+    Tc   : LREAL;  (* required T of the bound, s *)
+    TRef : LREAL;  (* scale, s *)
+    PInt : INT;    (* exponent P, - *)
+    Cap  : LREAL;  (* largest r used (no overflow), - *)
+    AS0  : LREAL;  (* dT_c/dS, s *)
+    AS1  : LREAL;  (* dT_c/dS', s *)
+    AS2  : LREAL;  (* dT_c/dS'', s *)
+    AS3  : LREAL;  (* dT_c/dS''', s *)
+END_VAR
+VAR
+    R, Wp, Wm, Lw : LREAL;
+    Av : ARRAY[0..3] OF LREAL;
+    I, J : INT;
+END_VAR
+R := MIN(Tc / TRef, Cap);
+IF R <= 0.0 THEN
+    F_SplineAddBound := FALSE;
+    RETURN;
+END_IF;
+Lw := INT_TO_LREAL(PInt - 1) * LN(R);
+IF Lw < -18.0 THEN
+    F_SplineAddBound := FALSE;  (* r^(P-1) < 1.5e-8: no visible share in the sums (the binding r are ~1) *)
+    RETURN;
+END_IF;
+Wp := EXP(Lw);
+Res.PSum := Res.PSum + Wp * R;
+Res.GS := Res.GS + Wp * AS0 / TRef;
+Res.G1 := Res.G1 + Wp * AS1 / TRef;
+Res.G2 := Res.G2 + Wp * AS2 / TRef;
+Res.G3 := Res.G3 + Wp * AS3 / TRef;
+Wm := Wp / (R * TRef * TRef);
+Av[0] := AS0;
+Av[1] := AS1;
+Av[2] := AS2;
+Av[3] := AS3;
+FOR I := 0 TO 3 DO
+    FOR J := 0 TO 3 DO
+        Res.M[I, J] := Res.M[I, J] + Wm * Av[I] * Av[J];
+    END_FOR;
+END_FOR;
+F_SplineAddBound := TRUE;
+END_FUNCTION
+
 (* F_SplineSampleAt - the required T of the shape at one sample, and with
    X > 0 the torques and torque rates at T = 1/X.  Model holds the bounds
    (already derated by the margin), RateLim the torque-rate bound. *)
@@ -68,7 +120,8 @@ VAR
     Res : ST_SplineSample;
     Pt : ST_ProfilePoint;
     Y, Tl, S, S1, S2, S3, Ms, Cs, Ns, Q1, Q2, Dms, Dcs, Dns, Aq, Up, Dn, Tr, R3, R1, Tn, Fv, Dv : LREAL;
-    D2ms, D2cs, D2ns, Nl, Tc, Dq, Sg3, Sg1, Das, Wp, Wg, Cap : LREAL;
+    D2ms, D2cs, D2ns, Nl, Tc, Dq, Sg3, Sg1, Das, Wg, Cap : LREAL;
+    Ok : BOOL;
     B : DINT;
     I, It : INT;
 END_VAR
@@ -119,23 +172,19 @@ FOR I := 1 TO 3 DO
         Tc := SQRT(Aq / Up);
         Res.TReq := MAX(Res.TReq, Tc);
         IF TRef > 0.0 THEN
-            Wp := F_SplinePowInt(MIN(Tc / TRef, Cap), PInt - 1);
-            Res.PSum := Res.PSum + Wp * Tc / TRef;
-            Wg := Wp / (TRef * 2.0 * Tc);
-            Res.GS := Res.GS + Wg * (Das / Up + Aq * Dns / (Up * Up));
-            Res.G1 := Res.G1 + Wg * 2.0 * Cs * S1 / Up;
-            Res.G2 := Res.G2 + Wg * Ms / Up;
+            Wg := 1.0 / (2.0 * Tc);  (* dT/d(Aq/Up) *)
+            Ok := F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap,
+                                   AS0 := Wg * (Das / Up + Aq * Dns / (Up * Up)), AS1 := Wg * 2.0 * Cs * S1 / Up,
+                                   AS2 := Wg * Ms / Up, AS3 := 0.0);
         END_IF;
     ELSIF Aq < 0.0 THEN
         Tc := SQRT(-Aq / Dn);
         Res.TReq := MAX(Res.TReq, Tc);
         IF TRef > 0.0 THEN
-            Wp := F_SplinePowInt(MIN(Tc / TRef, Cap), PInt - 1);
-            Res.PSum := Res.PSum + Wp * Tc / TRef;
-            Wg := Wp / (TRef * 2.0 * Tc);
-            Res.GS := Res.GS + Wg * (-Das / Dn + Aq * Dns / (Dn * Dn));
-            Res.G1 := Res.G1 - Wg * 2.0 * Cs * S1 / Dn;
-            Res.G2 := Res.G2 - Wg * Ms / Dn;
+            Wg := 1.0 / (2.0 * Tc);
+            Ok := F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap,
+                                   AS0 := Wg * (-Das / Dn + Aq * Dns / (Dn * Dn)), AS1 := -Wg * 2.0 * Cs * S1 / Dn,
+                                   AS2 := -Wg * Ms / Dn, AS3 := 0.0);
         END_IF;
     END_IF;
     (* joint speed and acceleration (far from binding on the thesis robot: TReq only) *)
@@ -164,14 +213,12 @@ FOR I := 1 TO 3 DO
         Res.TReq := MAX(Res.TReq, Tn);
         IF (TRef > 0.0) AND (Dv > 0.0) THEN
             (* implicit: dT = SIGN(R3)*(dR3 + T^2*dR1)/(3*RateLim*T^2 - 2*Sg*|R1|*T) *)
-            Wp := F_SplinePowInt(MIN(Tn / TRef, Cap), PInt - 1);
-            Res.PSum := Res.PSum + Wp * Tn / TRef;
-            Dq := Sg3 * Wp / (TRef * Dv);
-            Res.GS := Res.GS + Dq * (D2ms * S1 * S2 + Dms * S3 + D2cs * S1 * S1 * S1 + 2.0 * Dcs * S1 * S2
-                                     + Tn * Tn * D2ns * S1);
-            Res.G1 := Res.G1 + Dq * (Dms * S2 + 3.0 * Dcs * S1 * S1 + 2.0 * Cs * S2 + Tn * Tn * Dns);
-            Res.G2 := Res.G2 + Dq * (Dms * S1 + 2.0 * Cs * S1);
-            Res.G3 := Res.G3 + Dq * Ms;
+            Dq := Sg3 / Dv;
+            Ok := F_SplineAddBound(Res := Res, Tc := Tn, TRef := TRef, PInt := PInt, Cap := Cap,
+                                   AS0 := Dq * (D2ms * S1 * S2 + Dms * S3 + D2cs * S1 * S1 * S1 + 2.0 * Dcs * S1 * S2
+                                                + Tn * Tn * D2ns * S1),
+                                   AS1 := Dq * (Dms * S2 + 3.0 * Dcs * S1 * S1 + 2.0 * Cs * S2 + Tn * Tn * Dns),
+                                   AS2 := Dq * (Dms * S1 + 2.0 * Cs * S1), AS3 := Dq * Ms);
         END_IF;
     END_IF;
     IF X > 0.0 THEN
@@ -193,27 +240,33 @@ VAR_IN_OUT
     Bt    : ST_SplineBasisTable;  (* basis at the samples *)
     Prof  : ST_SplineProfile;     (* shape *)
     Grad  : T_SplineFree;         (* dF/dCoef[3..28], s *)
+    Hess  : T_SplineHess;         (* Gauss-Newton estimate of d2F/dCoef2 (second derivatives of the T_c left out), s *)
 END_VAR
 VAR_INPUT
     Model    : ST_PlanModel;  (* bounds (derated) *)
     RateLim  : LREAL;         (* bound of |dtau/dt|, N*m/s *)
     PInt     : INT;           (* exponent of the p-norm, - *)
     TRef     : LREAL;         (* scale (about the expected T), s *)
+    Samples  : INT;           (* Bt holds u = K/Samples, K = 0..Samples (1..300), - *)
+    Stride   : INT;           (* use every Stride-th of them (>= 1; Samples a multiple of it), - *)
 END_VAR
 VAR
     Res : ST_SplineObjective;
     Smp : ST_SplineSample;
-    K, J, C : INT;
-    Sum, Gc, Fac : LREAL;
+    K, J, C, N, A, Bi, L, Cl, St : INT;
+    Sum, Gc, Fac, Hs : LREAL;
+    E : ARRAY[0..3, 0..5] OF LREAL;
 END_VAR
-VAR CONSTANT
-    GC_SplineSamples : INT := 300;  (* intervals of the planner's samples *)
-END_VAR
+N := MIN(MAX(Samples, 1), 300);
+St := MAX(Stride, 1);
 FOR K := 1 TO 26 DO
     Grad[K] := 0.0;
+    FOR J := 1 TO 26 DO
+        Hess[K, J] := 0.0;
+    END_FOR;
 END_FOR;
 Sum := 0.0;
-FOR K := 0 TO GC_SplineSamples DO
+FOR K := 0 TO N BY St DO
     Smp := F_SplineSampleAt(Tab := Tab, Basis := Bt.B[K], Prof := Prof, Model := Model, RateLim := RateLim,
                             X := 0.0, TRef := TRef, PInt := PInt);
     Res.TMax := MAX(Res.TMax, Smp.TReq);
@@ -229,106 +282,110 @@ FOR K := 0 TO GC_SplineSamples DO
             Grad[C - 2] := Grad[C - 2] + Gc;
         END_IF;
     END_FOR;
+    (* Hess += D'*M*D on the free coefficients of the sample's span (a sample far below the
+       binding ones adds nothing: F_SplineAddBound drops bounds with r^(P-1) < 1.5e-8) *)
+    IF Smp.PSum > 0.0 THEN
+        FOR A := 0 TO 3 DO
+            FOR J := 0 TO 5 DO
+                E[A, J] := Smp.M[A, 0] * Bt.B[K].D[0, J] + Smp.M[A, 1] * Bt.B[K].D[1, J]
+                           + Smp.M[A, 2] * Bt.B[K].D[2, J] + Smp.M[A, 3] * Bt.B[K].D[3, J];
+            END_FOR;
+        END_FOR;
+        FOR J := 0 TO 5 DO
+            C := Bt.B[K].Span - 5 + J;
+            IF (C >= 3) AND (C <= 28) THEN
+                FOR L := 0 TO 5 DO
+                    Cl := Bt.B[K].Span - 5 + L;
+                    IF (Cl >= 3) AND (Cl <= 28) THEN
+                        Hs := 0.0;
+                        FOR Bi := 0 TO 3 DO
+                            Hs := Hs + Bt.B[K].D[Bi, J] * E[Bi, L];
+                        END_FOR;
+                        Hess[C - 2, Cl - 2] := Hess[C - 2, Cl - 2] + Hs;
+                    END_IF;
+                END_FOR;
+            END_IF;
+        END_FOR;
+    END_IF;
 END_FOR;
 IF Sum > 0.0 THEN
-    Res.Smooth := TRef * EXP(LN(Sum / INT_TO_LREAL(GC_SplineSamples + 1)) / INT_TO_LREAL(PInt));
+    Res.Smooth := TRef * EXP(LN(Sum / INT_TO_LREAL(N / St + 1)) / INT_TO_LREAL(PInt));
     Fac := Res.Smooth / Sum;
     FOR K := 1 TO 26 DO
         Grad[K] := Grad[K] * Fac;
+    END_FOR;
+    (* d2F = (P-1)*(Fac*SUM(r^(P-2)*g*g'/TRef^2) - dF*dF'/F), positive semi-definite *)
+    FOR K := 1 TO 26 DO
+        FOR J := 1 TO 26 DO
+            Hess[K, J] := INT_TO_LREAL(PInt - 1) * (Fac * Hess[K, J] - Grad[K] * Grad[J] / Res.Smooth);
+        END_FOR;
     END_FOR;
 END_IF;
 F_SplineObjectiveAt := Res;
 END_FUNCTION
 
-(* F_SplineBfgsDir - BFGS: updates the inverse-Hessian estimate H with the
-   last step (Iter > 0) and returns the slope G.D of the new direction D =
-   -H*G; restarts from a scaled gradient step when that is not a descent
-   direction (the slope is 0 only for a zero gradient) *)
-FUNCTION F_SplineBfgsDir : LREAL
+(* F_SplineLmStep - the Levenberg-Marquardt step D of the planner: solves
+   (H + Lambda*(diag(H) + 1e-12*max(diag(H)))) D = -G by Cholesky; FALSE when
+   the matrix is not positive definite (then D is 0) *)
+FUNCTION F_SplineLmStep : BOOL
 VAR_IN_OUT
-    H    : T_SplineHess;  (* inverse-Hessian estimate *)
-    Xv   : T_SplineFree;  (* current point *)
-    Xold : T_SplineFree;  (* previous point *)
-    Gv   : T_SplineFree;  (* gradient at Xv *)
-    Gold : T_SplineFree;  (* gradient at Xold *)
-    Dv   : T_SplineFree;  (* direction (output) *)
+    H  : T_SplineHess;  (* Gauss-Newton matrix (not changed) *)
+    Gv : T_SplineFree;  (* gradient *)
+    Dv : T_SplineFree;  (* step (output) *)
 END_VAR
 VAR_INPUT
-    Iter      : INT;    (* accepted steps of this stage so far *)
-    FirstStep : LREAL;  (* length of a gradient step, - *)
+    Lambda : LREAL;  (* damping, - *)
 END_VAR
 VAR
-    Sv, Yv, Hy : T_SplineFree;
-    I, J : INT;
-    Gn, Sy, Yy, YHy, Slope : LREAL;
+    L : T_SplineHess;
+    Y : T_SplineFree;
+    I, J, K : INT;
+    Dmax, Acc : LREAL;
+    Ok : BOOL;
 END_VAR
-Gn := 0.0;
+Dmax := 0.0;
 FOR I := 1 TO 26 DO
-    Gn := Gn + Gv[I] * Gv[I];
-END_FOR;
-Gn := SQRT(Gn);
-Sy := 0.0;
-Yy := 0.0;
-IF Iter > 0 THEN
-    FOR I := 1 TO 26 DO
-        Sv[I] := Xv[I] - Xold[I];
-        Yv[I] := Gv[I] - Gold[I];
-        Sy := Sy + Sv[I] * Yv[I];
-        Yy := Yy + Yv[I] * Yv[I];
-    END_FOR;
-END_IF;
-IF (Iter = 0) OR (Gn <= 0.0) THEN
-    FOR I := 1 TO 26 DO
-        FOR J := 1 TO 26 DO
-            H[I, J] := 0.0;
-        END_FOR;
-        IF Gn > 0.0 THEN
-            H[I, I] := FirstStep / Gn;
-        END_IF;
-    END_FOR;
-ELSIF (Sy > 1.0E-30) AND (Yy > 0.0) THEN
-    IF Iter = 1 THEN
-        FOR I := 1 TO 26 DO
-            FOR J := 1 TO 26 DO
-                H[I, J] := 0.0;
-            END_FOR;
-            H[I, I] := Sy / Yy;  (* Shanno-Phua scaling *)
-        END_FOR;
-    END_IF;
-    YHy := 0.0;
-    FOR I := 1 TO 26 DO
-        Hy[I] := 0.0;
-        FOR J := 1 TO 26 DO
-            Hy[I] := Hy[I] + H[I, J] * Yv[J];
-        END_FOR;
-        YHy := YHy + Yv[I] * Hy[I];
-    END_FOR;
-    FOR I := 1 TO 26 DO
-        FOR J := 1 TO 26 DO
-            H[I, J] := H[I, J] + (Sy + YHy) * Sv[I] * Sv[J] / (Sy * Sy) - (Hy[I] * Sv[J] + Sv[I] * Hy[J]) / Sy;
-        END_FOR;
-    END_FOR;
-END_IF;
-Slope := 0.0;
-FOR I := 1 TO 26 DO
+    Dmax := MAX(Dmax, H[I, I]);
     Dv[I] := 0.0;
-    FOR J := 1 TO 26 DO
-        Dv[I] := Dv[I] - H[I, J] * Gv[J];
-    END_FOR;
-    Slope := Slope + Gv[I] * Dv[I];
 END_FOR;
-IF NOT (Slope < 0.0) THEN
-    Slope := 0.0;
-    FOR I := 1 TO 26 DO
-        IF Gn > 0.0 THEN
-            Dv[I] := -FirstStep * Gv[I] / Gn;
+Ok := Dmax > 0.0;
+FOR J := 1 TO 26 DO
+    IF Ok THEN
+        Acc := H[J, J] + Lambda * (H[J, J] + 1.0E-12 * Dmax);
+        FOR K := 1 TO J - 1 DO
+            Acc := Acc - L[J, K] * L[J, K];
+        END_FOR;
+        IF Acc > 0.0 THEN
+            L[J, J] := SQRT(Acc);
+            FOR I := J + 1 TO 26 DO
+                Acc := H[I, J];
+                FOR K := 1 TO J - 1 DO
+                    Acc := Acc - L[I, K] * L[J, K];
+                END_FOR;
+                L[I, J] := Acc / L[J, J];
+            END_FOR;
         ELSE
-            Dv[I] := 0.0;
+            Ok := FALSE;
         END_IF;
-        Slope := Slope + Gv[I] * Dv[I];
+    END_IF;
+END_FOR;
+IF Ok THEN
+    FOR I := 1 TO 26 DO
+        Acc := -Gv[I];
+        FOR K := 1 TO I - 1 DO
+            Acc := Acc - L[I, K] * Y[K];
+        END_FOR;
+        Y[I] := Acc / L[I, I];
+    END_FOR;
+    FOR I := 26 TO 1 BY -1 DO
+        Acc := Y[I];
+        FOR K := I + 1 TO 26 DO
+            Acc := Acc - L[K, I] * Dv[K];
+        END_FOR;
+        Dv[I] := Acc / L[I, I];
     END_FOR;
 END_IF;
-F_SplineBfgsDir := Slope;
+F_SplineLmStep := Ok;
 END_FUNCTION
 
 (* F_SplineFromFree - the coefficients of a shape from its 26 free ones

@@ -256,7 +256,7 @@ TYPE
     (* The 26 free coefficients Coef[3..28] of a shape *)
     T_SplineFree : ARRAY[1..26] OF LREAL;
 
-    (* Inverse-Hessian estimate of the planner's BFGS *)
+    (* Gauss-Newton matrix of the planner's p-norm (and its Cholesky factor) *)
     T_SplineHess : ARRAY[1..26, 1..26] OF LREAL;
 
     (* Basis functions of the planner's samples u = K/300 (K = 0..300) *)
@@ -279,6 +279,7 @@ TYPE
         G1         : LREAL;     (* the same for dT_c/dS', - *)
         G2         : LREAL;     (* the same for dT_c/dS'', - *)
         G3         : LREAL;     (* the same for dT_c/dS''', - *)
+        M          : ARRAY[0..3, 0..3] OF LREAL;  (* Gauss-Newton sum of r^(P-2)/TRef^2*A*A' over the bounds, 1/s^2 * s^2 = - *)
     END_STRUCT;
 
     (* Smooth and exact maximum of the required T over the samples *)

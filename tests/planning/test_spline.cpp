@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(Issue12, SplineGoal, ::testing::ValuesIn(kCases),
 TEST(SplinePlanner, SlicedPlanEqualsOneCallPlan) {
   const Case& c = kCases[2];
   const double t_one = plan(c, 0).MotionTime;
-  FB_SplineTimeScaling& fb = plan(c, 7);
+  FB_SplineTimeScaling& fb = plan(c, 3);
   int calls = 1;
   while (fb.Busy && calls < 10000) {
     EXPECT_LT(fb.Progress, 1.0);
