@@ -61,13 +61,14 @@ VAR_INPUT
     TRef : LREAL;  (* scale, s *)
     PInt : INT;    (* exponent P, - *)
     Cap  : LREAL;  (* largest r used (no overflow), - *)
+    RMin : LREAL;  (* smaller r are left out: EXP(-18/(P-1)), r^(P-1) < 1.5e-8, - *)
     AS0  : LREAL;  (* dT_c/dS, s *)
     AS1  : LREAL;  (* dT_c/dS', s *)
     AS2  : LREAL;  (* dT_c/dS'', s *)
     AS3  : LREAL;  (* dT_c/dS''', s *)
 END_VAR
 VAR
-    R, Wp, Wm, Lw : LREAL;
+    R, Wp, Wm : LREAL;
     Av : ARRAY[0..3] OF LREAL;
     I, J : INT;
 END_VAR
@@ -76,12 +77,11 @@ IF R <= 0.0 THEN
     F_SplineAddBound := FALSE;
     RETURN;
 END_IF;
-Lw := INT_TO_LREAL(PInt - 1) * LN(R);
-IF Lw < -18.0 THEN
+IF R < RMin THEN
     F_SplineAddBound := FALSE;  (* r^(P-1) < 1.5e-8: no visible share in the sums (the binding r are ~1) *)
     RETURN;
 END_IF;
-Wp := EXP(Lw);
+Wp := F_SplinePowInt(R, PInt - 1);
 Res.PSum := Res.PSum + Wp * R;
 Res.GS := Res.GS + Wp * AS0 / TRef;
 Res.G1 := Res.G1 + Wp * AS1 / TRef;
@@ -120,7 +120,7 @@ VAR
     Res : ST_SplineSample;
     Pt : ST_ProfilePoint;
     Y, Tl, S, S1, S2, S3, Ms, Cs, Ns, Q1, Q2, Dms, Dcs, Dns, Aq, Up, Dn, Tr, R3, R1, Tn, Fv, Dv : LREAL;
-    D2ms, D2cs, D2ns, Nl, Tc, Dq, Sg3, Sg1, Das, Wg, Cap : LREAL;
+    D2ms, D2cs, D2ns, Nl, Tc, Dq, Sg3, Sg1, Das, Wg, Cap, RMin : LREAL;
     Ok : BOOL;
     B : DINT;
     I, It : INT;
@@ -148,6 +148,7 @@ END_IF;
 Tl := Y - DINT_TO_LREAL(B);
 Nl := INT_TO_LREAL(GC_PlanNodes);
 Cap := 1.0 + 500.0 / INT_TO_LREAL(MAX(PInt, 1));  (* Cap^P < 1e217: no overflow *)
+RMin := EXP(-18.0 / INT_TO_LREAL(MAX(PInt - 1, 1)));
 FOR I := 1 TO 3 DO
     Ms := Tab.Row[B].Ms[I, 0] + Tl * (Tab.Row[B].Ms[I, 1] + Tl * (Tab.Row[B].Ms[I, 2] + Tl * Tab.Row[B].Ms[I, 3]));
     Cs := Tab.Row[B].Cs[I, 0] + Tl * (Tab.Row[B].Cs[I, 1] + Tl * (Tab.Row[B].Cs[I, 2] + Tl * Tab.Row[B].Cs[I, 3]));
@@ -173,7 +174,7 @@ FOR I := 1 TO 3 DO
         Res.TReq := MAX(Res.TReq, Tc);
         IF TRef > 0.0 THEN
             Wg := 1.0 / (2.0 * Tc);  (* dT/d(Aq/Up) *)
-            Ok := F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap,
+            Ok := F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
                                    AS0 := Wg * (Das / Up + Aq * Dns / (Up * Up)), AS1 := Wg * 2.0 * Cs * S1 / Up,
                                    AS2 := Wg * Ms / Up, AS3 := 0.0);
         END_IF;
@@ -182,7 +183,7 @@ FOR I := 1 TO 3 DO
         Res.TReq := MAX(Res.TReq, Tc);
         IF TRef > 0.0 THEN
             Wg := 1.0 / (2.0 * Tc);
-            Ok := F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap,
+            Ok := F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
                                    AS0 := Wg * (-Das / Dn + Aq * Dns / (Dn * Dn)), AS1 := -Wg * 2.0 * Cs * S1 / Dn,
                                    AS2 := -Wg * Ms / Dn, AS3 := 0.0);
         END_IF;
@@ -214,7 +215,7 @@ FOR I := 1 TO 3 DO
         IF (TRef > 0.0) AND (Dv > 0.0) THEN
             (* implicit: dT = SIGN(R3)*(dR3 + T^2*dR1)/(3*RateLim*T^2 - 2*Sg*|R1|*T) *)
             Dq := Sg3 / Dv;
-            Ok := F_SplineAddBound(Res := Res, Tc := Tn, TRef := TRef, PInt := PInt, Cap := Cap,
+            Ok := F_SplineAddBound(Res := Res, Tc := Tn, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
                                    AS0 := Dq * (D2ms * S1 * S2 + Dms * S3 + D2cs * S1 * S1 * S1 + 2.0 * Dcs * S1 * S2
                                                 + Tn * Tn * D2ns * S1),
                                    AS1 := Dq * (Dms * S2 + 3.0 * Dcs * S1 * S1 + 2.0 * Cs * S2 + Tn * Tn * Dns),
@@ -294,7 +295,7 @@ FOR K := 0 TO N BY St DO
         FOR J := 0 TO 5 DO
             C := Bt.B[K].Span - 5 + J;
             IF (C >= 3) AND (C <= 28) THEN
-                FOR L := 0 TO 5 DO
+                FOR L := J TO 5 DO  (* the upper triangle; mirrored at the end *)
                     Cl := Bt.B[K].Span - 5 + L;
                     IF (Cl >= 3) AND (Cl <= 28) THEN
                         Hs := 0.0;
@@ -316,8 +317,9 @@ IF Sum > 0.0 THEN
     END_FOR;
     (* d2F = (P-1)*(Fac*SUM(r^(P-2)*g*g'/TRef^2) - dF*dF'/F), positive semi-definite *)
     FOR K := 1 TO 26 DO
-        FOR J := 1 TO 26 DO
+        FOR J := K TO 26 DO
             Hess[K, J] := INT_TO_LREAL(PInt - 1) * (Fac * Hess[K, J] - Grad[K] * Grad[J] / Res.Smooth);
+            Hess[J, K] := Hess[K, J];
         END_FOR;
     END_FOR;
 END_IF;
