@@ -254,7 +254,7 @@ END_VAR
 VAR
     Res : ST_SplineObjective;
     Smp : ST_SplineSample;
-    K, J, C, N, A, Bi, L, Cl, St : INT;
+    K, J, C, N, A, L, Cl, St : INT;
     Sum, Gc, Fac, Hs : LREAL;
     E : ARRAY[0..3, 0..5] OF LREAL;
 END_VAR
@@ -298,10 +298,8 @@ FOR K := 0 TO N BY St DO
                 FOR L := J TO 5 DO  (* the upper triangle; mirrored at the end *)
                     Cl := Bt.B[K].Span - 5 + L;
                     IF (Cl >= 3) AND (Cl <= 28) THEN
-                        Hs := 0.0;
-                        FOR Bi := 0 TO 3 DO
-                            Hs := Hs + Bt.B[K].D[Bi, J] * E[Bi, L];
-                        END_FOR;
+                        Hs := Bt.B[K].D[0, J] * E[0, L] + Bt.B[K].D[1, J] * E[1, L]
+                              + Bt.B[K].D[2, J] * E[2, L] + Bt.B[K].D[3, J] * E[3, L];
                         Hess[C - 2, Cl - 2] := Hess[C - 2, Cl - 2] + Hs;
                     END_IF;
                 END_FOR;
