@@ -77,7 +77,9 @@ VAR
     PExp    : INT;                   (* exponent of the p-norm *)
     Stride  : INT;                   (* every Stride-th planner sample in this stage *)
     TRef    : LREAL;                 (* its scale, s *)
-    F0, Ft, FPrev, BestT, TFine, U, Xinv : LREAL;
+    F0, Ft, FPrev, TFine, U, Xinv : LREAL;
+    BestT   : LREAL;                 (* smallest T on all 301 samples so far (of BestX), s *)
+    TCur    : LREAL;                 (* largest required T of Xv on its stage's samples (0: not known), s *)
     Iter, I, J, K : INT;
     StepsDone : INT;
     Budget  : INT;
@@ -203,6 +205,7 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         END_IF;
         BestX := Xv;
         BestT := 1.0E30;
+        TCur := 0.0;
         State := 3;
     3:  (* start of a stage: objective, gradient and Gauss-Newton matrix at the current point, first step *)
         PExp := 20;
@@ -215,12 +218,12 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
         ELSE
             Stride := 1;
         END_IF;
-        IF BestT > 1.0E29 THEN
+        IF TCur <= 0.0 THEN
             Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Hess := Hv, Model := Model,
                                        RateLim := RateLim, PInt := 1, TRef := 1.0, Samples := GC_SplineSamples, Stride := Stride);
             TRef := Obj.TMax;
         ELSE
-            TRef := BestT;
+            TRef := TCur;
         END_IF;
         Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Hess := Hv, Model := Model,
                                    RateLim := RateLim, PInt := PExp, TRef := TRef, Samples := GC_SplineSamples, Stride := Stride);
@@ -229,7 +232,8 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             Finish := PlanInfeasible;
             State := 9;
         ELSE
-            IF Obj.TMax < BestT THEN
+            TCur := Obj.TMax;
+            IF (Stride = 1) AND (Obj.TMax < BestT) THEN  (* a coarse maximum may be too low: not compared *)
                 BestT := Obj.TMax;
                 BestX := Xv;
             END_IF;
@@ -251,12 +255,13 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
                                    RateLim := RateLim, PInt := PExp, TRef := TRef, Samples := GC_SplineSamples, Stride := Stride);
         Evaluations := Evaluations + 1;
         Ft := Obj.Smooth;
-        IF (NOT Obj.Infeasible) AND (Obj.TMax < BestT) THEN
+        IF (NOT Obj.Infeasible) AND (Stride = 1) AND (Obj.TMax < BestT) THEN
             BestT := Obj.TMax;
             BestX := Xt;
         END_IF;
         IF (NOT Obj.Infeasible) AND (Ft < F0) THEN
             Xv := Xt;
+            TCur := Obj.TMax;
             Gv := GTrial;
             Hv := HTrial;
             FPrev := F0;
@@ -311,7 +316,10 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             State := 6;
         ELSE
             PStage := PStage + 1;
-            Xv := BestX;
+            IF Stride = 1 THEN  (* else the coarse stage's last point goes on *)
+                Xv := BestX;
+                TCur := BestT;
+            END_IF;
             State := 3;
         END_IF;
     END_IF;
