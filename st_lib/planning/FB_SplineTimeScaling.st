@@ -13,8 +13,7 @@
    the Gauss-Newton matrix of the p-norm (exact gradient; F_SplineLmStep),
    for P = 20, 80, 320, 1280, 5120, 10000 in turn (continuation: a smooth
    stand-in that approaches the maximum; the first three on every 4th
-   sample); the best shape by the exact maximum seen is kept.  A warm start
-   (WarmStart, StartProfile: e.g. the previous plan) begins at P = 1280.
+   sample); the best shape by the exact maximum on all samples is kept.
    T is then recomputed on 1001 samples (between them the bounds hold to
    ~1e-4), and the peaks at that T on the 301 samples.
 
@@ -37,8 +36,6 @@ VAR_INPUT
     Limits        : ST_PlanLimits;     (* bounds of eq. 3-65 (N*m, rad/s, rad/s^2) and margin *)
     TorqueRateMax : LREAL := 2000.0;   (* bound of |dtau/dt| per joint, N*m/s *)
     StepsPerCall  : INT;               (* work per call (<= 0: all) *)
-    WarmStart     : BOOL;              (* start from StartProfile (e.g. the previous plan) when it is valid *)
-    StartProfile  : ST_SplineProfile;  (* start shape of a warm start *)
 END_VAR
 VAR_OUTPUT
     Done        : BOOL;              (* the time scaling is available *)
@@ -93,7 +90,6 @@ VAR CONSTANT
     GC_SplineFine : INT := 1000;     (* intervals of the final check *)
     CoarseStages : INT := 3;         (* stages 1..3 (P <= 320) on every 4th sample (76 of 301) *)
     CoarseStride : INT := 4;
-    WarmStage : INT := 4;            (* a warm start begins at P = 1280 *)
     PLast : INT := 10000;            (* the last stage's P *)
     StageIter : INT := 100;          (* accepted steps per stage at most *)
     StageTol : LREAL := 1.0E-5;      (* a stage ends when a step gains less than this fraction of F *)
@@ -197,12 +193,6 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             Xv[K] := U * U * U * U * (35.0 + U * (-84.0 + U * (70.0 - 20.0 * U)));
         END_FOR;
         PStage := 1;
-        IF WarmStart AND F_SplineProfileValid(StartProfile) THEN
-            FOR K := 1 TO 26 DO
-                Xv[K] := StartProfile.Coef[K + 2];
-            END_FOR;
-            PStage := WarmStage;
-        END_IF;
         BestX := Xv;
         BestT := 1.0E30;
         TCur := 0.0;
