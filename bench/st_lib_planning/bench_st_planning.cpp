@@ -8,8 +8,9 @@
 //   BM_Plan_EvalAf                 one evaluation of an Af (241 samples, closed-form T)
 //   BM_Plan_Spline                 issue 12: one FB_SplineTimeScaling plan (path 1, 2000 N·m/s, all in one
 //                                  call; goal <= 5 ms of CPU, declared in run_all.py's GOALS)
-//   BM_Plan_SplineEval             one shape evaluation of that planner (301 samples with the gradient;
-//                                  a plan makes some 700-900 of them)
+//   BM_Plan_SplineEval             one shape evaluation of that planner on all 301 samples, with the
+//                                  gradient and the Gauss-Newton matrix (a plan makes ~40 of them and
+//                                  ~60 on every 4th sample)
 //   BM_Plan_Budget100us            a 100 us busy wait on the CPU clock: the goal as a benchmark, so
 //                                  that run_all.py can check BM_Plan_TimeOptimal_Friction /
 //                                  BM_Plan_Budget100us <= 1 as a ratio in the same run
