@@ -111,6 +111,22 @@ r = plan(*PATH1_NOFRICTION, "--profile", "spline", "--torque-rate", "-5")
 check(r.returncode == 2, "negative torque rate: usage error")
 r = plan(*PATH1_NOFRICTION, "--torque-rate", "2000")
 check(r.returncode == 2, "--torque-rate without --profile spline: usage error")
+# the spline branch refuses a motion shorter than one motion-task cycle and names the wrong option, as the
+# modified sine does (T of a 1e-10 m stroke: ~0.11 ms, set by the torque-rate bound)
+r = plan("--from", "0.15,0,0.75", "--to", "0.1500000001,0,0.75", "--height", "0", "--profile", "spline", "--no-bound",
+         "--json")
+jt = json.loads(r.stdout)
+check(r.returncode == 1 and jt["error"] == "BadInput" and jt["profile"] == "spline"
+      and "shorter than one 1 ms cycle" in jt["message"], f"spline: a 0.1 ms plan is refused ({r.stdout})")
+for args, words in ((("--from", "0.2,0.2,0.75", "--to", "-0.2,-0.2,1.5", "--height", "0.025"), "--to -0.2,-0.2,1.5"),
+                    (("--from", "2,0,0.75", "--to", "-0.2,-0.2,0.75", "--height", "0.025"), "--from 2,0,0.75"),
+                    (("--from", "0.1,0,0.75", "--to", "0.1,0,0.75", "--height", "0"), "--from and --to are the same point"),
+                    ((*PATH1[:4], "--height", "-0.01"), "--height -0.01")):
+    r = plan(*args, "--profile", "spline", "--no-bound", "--json")
+    msg = json.loads(r.stdout).get("message", "") if r.stdout else ""
+    check(r.returncode == 1 and words in msg, f"spline {args}: the message names {words!r} ({msg!r})")
+r = plan(*PATH1[:4], "--height", "-0.01", "--profile", "spline", "--no-bound")
+check(r.returncode == 1 and r.stdout == "" and "--height -0.01" in r.stderr, "spline: ... in text too")
 
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)

@@ -61,8 +61,8 @@ void plan_help(std::FILE* out) {
       "                     (spline: T, peak_torque, peak_torque_rate, T_bound, ratio_to_bound,\n"
       "                     coefficients)\n"
       "\n"
-      "A plan shorter than one cycle of the PLC's motion task is refused (BadInput): the motion\n"
-      "could not be executed; error messages name the parameter that is wrong.\n"
+      "A plan shorter than one cycle of the PLC's motion task is refused (BadInput, both profiles):\n"
+      "the motion could not be executed; error messages name the parameter that is wrong.\n"
       "exit status: 0 ok, 1 the planner answered an E_PlanError (below), 2 malformed command line,\n"
       "             3 internal error, 4 stdout could not be written\n"
       "example: deltaplc plan --from 0.2,0.2,0.75 --to -0.2,-0.2,0.75 --height 0.025 --friction\n"
@@ -98,6 +98,7 @@ struct PlanInputs {
   Triple p1, p2;
   double height, a, af;
   bool fixed;
+  bool spline;  // --profile spline: no --a/--Af, no friction
 };
 
 std::string triple_text(const Triple& t) { return format("%g,%g,%g", t[0], t[1], t[2]); }
@@ -120,8 +121,9 @@ std::string plan_error_message(E_PlanError e, const PlanInputs& in) {
       if (!(deltaplc_st::F_IsFiniteBounded(in.height, 1.0e6) && in.height >= 0.0))
         return format("--height %g: the lift must be finite and >= 0 m", in.height);
       if (in.p1 == in.p2 && in.height == 0.0) return "--from and --to are the same point and --height is 0: no path";
-      if (!deltaplc_st::F_ModSineValid(in.a, 0.5)) return format("--a %g: the jerk factor must be within 0.01 .. 0.99", in.a);
-      if (in.fixed && !deltaplc_st::F_ModSineValid(in.a, in.af))
+      if (!in.spline && !deltaplc_st::F_ModSineValid(in.a, 0.5))
+        return format("--a %g: the jerk factor must be within 0.01 .. 0.99", in.a);
+      if (!in.spline && in.fixed && !deltaplc_st::F_ModSineValid(in.a, in.af))
         return format("--Af %g: the asymmetry must be within 0.01 .. 0.99", in.af);
       return "a parameter is not finite or out of range";
     case E_PlanError::PlanUnreachable:
@@ -132,9 +134,48 @@ std::string plan_error_message(E_PlanError e, const PlanInputs& in) {
              (e == E_PlanError::PlanSingular ? "passes a (near-)singular pose" : "leaves the workspace");
     }
     case E_PlanError::PlanInfeasible:
+      if (in.spline) return "gravity alone exceeds the torque limit on the path from --from to --to (--height)";
       return "gravity and friction alone exceed the torque limit on the path from --from to --to (--height, --friction)";
     default: return "";
   }
+}
+
+// The run/fault/error preamble of both planner branches, after the planner block ran: an IEC
+// runtime fault is an internal error (fault = true, reported here); otherwise the planner's answer
+// with the option it comes from, and a motion shorter than one cycle of the motion task that would
+// execute it refused (issue 14), not silently stretched (its peaks would not hold).
+struct PlanAnswer {
+  bool fault = false;
+  E_PlanError error = E_PlanError::PlanOk;
+  std::string message;  // empty: plan_error_text(error)
+};
+
+template <class Planner>
+PlanAnswer plan_answer(const Planner& fb, const PlanInputs& in) {
+  PlanAnswer r;
+  std::string fault;
+  if (take_st_fault(fault)) {
+    std::fprintf(stderr, "deltaplc plan: internal error: IEC runtime fault in the ST code: %s\n", fault.c_str());
+    r.fault = true;
+    return r;
+  }
+  r.error = fb.Error ? fb.ErrorID : E_PlanError::PlanOk;
+  if (!fb.Error && !fb.Done) r.error = E_PlanError::PlanBadInput;  // cannot happen with StepsPerCall = 0
+  r.message = plan_error_message(r.error, in);
+  const double cycle = motion_task_cycle_s();
+  if (r.error == E_PlanError::PlanOk && fb.MotionTime < cycle) {
+    r.error = E_PlanError::PlanBadInput;
+    const double d = std::sqrt(std::pow(in.p2[0] - in.p1[0], 2) + std::pow(in.p2[1] - in.p1[1], 2) +
+                               std::pow(in.p2[2] - in.p1[2], 2));
+    r.message = format("the motion would last %.3g ms, shorter than one %.3g ms cycle of the PLC's motion task: "
+                       "--from and --to are %.3g m apart with --height %g",
+                       fb.MotionTime * 1e3, cycle * 1e3, d, in.height);
+  }
+  return r;
+}
+
+const char* answer_text(const PlanAnswer& r) {
+  return r.message.empty() ? plan_error_text(r.error) : r.message.c_str();
 }
 
 // ---- the sampled optimal motion ----
@@ -286,13 +327,9 @@ int plan_spline(const ArgList& args, const Triple& p1, const Triple& p2, double 
   fb.TorqueRateMax = rate;
   fb.StepsPerCall = 0;
   fb.body();
-  std::string fault;
-  if (take_st_fault(fault)) {
-    std::fprintf(stderr, "deltaplc plan: internal error: IEC runtime fault in the ST code: %s\n", fault.c_str());
-    return kExitInternal;
-  }
-  E_PlanError error = fb.Error ? fb.ErrorID : E_PlanError::PlanOk;
-  if (!fb.Error && !fb.Done) error = E_PlanError::PlanBadInput;  // cannot happen with StepsPerCall = 0
+  const PlanInputs inputs{p1, p2, height, 0.0, 0.0, false, true};
+  PlanAnswer answer = plan_answer(fb, inputs);
+  if (answer.fault) return kExitInternal;
   deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot(9.81);
   mass.ViscousFriction = 0.0;
   mass.CoulombFriction = 0.0;
@@ -304,16 +341,17 @@ int plan_spline(const ArgList& args, const Triple& p1, const Triple& p2, double 
     E_PlanError coef_error = E_PlanError::PlanOk;
     if (!write_coef(*args.option("--export-coef"), path, mass, samples, lim, coef_error))
       throw UsageError("plan: cannot write " + *args.option("--export-coef"));
-    if (error == E_PlanError::PlanOk) error = coef_error;
+    if (answer.error == E_PlanError::PlanOk && coef_error != E_PlanError::PlanOk)
+      answer = {false, coef_error, plan_error_message(coef_error, inputs)};
   }
-  if (error != E_PlanError::PlanOk) {
+  if (answer.error != E_PlanError::PlanOk) {
     if (json) {
       JsonObject o;
-      o.add("command", "plan").add("ok", false).add("error", plan_error_name(error)).add("profile", "spline");
-      o.add("message", plan_error_text(error));
+      o.add("command", "plan").add("ok", false).add("error", plan_error_name(answer.error)).add("profile", "spline");
+      o.add("from_m", p1).add("to_m", p2).add("height_m", height).add("message", answer_text(answer));
       std::printf("%s\n", o.str().c_str());
     } else {
-      std::fprintf(stderr, "deltaplc plan: %s: %s\n", plan_error_name(error).c_str(), plan_error_text(error));
+      std::fprintf(stderr, "deltaplc plan: %s: %s\n", plan_error_name(answer.error).c_str(), answer_text(answer));
     }
     return kExitResult;
   }
@@ -447,25 +485,11 @@ int plan_run(const std::vector<std::string>& argv) {
   fb.StepsPerCall = 0;
   fb.body();
 
-  std::string fault;
-  if (take_st_fault(fault)) {
-    std::fprintf(stderr, "deltaplc plan: internal error: IEC runtime fault in the ST code: %s\n", fault.c_str());
-    return kExitInternal;
-  }
-  E_PlanError error = fb.Error ? fb.ErrorID : E_PlanError::PlanOk;
-  if (!fb.Error && !fb.Done) error = E_PlanError::PlanBadInput;  // cannot happen with StepsPerCall = 0
-  const PlanInputs inputs{p1, p2, height, a, af_in, fixed};
-  std::string message = plan_error_message(error, inputs);
-  // A motion must last at least one cycle of the motion task that executes it (issue 14): a
-  // shorter plan is refused, not silently stretched (its Af and peak torques would not hold).
-  const double cycle = motion_task_cycle_s();
-  if (error == E_PlanError::PlanOk && fb.MotionTime < cycle) {
-    error = E_PlanError::PlanBadInput;
-    const double d = std::sqrt(std::pow(p2[0] - p1[0], 2) + std::pow(p2[1] - p1[1], 2) + std::pow(p2[2] - p1[2], 2));
-    message = format("the motion would last %.3g ms, shorter than one %.3g ms cycle of the PLC's motion task: "
-                     "--from and --to are %.3g m apart with --height %g",
-                     fb.MotionTime * 1e3, cycle * 1e3, d, height);
-  }
+  const PlanInputs inputs{p1, p2, height, a, af_in, fixed, false};
+  const PlanAnswer answer = plan_answer(fb, inputs);
+  if (answer.fault) return kExitInternal;
+  E_PlanError error = answer.error;
+  std::string message = answer.message;
 
   deltaplc_st::ST_DeltaMass mass = deltaplc_st::F_DeltaMassRobot(9.81);
   if (!friction) mass.ViscousFriction = 0.0, mass.CoulombFriction = 0.0;
