@@ -273,7 +273,13 @@ std::string write_report(const std::string& dir, const AllResults& r, bool figur
     md += "Torque rate measured = max |τ(t) − τ(t − 1 ms)| / 1 ms of the actual motor torques: it includes the "
           "feedback and the clipping at 1.5 × rated (both plans are at the limit by construction, so every correction "
           "that asks for more is clipped — the \"sat\" column; the spline plan stays at the limit for longer stretches, "
-          "hence more clipped cycles and a measured rate above its planned 2000 N·m/s).\n\n";
+          "hence more clipped cycles and a measured rate above its planned 2000 N·m/s). ";
+    md += f("The feedback adds torque rate even without clipping (CTC correcting the 1 ms motor lag): the third run, "
+            "`spline, closed-loop margins`, is planned by the same block for %.0f %% less torque (%.3f N·m) and %.0f %% "
+            "less torque rate (%.0f N·m/s) — the planner's own TorqueFactor and TorqueRateMax inputs — so that the "
+            "measured closed-loop rate stays within %.0f N·m/s.\n\n",
+            100.0 * kSplineHeadroom, kTorqueLimit * (1.0 - kSplineHeadroom), 100.0 * kSplineRateHeadroom,
+            kSplineTorqueRate * (1.0 - kSplineRateHeadroom), kSplineTorqueRate);
     md += "| path | profile | T go (s) | T back (s) | cycle (s) | max err (mm) | mean err (mm) | peak |τ| axis (% rated) "
           "| peak dτ/dt measured (N·m/s) | sat |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SplinePlanned& p : r.spline_plans) {
@@ -296,9 +302,11 @@ std::string write_report(const std::string& dir, const AllResults& r, bool figur
     for (const SplinePlanned& p : r.spline_plans) {
       if (!p.ok) continue;
       const double th = p.thesis_T_go + p.thesis_T_back, sp = p.spline_T_go + p.spline_T_back;
-      md += f("- %s: cycle %.4f s (spline) vs %.4f s (thesis profile): %.1f %% shorter; the spline plans' own peaks "
-              "%.2f N·m, %.0f N·m/s (ST, 1001 samples)%s\n",
-              p.name.c_str(), sp, th, 100.0 * (1.0 - sp / th), p.spline_peak_Nm, p.spline_peak_rate_Nm_s,
+      const double mc = p.headroom_T_go + p.headroom_T_back;
+      md += f("- %s: cycle %.4f s (spline) vs %.4f s (thesis profile): %.1f %% shorter (with the closed-loop margins "
+              "%.4f s, %.1f %% shorter); the spline plans' own peaks %.2f N·m, %.0f N·m/s (ST, 301 samples)%s\n",
+              p.name.c_str(), sp, th, 100.0 * (1.0 - sp / th), mc, 100.0 * (1.0 - mc / th), p.spline_peak_Nm,
+              p.spline_peak_rate_Nm_s,
               p.name == "25/305/25" ? f("; **round trip %.4f s (goal ≤ 0.386 s; thesis method %.4f s)**", sp, th).c_str() : "");
     }
     md += "\nThe ratio of each T to the TOPP-RA time-optimal bound (torque, speed, acceleration; no torque-rate limit) is "

@@ -205,7 +205,7 @@ st::ST_DeltaMass frictionless(st::ST_DeltaMass m) {
 
 Study study_spline(const Options& o, std::vector<SplinePlanned>& planned) {
   Study s{"S", "Beyond the thesis (issue 12): thesis profile vs torque-rate limited B-spline, CTC, no friction",
-          {"thesis profile", "spline"}, {}, {}};
+          {"thesis profile", "spline", "spline, closed-loop margins"}, {}, {}};
   planned.clear();
   const struct {
     const char* name;
@@ -246,14 +246,23 @@ Study study_spline(const Options& o, std::vector<SplinePlanned>& planned) {
       sp->StepsPerCall = 0;
       sp->body();
       p.ok = p.ok && th->Done && sp->Done;
-      (dir == 0 ? p.thesis_T_go : p.thesis_T_back) = th->MotionTime;
-      (dir == 0 ? p.thesis_af_go : p.thesis_af_back) = th->OptimalAf;
-      (dir == 0 ? p.spline_T_go : p.spline_T_back) = sp->MotionTime;
-      (dir == 0 ? p.spline_go : p.spline_back) = sp->Profile;
       for (int i = 1; i <= 3; ++i) {
         p.spline_peak_Nm = std::max(p.spline_peak_Nm, sp->PeakTorque[i]);
         p.spline_peak_rate_Nm_s = std::max(p.spline_peak_rate_Nm_s, sp->PeakTorqueRate[i]);
       }
+      (dir == 0 ? p.spline_T_go : p.spline_T_back) = sp->MotionTime;
+      (dir == 0 ? p.spline_go : p.spline_back) = sp->Profile;
+      sp->Execute = false;  // the same block again, with the closed-loop margins
+      sp->body();
+      sp->Execute = true;
+      sp->Limits = st::F_PlanLimitsSpline(1.5 * (1.0 - kSplineHeadroom));
+      sp->TorqueRateMax = kSplineTorqueRate * (1.0 - kSplineRateHeadroom);
+      sp->body();
+      p.ok = p.ok && sp->Done;
+      (dir == 0 ? p.headroom_T_go : p.headroom_T_back) = sp->MotionTime;
+      (dir == 0 ? p.headroom_go : p.headroom_back) = sp->Profile;
+      (dir == 0 ? p.thesis_T_go : p.thesis_T_back) = th->MotionTime;
+      (dir == 0 ? p.thesis_af_go : p.thesis_af_back) = th->OptimalAf;
     }
     planned.push_back(p);
     if (!p.ok) continue;
@@ -278,6 +287,11 @@ Study study_spline(const Options& o, std::vector<SplinePlanned>& planned) {
     back.T = p.spline_T_back;
     back.spline_profile = p.spline_back;
     add(s, "spline", key, go, back, cfg, o, cfg.model, 0.0);
+    go.T = p.headroom_T_go;
+    go.spline_profile = p.headroom_go;
+    back.T = p.headroom_T_back;
+    back.spline_profile = p.headroom_back;
+    add(s, "spline, closed-loop margins", key, go, back, cfg, o, cfg.model, 0.0);
   }
   return s;
 }

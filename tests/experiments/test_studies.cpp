@@ -159,6 +159,18 @@ TEST(Studies, SplineProfileShortensEveryCycleAndStillTracks) {
     const double rate = std::max({b.result.peak_rate_Nm_s[0], b.result.peak_rate_Nm_s[1], b.result.peak_rate_Nm_s[2]});
     EXPECT_GT(rate, 0.8 * kSplineTorqueRate) << p.name;
     EXPECT_LT(rate, 1.5 * kSplineTorqueRate) << p.name;
+    // planned with closed-loop margins (5 % of the torque, 25 % of the torque rate): the closed loop's
+    // rate stays within the 2000 N·m/s the plain plan exceeds, hardly a clipped cycle, a longer cycle but
+    // still shorter than the thesis profile's (measured 9-18 %)
+    const experiments::Run& c = get(s, "spline, closed-loop margins", p.name);
+    const double rate_c = std::max({c.result.peak_rate_Nm_s[0], c.result.peak_rate_Nm_s[1], c.result.peak_rate_Nm_s[2]});
+    EXPECT_GT(rate, kSplineTorqueRate) << p.name << ": the plain plan's closed loop exceeds its bound";
+    EXPECT_LE(rate_c, kSplineTorqueRate) << p.name;
+    EXPECT_LE(c.result.saturated_cycles, 2) << p.name;
+    EXPECT_LT(c.result.max_error_mm, 2.0) << p.name;
+    const double sc = p.headroom_T_go + p.headroom_T_back;
+    EXPECT_GT(sc, sp) << p.name;
+    EXPECT_LT(sc, 0.95 * th) << p.name;
   }
 }
 

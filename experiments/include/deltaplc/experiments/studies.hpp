@@ -79,8 +79,17 @@ struct SplinePlanned {
   double spline_T_go = 0, spline_T_back = 0;
   deltaplc_st::ST_SplineProfile spline_go{}, spline_back{};
   double spline_peak_Nm = 0, spline_peak_rate_Nm_s = 0;  ///< planner's own peaks, both strokes
+  /// the same planner with the closed-loop margins kSplineHeadroom, kSplineRateHeadroom
+  double headroom_T_go = 0, headroom_T_back = 0;
+  deltaplc_st::ST_SplineProfile headroom_go{}, headroom_back{};
 };
 constexpr double kSplineTorqueRate = 2000.0;  ///< N·m/s, study S
+/// Study S's third run, planned with closed-loop margins: for (1 − kSplineHeadroom) × 1.5 × rated, so that CTC's
+/// corrections are not clipped at 1.5 × rated, and (1 − kSplineRateHeadroom) × kSplineTorqueRate, the rate the
+/// feedback adds on the plant (measured: the plain plan's closed loop reaches 1.19–1.40 × its bound). The
+/// margins are FB_SplineTimeScaling's own inputs (F_PlanLimitsSpline's TorqueFactor, TorqueRateMax).
+constexpr double kSplineHeadroom = 0.05;
+constexpr double kSplineRateHeadroom = 0.25;
 /// S; `planned` receives the plans.
 [[nodiscard]] Study study_spline(const Options& o, std::vector<SplinePlanned>& planned);
 /// Plans both strokes of a path (friction, robot model, thesis limits) with the compiled ST.
