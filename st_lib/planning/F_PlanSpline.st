@@ -19,7 +19,9 @@
    bound c of every joint and sample (M = 301 samples, TRef a scale), with
    its exact gradient in the free coefficients: dF/dT_c =
    (F/SUM)*(T_c/TRef)^(P-1)/TRef, and dT_c/dCoef from the derivatives of the
-   bound in (S, S', S'', S''') times the basis.  Speed and acceleration are
+   bound in (S, S', S'', S''') times the basis, and its Gauss-Newton matrix
+   (P-1)*((F/SUM)*SUM(r^(P-2)*g*g'/TRef^2) - dF*dF'/F) for the
+   Levenberg-Marquardt steps (F_SplineLmStep).  Speed and acceleration are
    far from binding on the thesis robot (<= 30 % of T): they enter TMax only.
    =========================================================================== *)
 
@@ -231,10 +233,11 @@ END_FOR;
 F_SplineSampleAt := Res;
 END_FUNCTION
 
-(* F_SplineObjectiveAt - over the 301 planner samples: the largest required T
-   and the p-norm F = TRef*(SUM((T_c/TRef)^P)/301)^(1/P) over every torque
-   and torque-rate bound, a smooth stand-in for the maximum that the planner
-   descends, with its gradient in the free coefficients *)
+(* F_SplineObjectiveAt - over the planner samples (every Stride-th of the
+   Samples + 1 in Bt): the largest required T and the p-norm
+   F = TRef*(SUM((T_c/TRef)^P)/M)^(1/P) over every torque and torque-rate
+   bound, a smooth stand-in for the maximum that the planner descends, with
+   its gradient and Gauss-Newton matrix in the free coefficients *)
 FUNCTION F_SplineObjectiveAt : ST_SplineObjective
 VAR_IN_OUT
     Tab   : ST_PlanPathTable;     (* finished path table *)
