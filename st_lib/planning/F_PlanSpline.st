@@ -233,6 +233,33 @@ END_FOR;
 F_SplineSampleAt := Res;
 END_FUNCTION
 
+(* F_SplineAddBlock - adds the upper triangle of the 6 x 6 block of knot span
+   Span (coefficients Span-5 .. Span) to the free part of Hess and clears the
+   block; Span < 5: nothing to add *)
+FUNCTION F_SplineAddBlock : BOOL
+VAR_IN_OUT
+    Hess : T_SplineHess;   (* free coefficients 3..28 as 1..26 *)
+    Blk  : T_SplineBlock;  (* block, cleared *)
+END_VAR
+VAR_INPUT
+    Span : INT;  (* knot span, 5..31, or < 5 *)
+END_VAR
+VAR
+    J, L, C, Cl : INT;
+END_VAR
+FOR J := 0 TO 5 DO
+    C := Span - 5 + J;
+    FOR L := J TO 5 DO
+        Cl := Span - 5 + L;
+        IF (Span >= 5) AND (C >= 3) AND (Cl <= 28) THEN
+            Hess[C - 2, Cl - 2] := Hess[C - 2, Cl - 2] + Blk[J, L];
+        END_IF;
+        Blk[J, L] := 0.0;
+    END_FOR;
+END_FOR;
+F_SplineAddBlock := Span >= 5;
+END_FUNCTION
+
 (* F_SplineObjectiveAt - over the planner samples (every Stride-th of the
    Samples + 1 in Bt): the largest required T and the p-norm
    F = TRef*(SUM((T_c/TRef)^P)/M)^(1/P) over every torque and torque-rate
@@ -257,9 +284,12 @@ END_VAR
 VAR
     Res : ST_SplineObjective;
     Smp : ST_SplineSample;
-    K, J, C, N, A, L, Cl, St : INT;
-    Sum, Gc, Fac, Hs : LREAL;
+    K, J, C, N, A, L, St, SpanCur : INT;
+    Sum, Gc, Fac : LREAL;
     E : ARRAY[0..3, 0..5] OF LREAL;
+    Blk : T_SplineBlock;
+    Bk : ST_SplineBasis;
+    Ok : BOOL;
 END_VAR
 N := MIN(MAX(Samples, 1), 300);
 St := MAX(Stride, 1);
@@ -270,8 +300,10 @@ FOR K := 1 TO 26 DO
     END_FOR;
 END_FOR;
 Sum := 0.0;
+SpanCur := -1;
 FOR K := 0 TO N BY St DO
-    Smp := F_SplineSampleAt(Tab := Tab, Basis := Bt.B[K], Prof := Prof, Model := Model, RateLim := RateLim,
+    Bk := Bt.B[K];
+    Smp := F_SplineSampleAt(Tab := Tab, Basis := Bk, Prof := Prof, Model := Model, RateLim := RateLim,
                             X := 0.0, TRef := TRef, PInt := PInt);
     Res.TMax := MAX(Res.TMax, Smp.TReq);
     Sum := Sum + Smp.PSum;
@@ -279,37 +311,35 @@ FOR K := 0 TO N BY St DO
         Res.Infeasible := TRUE;
     END_IF;
     FOR J := 0 TO 5 DO
-        C := Bt.B[K].Span - 5 + J;
+        C := Bk.Span - 5 + J;
         IF (C >= 3) AND (C <= 28) THEN
-            Gc := Smp.GS * Bt.B[K].D[0, J] + Smp.G1 * Bt.B[K].D[1, J]
-                  + Smp.G2 * Bt.B[K].D[2, J] + Smp.G3 * Bt.B[K].D[3, J];
+            Gc := Smp.GS * Bk.D[0, J] + Smp.G1 * Bk.D[1, J] + Smp.G2 * Bk.D[2, J] + Smp.G3 * Bk.D[3, J];
             Grad[C - 2] := Grad[C - 2] + Gc;
         END_IF;
     END_FOR;
-    (* Hess += D'*M*D on the free coefficients of the sample's span (a sample far below the
-       binding ones adds nothing: F_SplineAddBound drops bounds with r^(P-1) < 1.5e-8) *)
+    (* Hess += D'*M*D, summed per knot span in the 6 x 6 block Blk of its coefficients (the samples
+       come span by span) and added to Hess when the span changes; a sample far below the binding
+       ones adds nothing (F_SplineAddBound drops bounds with r^(P-1) < 1.5e-8) *)
+    IF Bk.Span <> SpanCur THEN
+        Ok := F_SplineAddBlock(Hess := Hess, Blk := Blk, Span := SpanCur);
+        SpanCur := Bk.Span;
+    END_IF;
     IF Smp.PSum > 0.0 THEN
         FOR A := 0 TO 3 DO
             FOR J := 0 TO 5 DO
-                E[A, J] := Smp.M[A, 0] * Bt.B[K].D[0, J] + Smp.M[A, 1] * Bt.B[K].D[1, J]
-                           + Smp.M[A, 2] * Bt.B[K].D[2, J] + Smp.M[A, 3] * Bt.B[K].D[3, J];
+                E[A, J] := Smp.M[A, 0] * Bk.D[0, J] + Smp.M[A, 1] * Bk.D[1, J]
+                           + Smp.M[A, 2] * Bk.D[2, J] + Smp.M[A, 3] * Bk.D[3, J];
             END_FOR;
         END_FOR;
         FOR J := 0 TO 5 DO
-            C := Bt.B[K].Span - 5 + J;
-            IF (C >= 3) AND (C <= 28) THEN
-                FOR L := J TO 5 DO  (* the upper triangle; mirrored at the end *)
-                    Cl := Bt.B[K].Span - 5 + L;
-                    IF (Cl >= 3) AND (Cl <= 28) THEN
-                        Hs := Bt.B[K].D[0, J] * E[0, L] + Bt.B[K].D[1, J] * E[1, L]
-                              + Bt.B[K].D[2, J] * E[2, L] + Bt.B[K].D[3, J] * E[3, L];
-                        Hess[C - 2, Cl - 2] := Hess[C - 2, Cl - 2] + Hs;
-                    END_IF;
-                END_FOR;
-            END_IF;
+            FOR L := J TO 5 DO  (* the upper triangle; mirrored at the end *)
+                Blk[J, L] := Blk[J, L] + Bk.D[0, J] * E[0, L] + Bk.D[1, J] * E[1, L]
+                             + Bk.D[2, J] * E[2, L] + Bk.D[3, J] * E[3, L];
+            END_FOR;
         END_FOR;
     END_IF;
 END_FOR;
+Ok := F_SplineAddBlock(Hess := Hess, Blk := Blk, Span := SpanCur);
 IF Sum > 0.0 THEN
     Res.Smooth := TRef * EXP(LN(Sum / INT_TO_LREAL(N / St + 1)) / INT_TO_LREAL(PInt));
     Fac := Res.Smooth / Sum;

@@ -259,6 +259,9 @@ TYPE
     (* Gauss-Newton matrix of the planner's p-norm (and its Cholesky factor) *)
     T_SplineHess : ARRAY[1..26, 1..26] OF LREAL;
 
+    (* Gauss-Newton block of the six coefficients of one knot span *)
+    T_SplineBlock : ARRAY[0..5, 0..5] OF LREAL;
+
     (* Basis functions of the planner's samples u = K/300 (K = 0..300) *)
     ST_SplineBasisTable :
     STRUCT
