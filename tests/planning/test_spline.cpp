@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "deltaplc/sim/dynamics.hpp"
@@ -60,8 +61,8 @@ struct Worst {
 };
 
 // The largest ratio value / bound of each limit on the grid, from the sim model (frictionless).
-Worst verify(const Case& c, const ST_SplineProfile& prof, double T) {
-  const ST_EllipsePath path = F_EllipsePathMake(F_Vec3(c.x1, c.y1, 0.75), F_Vec3(c.x2, c.y2, 0.75), 0.025);
+Worst verify(const Case& c, const ST_SplineProfile& prof, double T, double height = 0.025, double rate_max = kRateMax) {
+  const ST_EllipsePath path = F_EllipsePathMake(F_Vec3(c.x1, c.y1, 0.75), F_Vec3(c.x2, c.y2, 0.75), height);
   sim::RobotParams p = sim::robot_params();
   p.friction = {};
   const ST_PlanLimits lim = F_PlanLimitsThesis(1.0e-3);
@@ -82,7 +83,7 @@ Worst verify(const Case& c, const ST_SplineProfile& prof, double T) {
     w.acc = std::max(w.acc, jm.qdd.cwiseAbs().maxCoeff() / lim.AccMax);
   }
   for (int k = 1; k + 1 < kGrid; ++k)
-    w.rate = std::max(w.rate, ((tau[k + 1] - tau[k - 1]) / (t[k + 1] - t[k - 1])).cwiseAbs().maxCoeff() / kRateMax);
+    w.rate = std::max(w.rate, ((tau[k + 1] - tau[k - 1]) / (t[k + 1] - t[k - 1])).cwiseAbs().maxCoeff() / rate_max);
   return w;
 }
 
@@ -116,6 +117,36 @@ TEST_P(SplineGoal, MeetsTheGoalAndEveryLimitOnTheDenseGrid) {
 
 INSTANTIATE_TEST_SUITE_P(Issue12, SplineGoal, ::testing::ValuesIn(kCases),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// Random strokes, lifts and torque-rate bounds: the planner finishes, every limit holds on the dense grid of
+// the independent model, and the plan is tight (the torque or the torque rate binds: a shorter T would break
+// it). (Measured once on 24 such strokes against the BFGS planner this one replaced: T within -0.01 .. +0.15 %,
+// 53-150 evaluations instead of 780-1400; st_lib/planning/README.md.)
+TEST(SplinePlanner, RandomStrokesMeetEveryLimitAndAreTight) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> xy(-0.2, 0.2), lift(0.0, 0.05), rate(800.0, 4000.0);
+  static FB_SplineTimeScaling fb;
+  for (int k = 0; k < 6; ++k) {
+    const Case c{"random", xy(rng), xy(rng), xy(rng), xy(rng), 0.0};
+    const double height = lift(rng), rate_max = rate(rng);
+    fb = FB_SplineTimeScaling{};
+    fb.P1 = F_Vec3(c.x1, c.y1, 0.75);
+    fb.P2 = F_Vec3(c.x2, c.y2, 0.75);
+    fb.Height = height;
+    fb.Geo = F_DeltaGeometryThesis(1.0);
+    fb.Mass = F_DeltaMassRobot(9.81);
+    fb.Limits = F_PlanLimitsSpline(1.5);
+    fb.TorqueRateMax = rate_max;
+    fb.Execute = true;
+    fb.body();
+    ASSERT_TRUE(fb.Done) << k;
+    ASSERT_TRUE(F_SplineProfileValid(fb.Profile)) << k;
+    const Worst w = verify(c, fb.Profile, fb.MotionTime, height, rate_max);
+    EXPECT_LE(std::max({w.tau, w.vel, w.acc, w.rate}), 1.0005) << k;
+    EXPECT_GT(std::max(w.tau, w.rate), 0.995) << k;
+    EXPECT_LT(fb.Evaluations, 200) << k;
+  }
+}
 
 TEST(SplinePlanner, SlicedPlanEqualsOneCallPlan) {
   const Case& c = kCases[2];
