@@ -18,8 +18,11 @@
    ~1e-4), and the peaks at that T on the 301 samples.
 
    Background task use: each call does at most StepsPerCall steps (one
-   step = one path node, the basis table, or one evaluation of a shape:
-   301 samples, with its gradient); StepsPerCall <= 0 runs to the end in one call.
+   step = one path node, the basis table, one evaluation of a shape with
+   its gradient and Gauss-Newton matrix and the step's Cholesky solve, the
+   final T or the peaks: at most ~0.4 ms); StepsPerCall <= 0 runs to the end
+   in one call.  Measured for path 1: StepsPerCall = 10 gives 14 calls of
+   <= 1.05 ms.
 
    PLCopen conventions as FB_TimeOptimalPickPlace: the rising edge of
    Execute latches the inputs and starts; Busy while working; then Done or
@@ -47,7 +50,7 @@ VAR_OUTPUT
     Profile     : ST_SplineProfile;  (* the time scaling S(u), for FB_PickPlaceTrajectory *)
     PeakTorque  : T_Joint3;          (* max |tau| per joint at T (the 301 planner samples), N*m *)
     PeakTorqueRate : T_Joint3;       (* max |dtau/dt| per joint at T, N*m/s *)
-    Evaluations : INT;               (* shape evaluations (301 samples each) *)
+    Evaluations : INT;               (* shape evaluations (on 76 or 301 samples), - *)
 END_VAR
 VAR
     Trig    : R_TRIG;
