@@ -53,8 +53,8 @@ END_FUNCTION
 (* F_SplineAddBound - adds one bound c of a sample (its required T_c and
    A = dT_c/d(S, S', S'', S''')) to the sums of the p-norm, r = T_c/TRef:
    PSum += r^P, G += r^(P-1)*A/TRef, and the Gauss-Newton matrix
-   M += r^(P-2)*A*A'/TRef^2 *)
-FUNCTION F_SplineAddBound : BOOL
+   M += r^(P-2)*A*A'/TRef^2; 1 when added, 0 when left out *)
+FUNCTION F_SplineAddBound : INT
 VAR_IN_OUT
     Res : ST_SplineSample;  (* sample being summed *)
 END_VAR
@@ -76,11 +76,11 @@ VAR
 END_VAR
 R := MIN(Tc / TRef, Cap);
 IF R <= 0.0 THEN
-    F_SplineAddBound := FALSE;
+    F_SplineAddBound := 0;
     RETURN;
 END_IF;
 IF R < RMin THEN
-    F_SplineAddBound := FALSE;  (* r^(P-1) < 1.5e-8: no visible share in the sums (the binding r are ~1) *)
+    F_SplineAddBound := 0;  (* r^(P-1) < 1.5e-8: no visible share in the sums (the binding r are ~1) *)
     RETURN;
 END_IF;
 Wp := F_SplinePowInt(R, PInt - 1);
@@ -99,7 +99,7 @@ FOR I := 0 TO 3 DO
         Res.M[I, J] := Res.M[I, J] + Wm * Av[I] * Av[J];
     END_FOR;
 END_FOR;
-F_SplineAddBound := TRUE;
+F_SplineAddBound := 1;
 END_FUNCTION
 
 (* F_SplineSampleAt - the required T of the shape at one sample, and with
@@ -123,7 +123,7 @@ VAR
     Pt : ST_ProfilePoint;
     Y, Tl, S, S1, S2, S3, Ms, Cs, Ns, Q1, Q2, Dms, Dcs, Dns, Aq, Up, Dn, Tr, R3, R1, Tn, Fv, Dv : LREAL;
     D2ms, D2cs, D2ns, Nl, Tc, Dq, Sg3, Sg1, Das, Wg, Cap, RMin : LREAL;
-    Ok : BOOL;
+    Added : INT;
     B : DINT;
     I, It : INT;
 END_VAR
@@ -176,7 +176,7 @@ FOR I := 1 TO 3 DO
         Res.TReq := MAX(Res.TReq, Tc);
         IF TRef > 0.0 THEN
             Wg := 1.0 / (2.0 * Tc);  (* dT/d(Aq/Up) *)
-            Ok := F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
+            Added := Added + F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
                                    AS0 := Wg * (Das / Up + Aq * Dns / (Up * Up)), AS1 := Wg * 2.0 * Cs * S1 / Up,
                                    AS2 := Wg * Ms / Up, AS3 := 0.0);
         END_IF;
@@ -185,7 +185,7 @@ FOR I := 1 TO 3 DO
         Res.TReq := MAX(Res.TReq, Tc);
         IF TRef > 0.0 THEN
             Wg := 1.0 / (2.0 * Tc);
-            Ok := F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
+            Added := Added + F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
                                    AS0 := Wg * (-Das / Dn + Aq * Dns / (Dn * Dn)), AS1 := -Wg * 2.0 * Cs * S1 / Dn,
                                    AS2 := -Wg * Ms / Dn, AS3 := 0.0);
         END_IF;
@@ -217,7 +217,7 @@ FOR I := 1 TO 3 DO
         IF (TRef > 0.0) AND (Dv > 0.0) THEN
             (* implicit: dT = SIGN(R3)*(dR3 + T^2*dR1)/(3*RateLim*T^2 - 2*Sg*|R1|*T) *)
             Dq := Sg3 / Dv;
-            Ok := F_SplineAddBound(Res := Res, Tc := Tn, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
+            Added := Added + F_SplineAddBound(Res := Res, Tc := Tn, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
                                    AS0 := Dq * (D2ms * S1 * S2 + Dms * S3 + D2cs * S1 * S1 * S1 + 2.0 * Dcs * S1 * S2
                                                 + Tn * Tn * D2ns * S1),
                                    AS1 := Dq * (Dms * S2 + 3.0 * Dcs * S1 * S1 + 2.0 * Cs * S2 + Tn * Tn * Dns),
@@ -230,19 +230,21 @@ FOR I := 1 TO 3 DO
         Res.Rate[I] := ABS(Tr);
     END_IF;
 END_FOR;
+Res.Active := Added > 0;
 F_SplineSampleAt := Res;
 END_FUNCTION
 
 (* F_SplineAddBlock - adds the upper triangle of the 6 x 6 block of knot span
-   Span (coefficients Span-5 .. Span) to the free part of Hess and clears the
-   block; Span < 5: nothing to add *)
-FUNCTION F_SplineAddBlock : BOOL
+   Span (coefficients Span-5 .. Span; Span < 5: none) to the free part of
+   Hess, clears the block and returns NextSpan, the span the block is for now *)
+FUNCTION F_SplineAddBlock : INT
 VAR_IN_OUT
     Hess : T_SplineHess;   (* free coefficients 3..28 as 1..26 *)
     Blk  : T_SplineBlock;  (* block, cleared *)
 END_VAR
 VAR_INPUT
-    Span : INT;  (* knot span, 5..31, or < 5 *)
+    Span     : INT;  (* knot span of the block, 5..31, or < 5 *)
+    NextSpan : INT;  (* knot span of the next samples, - *)
 END_VAR
 VAR
     J, L, C, Cl : INT;
@@ -257,7 +259,7 @@ FOR J := 0 TO 5 DO
         Blk[J, L] := 0.0;
     END_FOR;
 END_FOR;
-F_SplineAddBlock := Span >= 5;
+F_SplineAddBlock := NextSpan;
 END_FUNCTION
 
 (* F_SplineObjectiveAt - over the planner samples (every Stride-th of the
@@ -289,7 +291,6 @@ VAR
     E : ARRAY[0..3, 0..5] OF LREAL;
     Blk : T_SplineBlock;
     Bk : ST_SplineBasis;
-    Ok : BOOL;
 END_VAR
 N := MIN(MAX(Samples, 1), 300);
 St := MAX(Stride, 1);
@@ -321,10 +322,9 @@ FOR K := 0 TO N BY St DO
        come span by span) and added to Hess when the span changes; a sample far below the binding
        ones adds nothing (F_SplineAddBound drops bounds with r^(P-1) < 1.5e-8) *)
     IF Bk.Span <> SpanCur THEN
-        Ok := F_SplineAddBlock(Hess := Hess, Blk := Blk, Span := SpanCur);
-        SpanCur := Bk.Span;
+        SpanCur := F_SplineAddBlock(Hess := Hess, Blk := Blk, Span := SpanCur, NextSpan := Bk.Span);
     END_IF;
-    IF Smp.PSum > 0.0 THEN
+    IF Smp.Active THEN
         FOR A := 0 TO 3 DO
             FOR J := 0 TO 5 DO
                 E[A, J] := Smp.M[A, 0] * Bk.D[0, J] + Smp.M[A, 1] * Bk.D[1, J]
@@ -339,7 +339,7 @@ FOR K := 0 TO N BY St DO
         END_FOR;
     END_IF;
 END_FOR;
-Ok := F_SplineAddBlock(Hess := Hess, Blk := Blk, Span := SpanCur);
+SpanCur := F_SplineAddBlock(Hess := Hess, Blk := Blk, Span := SpanCur, NextSpan := -1);
 IF Sum > 0.0 THEN
     Res.Smooth := TRef * EXP(LN(Sum / INT_TO_LREAL(N / St + 1)) / INT_TO_LREAL(PInt));
     Fac := Res.Smooth / Sum;
