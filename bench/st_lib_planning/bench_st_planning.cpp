@@ -8,8 +8,9 @@
 //   BM_Plan_EvalAf                 one evaluation of an Af (241 samples, closed-form T)
 //   BM_Plan_Spline                 issue 12: one FB_SplineTimeScaling plan (path 1, 2000 N·m/s, all in one
 //                                  call; goal <= 5 ms of CPU, declared in run_all.py's GOALS)
-//   BM_Plan_SplineEval             one shape evaluation of that planner (301 samples with the gradient;
-//                                  a plan makes some 700-900 of them)
+//   BM_Plan_SplineEval             one shape evaluation of that planner on all 301 samples, with the
+//                                  gradient and the Gauss-Newton matrix (a plan makes ~40 of them and
+//                                  ~60 on every 4th sample)
 //   BM_Plan_Budget100us            a 100 us busy wait on the CPU clock: the goal as a benchmark, so
 //                                  that run_all.py can check BM_Plan_TimeOptimal_Friction /
 //                                  BM_Plan_Budget100us <= 1 as a ratio in the same run
@@ -151,6 +152,7 @@ void BM_Plan_SplineEval(benchmark::State& state) {
   constexpr int samples = static_cast<int>(decltype(ST_SplineBasisTable::B)::upper);
   for (int k = 0; k <= samples; ++k) bt.B[k] = F_SplineBasisAt(double(k) / samples);
   iec::Array<iec::LREAL, 1, 26> x, g;  // T_SplineFree
+  static iec::Array<iec::Array<iec::LREAL, 1, 26>, 1, 26> h;  // T_SplineHess
   for (int k = 1; k <= 26; ++k) x[k] = double(k) / 27.0;
   ST_PlanModel m{};
   m.TauLim = 54.537;
@@ -159,7 +161,7 @@ void BM_Plan_SplineEval(benchmark::State& state) {
   double sum = 0.0;
   for (auto _ : state) {
     ST_SplineProfile prof = F_SplineFromFree(x);
-    sum += F_SplineObjectiveAt(tab, bt, prof, g, m, 2000.0, 300, 0.25).Smooth;
+    sum += F_SplineObjectiveAt(tab, bt, prof, g, h, m, 2000.0, 300, 0.25, 300, 1).Smooth;
     x[13] += 1e-9;
     benchmark::DoNotOptimize(sum);
   }

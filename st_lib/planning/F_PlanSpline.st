@@ -19,7 +19,9 @@
    bound c of every joint and sample (M = 301 samples, TRef a scale), with
    its exact gradient in the free coefficients: dF/dT_c =
    (F/SUM)*(T_c/TRef)^(P-1)/TRef, and dT_c/dCoef from the derivatives of the
-   bound in (S, S', S'', S''') times the basis.  Speed and acceleration are
+   bound in (S, S', S'', S''') times the basis, and its Gauss-Newton matrix
+   (P-1)*((F/SUM)*SUM(r^(P-2)*g*g'/TRef^2) - dF*dF'/F) for the
+   Levenberg-Marquardt steps (F_SplineLmStep).  Speed and acceleration are
    far from binding on the thesis robot (<= 30 % of T): they enter TMax only.
    =========================================================================== *)
 
@@ -48,6 +50,58 @@ END_WHILE;
 F_SplinePowInt := R;
 END_FUNCTION
 
+(* F_SplineAddBound - adds one bound c of a sample (its required T_c and
+   A = dT_c/d(S, S', S'', S''')) to the sums of the p-norm, r = T_c/TRef:
+   PSum += r^P, G += r^(P-1)*A/TRef, and the Gauss-Newton matrix
+   M += r^(P-2)*A*A'/TRef^2; 1 when added, 0 when left out *)
+FUNCTION F_SplineAddBound : INT
+VAR_IN_OUT
+    Res : ST_SplineSample;  (* sample being summed *)
+END_VAR
+VAR_INPUT
+    Tc   : LREAL;  (* required T of the bound, s *)
+    TRef : LREAL;  (* scale, s *)
+    PInt : INT;    (* exponent P, - *)
+    Cap  : LREAL;  (* largest r used (no overflow), - *)
+    RMin : LREAL;  (* smaller r are left out: EXP(-18/(P-1)), r^(P-1) < 1.5e-8, - *)
+    AS0  : LREAL;  (* dT_c/dS, s *)
+    AS1  : LREAL;  (* dT_c/dS', s *)
+    AS2  : LREAL;  (* dT_c/dS'', s *)
+    AS3  : LREAL;  (* dT_c/dS''', s *)
+END_VAR
+VAR
+    R, Wp, Wm : LREAL;
+    Av : ARRAY[0..3] OF LREAL;
+    I, J : INT;
+END_VAR
+R := MIN(Tc / TRef, Cap);
+IF R <= 0.0 THEN
+    F_SplineAddBound := 0;
+    RETURN;
+END_IF;
+IF R < RMin THEN
+    F_SplineAddBound := 0;  (* r^(P-1) < 1.5e-8: no visible share in the sums (the binding r are ~1) *)
+    RETURN;
+END_IF;
+Wp := F_SplinePowInt(R, PInt - 1);
+Res.PSum := Res.PSum + Wp * R;
+Res.GS := Res.GS + Wp * AS0 / TRef;
+Res.G1 := Res.G1 + Wp * AS1 / TRef;
+Res.G2 := Res.G2 + Wp * AS2 / TRef;
+Res.G3 := Res.G3 + Wp * AS3 / TRef;
+Wm := Wp / (R * TRef * TRef);
+Av[0] := AS0;
+Av[1] := AS1;
+Av[2] := AS2;
+Av[3] := AS3;
+FOR I := 0 TO 3 DO
+    FOR J := 0 TO 3 DO
+        Res.M[I, J] := Res.M[I, J] + Wm * Av[I] * Av[J];
+    END_FOR;
+END_FOR;
+F_SplineAddBound := 1;
+END_FUNCTION
+
 (* F_SplineSampleAt - the required T of the shape at one sample, and with
    X > 0 the torques and torque rates at T = 1/X.  Model holds the bounds
    (already derated by the margin), RateLim the torque-rate bound. *)
@@ -68,7 +122,8 @@ VAR
     Res : ST_SplineSample;
     Pt : ST_ProfilePoint;
     Y, Tl, S, S1, S2, S3, Ms, Cs, Ns, Q1, Q2, Dms, Dcs, Dns, Aq, Up, Dn, Tr, R3, R1, Tn, Fv, Dv : LREAL;
-    D2ms, D2cs, D2ns, Nl, Tc, Dq, Sg3, Sg1, Das, Wp, Wg, Cap : LREAL;
+    D2ms, D2cs, D2ns, Nl, Tc, Dq, Sg3, Sg1, Das, Wg, Cap, RMin : LREAL;
+    Added : INT;
     B : DINT;
     I, It : INT;
 END_VAR
@@ -95,6 +150,7 @@ END_IF;
 Tl := Y - DINT_TO_LREAL(B);
 Nl := INT_TO_LREAL(GC_PlanNodes);
 Cap := 1.0 + 500.0 / INT_TO_LREAL(MAX(PInt, 1));  (* Cap^P < 1e217: no overflow *)
+RMin := EXP(-18.0 / INT_TO_LREAL(MAX(PInt - 1, 1)));
 FOR I := 1 TO 3 DO
     Ms := Tab.Row[B].Ms[I, 0] + Tl * (Tab.Row[B].Ms[I, 1] + Tl * (Tab.Row[B].Ms[I, 2] + Tl * Tab.Row[B].Ms[I, 3]));
     Cs := Tab.Row[B].Cs[I, 0] + Tl * (Tab.Row[B].Cs[I, 1] + Tl * (Tab.Row[B].Cs[I, 2] + Tl * Tab.Row[B].Cs[I, 3]));
@@ -119,23 +175,19 @@ FOR I := 1 TO 3 DO
         Tc := SQRT(Aq / Up);
         Res.TReq := MAX(Res.TReq, Tc);
         IF TRef > 0.0 THEN
-            Wp := F_SplinePowInt(MIN(Tc / TRef, Cap), PInt - 1);
-            Res.PSum := Res.PSum + Wp * Tc / TRef;
-            Wg := Wp / (TRef * 2.0 * Tc);
-            Res.GS := Res.GS + Wg * (Das / Up + Aq * Dns / (Up * Up));
-            Res.G1 := Res.G1 + Wg * 2.0 * Cs * S1 / Up;
-            Res.G2 := Res.G2 + Wg * Ms / Up;
+            Wg := 1.0 / (2.0 * Tc);  (* dT/d(Aq/Up) *)
+            Added := Added + F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
+                                   AS0 := Wg * (Das / Up + Aq * Dns / (Up * Up)), AS1 := Wg * 2.0 * Cs * S1 / Up,
+                                   AS2 := Wg * Ms / Up, AS3 := 0.0);
         END_IF;
     ELSIF Aq < 0.0 THEN
         Tc := SQRT(-Aq / Dn);
         Res.TReq := MAX(Res.TReq, Tc);
         IF TRef > 0.0 THEN
-            Wp := F_SplinePowInt(MIN(Tc / TRef, Cap), PInt - 1);
-            Res.PSum := Res.PSum + Wp * Tc / TRef;
-            Wg := Wp / (TRef * 2.0 * Tc);
-            Res.GS := Res.GS + Wg * (-Das / Dn + Aq * Dns / (Dn * Dn));
-            Res.G1 := Res.G1 - Wg * 2.0 * Cs * S1 / Dn;
-            Res.G2 := Res.G2 - Wg * Ms / Dn;
+            Wg := 1.0 / (2.0 * Tc);
+            Added := Added + F_SplineAddBound(Res := Res, Tc := Tc, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
+                                   AS0 := Wg * (-Das / Dn + Aq * Dns / (Dn * Dn)), AS1 := -Wg * 2.0 * Cs * S1 / Dn,
+                                   AS2 := -Wg * Ms / Dn, AS3 := 0.0);
         END_IF;
     END_IF;
     (* joint speed and acceleration (far from binding on the thesis robot: TReq only) *)
@@ -164,14 +216,12 @@ FOR I := 1 TO 3 DO
         Res.TReq := MAX(Res.TReq, Tn);
         IF (TRef > 0.0) AND (Dv > 0.0) THEN
             (* implicit: dT = SIGN(R3)*(dR3 + T^2*dR1)/(3*RateLim*T^2 - 2*Sg*|R1|*T) *)
-            Wp := F_SplinePowInt(MIN(Tn / TRef, Cap), PInt - 1);
-            Res.PSum := Res.PSum + Wp * Tn / TRef;
-            Dq := Sg3 * Wp / (TRef * Dv);
-            Res.GS := Res.GS + Dq * (D2ms * S1 * S2 + Dms * S3 + D2cs * S1 * S1 * S1 + 2.0 * Dcs * S1 * S2
-                                     + Tn * Tn * D2ns * S1);
-            Res.G1 := Res.G1 + Dq * (Dms * S2 + 3.0 * Dcs * S1 * S1 + 2.0 * Cs * S2 + Tn * Tn * Dns);
-            Res.G2 := Res.G2 + Dq * (Dms * S1 + 2.0 * Cs * S1);
-            Res.G3 := Res.G3 + Dq * Ms;
+            Dq := Sg3 / Dv;
+            Added := Added + F_SplineAddBound(Res := Res, Tc := Tn, TRef := TRef, PInt := PInt, Cap := Cap, RMin := RMin,
+                                   AS0 := Dq * (D2ms * S1 * S2 + Dms * S3 + D2cs * S1 * S1 * S1 + 2.0 * Dcs * S1 * S2
+                                                + Tn * Tn * D2ns * S1),
+                                   AS1 := Dq * (Dms * S2 + 3.0 * Dcs * S1 * S1 + 2.0 * Cs * S2 + Tn * Tn * Dns),
+                                   AS2 := Dq * (Dms * S1 + 2.0 * Cs * S1), AS3 := Dq * Ms);
         END_IF;
     END_IF;
     IF X > 0.0 THEN
@@ -180,41 +230,81 @@ FOR I := 1 TO 3 DO
         Res.Rate[I] := ABS(Tr);
     END_IF;
 END_FOR;
+Res.Active := Added > 0;
 F_SplineSampleAt := Res;
 END_FUNCTION
 
-(* F_SplineObjectiveAt - over the 301 planner samples: the largest required T
-   and the p-norm F = TRef*(SUM((T_c/TRef)^P)/301)^(1/P) over every torque
-   and torque-rate bound, a smooth stand-in for the maximum that the planner
-   descends, with its gradient in the free coefficients *)
+(* F_SplineAddBlock - adds the upper triangle of the 6 x 6 block of knot span
+   Span (coefficients Span-5 .. Span; Span < 5: none) to the free part of
+   Hess, clears the block and returns NextSpan, the span the block is for now *)
+FUNCTION F_SplineAddBlock : INT
+VAR_IN_OUT
+    Hess : T_SplineHess;   (* free coefficients 3..28 as 1..26 *)
+    Blk  : T_SplineBlock;  (* block, cleared *)
+END_VAR
+VAR_INPUT
+    Span     : INT;  (* knot span of the block, 5..31, or < 5 *)
+    NextSpan : INT;  (* knot span of the next samples, - *)
+END_VAR
+VAR
+    J, L, C, Cl : INT;
+END_VAR
+FOR J := 0 TO 5 DO
+    C := Span - 5 + J;
+    FOR L := J TO 5 DO
+        Cl := Span - 5 + L;
+        IF (Span >= 5) AND (C >= 3) AND (Cl <= 28) THEN
+            Hess[C - 2, Cl - 2] := Hess[C - 2, Cl - 2] + Blk[J, L];
+        END_IF;
+        Blk[J, L] := 0.0;
+    END_FOR;
+END_FOR;
+F_SplineAddBlock := NextSpan;
+END_FUNCTION
+
+(* F_SplineObjectiveAt - over the planner samples (every Stride-th of the
+   Samples + 1 in Bt): the largest required T and the p-norm
+   F = TRef*(SUM((T_c/TRef)^P)/M)^(1/P) over every torque and torque-rate
+   bound, a smooth stand-in for the maximum that the planner descends, with
+   its gradient and Gauss-Newton matrix in the free coefficients *)
 FUNCTION F_SplineObjectiveAt : ST_SplineObjective
 VAR_IN_OUT
     Tab   : ST_PlanPathTable;     (* finished path table *)
     Bt    : ST_SplineBasisTable;  (* basis at the samples *)
     Prof  : ST_SplineProfile;     (* shape *)
     Grad  : T_SplineFree;         (* dF/dCoef[3..28], s *)
+    Hess  : T_SplineHess;         (* Gauss-Newton estimate of d2F/dCoef2 (second derivatives of the T_c left out), s *)
 END_VAR
 VAR_INPUT
     Model    : ST_PlanModel;  (* bounds (derated) *)
     RateLim  : LREAL;         (* bound of |dtau/dt|, N*m/s *)
     PInt     : INT;           (* exponent of the p-norm, - *)
     TRef     : LREAL;         (* scale (about the expected T), s *)
+    Samples  : INT;           (* Bt holds u = K/Samples, K = 0..Samples (1..300), - *)
+    Stride   : INT;           (* use every Stride-th of them (>= 1; Samples a multiple of it), - *)
 END_VAR
 VAR
     Res : ST_SplineObjective;
     Smp : ST_SplineSample;
-    K, J, C : INT;
+    K, J, C, N, A, L, St, SpanCur : INT;
     Sum, Gc, Fac : LREAL;
+    E : ARRAY[0..3, 0..5] OF LREAL;
+    Blk : T_SplineBlock;
+    Bk : ST_SplineBasis;
 END_VAR
-VAR CONSTANT
-    GC_SplineSamples : INT := 300;  (* intervals of the planner's samples *)
-END_VAR
+N := MIN(MAX(Samples, 1), 300);
+St := MAX(Stride, 1);
 FOR K := 1 TO 26 DO
     Grad[K] := 0.0;
+    FOR J := 1 TO 26 DO
+        Hess[K, J] := 0.0;
+    END_FOR;
 END_FOR;
 Sum := 0.0;
-FOR K := 0 TO GC_SplineSamples DO
-    Smp := F_SplineSampleAt(Tab := Tab, Basis := Bt.B[K], Prof := Prof, Model := Model, RateLim := RateLim,
+SpanCur := -1;
+FOR K := 0 TO N BY St DO
+    Bk := Bt.B[K];
+    Smp := F_SplineSampleAt(Tab := Tab, Basis := Bk, Prof := Prof, Model := Model, RateLim := RateLim,
                             X := 0.0, TRef := TRef, PInt := PInt);
     Res.TMax := MAX(Res.TMax, Smp.TReq);
     Sum := Sum + Smp.PSum;
@@ -222,113 +312,113 @@ FOR K := 0 TO GC_SplineSamples DO
         Res.Infeasible := TRUE;
     END_IF;
     FOR J := 0 TO 5 DO
-        C := Bt.B[K].Span - 5 + J;
+        C := Bk.Span - 5 + J;
         IF (C >= 3) AND (C <= 28) THEN
-            Gc := Smp.GS * Bt.B[K].D[0, J] + Smp.G1 * Bt.B[K].D[1, J]
-                  + Smp.G2 * Bt.B[K].D[2, J] + Smp.G3 * Bt.B[K].D[3, J];
+            Gc := Smp.GS * Bk.D[0, J] + Smp.G1 * Bk.D[1, J] + Smp.G2 * Bk.D[2, J] + Smp.G3 * Bk.D[3, J];
             Grad[C - 2] := Grad[C - 2] + Gc;
         END_IF;
     END_FOR;
+    (* Hess += D'*M*D, summed per knot span in the 6 x 6 block Blk of its coefficients (the samples
+       come span by span) and added to Hess when the span changes; a sample far below the binding
+       ones adds nothing (F_SplineAddBound drops bounds with r^(P-1) < 1.5e-8) *)
+    IF Bk.Span <> SpanCur THEN
+        SpanCur := F_SplineAddBlock(Hess := Hess, Blk := Blk, Span := SpanCur, NextSpan := Bk.Span);
+    END_IF;
+    IF Smp.Active THEN
+        FOR A := 0 TO 3 DO
+            FOR J := 0 TO 5 DO
+                E[A, J] := Smp.M[A, 0] * Bk.D[0, J] + Smp.M[A, 1] * Bk.D[1, J]
+                           + Smp.M[A, 2] * Bk.D[2, J] + Smp.M[A, 3] * Bk.D[3, J];
+            END_FOR;
+        END_FOR;
+        FOR J := 0 TO 5 DO
+            FOR L := J TO 5 DO  (* the upper triangle; mirrored at the end *)
+                Blk[J, L] := Blk[J, L] + Bk.D[0, J] * E[0, L] + Bk.D[1, J] * E[1, L]
+                             + Bk.D[2, J] * E[2, L] + Bk.D[3, J] * E[3, L];
+            END_FOR;
+        END_FOR;
+    END_IF;
 END_FOR;
+SpanCur := F_SplineAddBlock(Hess := Hess, Blk := Blk, Span := SpanCur, NextSpan := -1);
 IF Sum > 0.0 THEN
-    Res.Smooth := TRef * EXP(LN(Sum / INT_TO_LREAL(GC_SplineSamples + 1)) / INT_TO_LREAL(PInt));
+    Res.Smooth := TRef * EXP(LN(Sum / INT_TO_LREAL(N / St + 1)) / INT_TO_LREAL(PInt));
     Fac := Res.Smooth / Sum;
     FOR K := 1 TO 26 DO
         Grad[K] := Grad[K] * Fac;
+    END_FOR;
+    (* d2F = (P-1)*(Fac*SUM(r^(P-2)*g*g'/TRef^2) - dF*dF'/F), positive semi-definite *)
+    FOR K := 1 TO 26 DO
+        FOR J := K TO 26 DO
+            Hess[K, J] := INT_TO_LREAL(PInt - 1) * (Fac * Hess[K, J] - Grad[K] * Grad[J] / Res.Smooth);
+            Hess[J, K] := Hess[K, J];
+        END_FOR;
     END_FOR;
 END_IF;
 F_SplineObjectiveAt := Res;
 END_FUNCTION
 
-(* F_SplineBfgsDir - BFGS: updates the inverse-Hessian estimate H with the
-   last step (Iter > 0) and returns the slope G.D of the new direction D =
-   -H*G; restarts from a scaled gradient step when that is not a descent
-   direction (the slope is 0 only for a zero gradient) *)
-FUNCTION F_SplineBfgsDir : LREAL
+(* F_SplineLmStep - the Levenberg-Marquardt step D of the planner: solves
+   (H + Lambda*(diag(H) + 1e-12*max(diag(H)))) D = -G by Cholesky; FALSE when
+   the matrix is not positive definite (then D is 0) *)
+FUNCTION F_SplineLmStep : BOOL
 VAR_IN_OUT
-    H    : T_SplineHess;  (* inverse-Hessian estimate *)
-    Xv   : T_SplineFree;  (* current point *)
-    Xold : T_SplineFree;  (* previous point *)
-    Gv   : T_SplineFree;  (* gradient at Xv *)
-    Gold : T_SplineFree;  (* gradient at Xold *)
-    Dv   : T_SplineFree;  (* direction (output) *)
+    H  : T_SplineHess;  (* Gauss-Newton matrix (not changed) *)
+    Gv : T_SplineFree;  (* gradient *)
+    Dv : T_SplineFree;  (* step (output) *)
 END_VAR
 VAR_INPUT
-    Iter      : INT;    (* accepted steps of this stage so far *)
-    FirstStep : LREAL;  (* length of a gradient step, - *)
+    Lambda : LREAL;  (* damping, - *)
 END_VAR
 VAR
-    Sv, Yv, Hy : T_SplineFree;
-    I, J : INT;
-    Gn, Sy, Yy, YHy, Slope : LREAL;
+    L : T_SplineHess;
+    Y : T_SplineFree;
+    I, J, K : INT;
+    Dmax, Acc : LREAL;
+    Ok : BOOL;
 END_VAR
-Gn := 0.0;
+Dmax := 0.0;
 FOR I := 1 TO 26 DO
-    Gn := Gn + Gv[I] * Gv[I];
-END_FOR;
-Gn := SQRT(Gn);
-Sy := 0.0;
-Yy := 0.0;
-IF Iter > 0 THEN
-    FOR I := 1 TO 26 DO
-        Sv[I] := Xv[I] - Xold[I];
-        Yv[I] := Gv[I] - Gold[I];
-        Sy := Sy + Sv[I] * Yv[I];
-        Yy := Yy + Yv[I] * Yv[I];
-    END_FOR;
-END_IF;
-IF (Iter = 0) OR (Gn <= 0.0) THEN
-    FOR I := 1 TO 26 DO
-        FOR J := 1 TO 26 DO
-            H[I, J] := 0.0;
-        END_FOR;
-        IF Gn > 0.0 THEN
-            H[I, I] := FirstStep / Gn;
-        END_IF;
-    END_FOR;
-ELSIF (Sy > 1.0E-30) AND (Yy > 0.0) THEN
-    IF Iter = 1 THEN
-        FOR I := 1 TO 26 DO
-            FOR J := 1 TO 26 DO
-                H[I, J] := 0.0;
-            END_FOR;
-            H[I, I] := Sy / Yy;  (* Shanno-Phua scaling *)
-        END_FOR;
-    END_IF;
-    YHy := 0.0;
-    FOR I := 1 TO 26 DO
-        Hy[I] := 0.0;
-        FOR J := 1 TO 26 DO
-            Hy[I] := Hy[I] + H[I, J] * Yv[J];
-        END_FOR;
-        YHy := YHy + Yv[I] * Hy[I];
-    END_FOR;
-    FOR I := 1 TO 26 DO
-        FOR J := 1 TO 26 DO
-            H[I, J] := H[I, J] + (Sy + YHy) * Sv[I] * Sv[J] / (Sy * Sy) - (Hy[I] * Sv[J] + Sv[I] * Hy[J]) / Sy;
-        END_FOR;
-    END_FOR;
-END_IF;
-Slope := 0.0;
-FOR I := 1 TO 26 DO
+    Dmax := MAX(Dmax, H[I, I]);
     Dv[I] := 0.0;
-    FOR J := 1 TO 26 DO
-        Dv[I] := Dv[I] - H[I, J] * Gv[J];
-    END_FOR;
-    Slope := Slope + Gv[I] * Dv[I];
 END_FOR;
-IF NOT (Slope < 0.0) THEN
-    Slope := 0.0;
-    FOR I := 1 TO 26 DO
-        IF Gn > 0.0 THEN
-            Dv[I] := -FirstStep * Gv[I] / Gn;
+Ok := Dmax > 0.0;
+FOR J := 1 TO 26 DO
+    IF Ok THEN
+        Acc := H[J, J] + Lambda * (H[J, J] + 1.0E-12 * Dmax);
+        FOR K := 1 TO J - 1 DO
+            Acc := Acc - L[J, K] * L[J, K];
+        END_FOR;
+        IF Acc > 0.0 THEN
+            L[J, J] := SQRT(Acc);
+            FOR I := J + 1 TO 26 DO
+                Acc := H[I, J];
+                FOR K := 1 TO J - 1 DO
+                    Acc := Acc - L[I, K] * L[J, K];
+                END_FOR;
+                L[I, J] := Acc / L[J, J];
+            END_FOR;
         ELSE
-            Dv[I] := 0.0;
+            Ok := FALSE;
         END_IF;
-        Slope := Slope + Gv[I] * Dv[I];
+    END_IF;
+END_FOR;
+IF Ok THEN
+    FOR I := 1 TO 26 DO
+        Acc := -Gv[I];
+        FOR K := 1 TO I - 1 DO
+            Acc := Acc - L[I, K] * Y[K];
+        END_FOR;
+        Y[I] := Acc / L[I, I];
+    END_FOR;
+    FOR I := 26 TO 1 BY -1 DO
+        Acc := Y[I];
+        FOR K := I + 1 TO 26 DO
+            Acc := Acc - L[K, I] * Dv[K];
+        END_FOR;
+        Dv[I] := Acc / L[I, I];
     END_FOR;
 END_IF;
-F_SplineBfgsDir := Slope;
+F_SplineLmStep := Ok;
 END_FUNCTION
 
 (* F_SplineFromFree - the coefficients of a shape from its 26 free ones

@@ -256,8 +256,11 @@ TYPE
     (* The 26 free coefficients Coef[3..28] of a shape *)
     T_SplineFree : ARRAY[1..26] OF LREAL;
 
-    (* Inverse-Hessian estimate of the planner's BFGS *)
+    (* Gauss-Newton matrix of the planner's p-norm (and its Cholesky factor) *)
     T_SplineHess : ARRAY[1..26, 1..26] OF LREAL;
+
+    (* Gauss-Newton block of the six coefficients of one knot span *)
+    T_SplineBlock : ARRAY[0..5, 0..5] OF LREAL;
 
     (* Basis functions of the planner's samples u = K/300 (K = 0..300) *)
     ST_SplineBasisTable :
@@ -275,10 +278,12 @@ TYPE
         Rate       : T_Joint3;  (* |dtau/dt| per joint at the given T, N*m/s *)
         Sd         : LREAL;     (* dS/du, - *)
         PSum       : LREAL;     (* sum of (T_c/TRef)^P over the bounds c of the sample, - *)
+        Active     : BOOL;      (* some bound has a share in the sums (r^(P-1) >= 1.5e-8) *)
         GS         : LREAL;     (* sum of (T_c/TRef)^(P-1)/TRef*dT_c/dS, 1/s * s = - *)
         G1         : LREAL;     (* the same for dT_c/dS', - *)
         G2         : LREAL;     (* the same for dT_c/dS'', - *)
         G3         : LREAL;     (* the same for dT_c/dS''', - *)
+        M          : ARRAY[0..3, 0..3] OF LREAL;  (* Gauss-Newton sum of r^(P-2)/TRef^2*A*A' over the bounds, 1/s^2 * s^2 = - *)
     END_STRUCT;
 
     (* Smooth and exact maximum of the required T over the samples *)
