@@ -223,7 +223,7 @@ class Exporter {
       case TypeSpecKind::Named: {
         std::string up = upper(ts->name);
         if (up == "STRING" || up == "WSTRING") w_.empty(up == "STRING" ? "string" : "wstring");
-        else if (proj_.types.elementary(up)) w_.empty(up);
+        else if (proj_.types.elementary(up)) w_.empty(proj_.types.elementary(up)->name);  // TC6 names TOD, DT
         else w_.empty("derived", {{"name", canonical(ts->name)}});
         return;
       }

@@ -45,6 +45,7 @@ struct Expr {
   bool bval = false;
   std::string text;            // StringLit value, Name/Member identifier, TypedLit prefix, literal spelling
   bool wide = false;           // WSTRING literal
+  char time_kind = 0;          // TimeLit: 0 TIME, 'D' DATE, 'T' TIME_OF_DAY, 'X' DATE_AND_TIME
   // structure
   UnOp unop = UnOp::Neg;
   BinOp binop = BinOp::Add;

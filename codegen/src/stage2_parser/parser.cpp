@@ -1084,6 +1084,7 @@ class Parser {
         Expr* e = make_expr(ExprKind::TimeLit, l);
         e->ival = cur().ivalue;
         e->text = cur().spelling;
+        e->time_kind = cur().text.empty() ? 0 : cur().text == "DATE" ? 'D' : cur().text == "TOD" ? 'T' : 'X';
         advance();
         return e;
       }

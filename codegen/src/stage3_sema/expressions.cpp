@@ -183,7 +183,8 @@ const Type* Sema::check_expr(Expr* e, const Type* hint) {
         return set(e, T.error());
       }
       return set(e, T.string_of(std::max<int64_t>(1, static_cast<int64_t>(e->text.size()))));
-    case ExprKind::TimeLit: return set(e, T.time());
+    case ExprKind::TimeLit:
+      return set(e, e->time_kind == 'D' ? T.date() : e->time_kind == 'T' ? T.tod() : e->time_kind == 'X' ? T.dt() : T.time());
     case ExprKind::TypedLit: return check_typed_literal(e);
     case ExprKind::Paren: {
       const Type* t = check_expr(e->lhs, hint);
@@ -565,6 +566,24 @@ const Type* Sema::check_binary(Expr* e, const Type* hint) {
     if (vb->is_untyped()) coerce(e->rhs, vb->kind == TypeKind::UntypedInt ? T.dint() : base);
     e->op_type = base;
     return set(e, base);
+  }
+
+  // DATE, TOD, DT (2nd ed. Table 30): comparisons of one type; TOD/DT +- TIME; the difference of two
+  if (va->is_date() || vb->is_date()) {
+    if (cmp && va == vb) {
+      e->op_type = va;
+      return set(e, T.boolean());
+    }
+    if ((op == BinOp::Add || op == BinOp::Sub) && (va->kind == TypeKind::Tod || va->kind == TypeKind::Dt) &&
+        vb->kind == TypeKind::Time) {
+      e->op_type = va;
+      return set(e, va);
+    }
+    if (op == BinOp::Sub && va == vb) {
+      e->op_type = va;
+      return set(e, T.time());
+    }
+    return bad_operands(e, a, b);
   }
 
   // TIME arithmetic

@@ -224,8 +224,7 @@ const Type* Sema::resolve_spec(TypeSpec* ts, TypeDecl* decl) {
         r = e;
         break;
       }
-      if (up == "WSTRING" || up == "DATE" || up == "TIME_OF_DAY" || up == "TOD" || up == "DATE_AND_TIME" ||
-          up == "DT" || up == "LTIME" || up == "CHAR" || up == "WCHAR" || up == "LDATE" || up == "LTOD" ||
+      if (up == "WSTRING" || up == "LTIME" || up == "CHAR" || up == "WCHAR" || up == "LDATE" || up == "LTOD" ||
           up == "LDT") {
         error(ts->loc, "type " + q(up) + " is not supported by stc");
         break;

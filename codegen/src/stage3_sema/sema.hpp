@@ -137,6 +137,7 @@ enum class Builtin {
   Shl, Shr, Rol, Ror,
   Trunc, Convert,
   Len, Left, Right, Mid, Concat, Find, Insert, Delete, Replace,
+  DateArith, ConcatDateTod,  // ADD_TOD_TIME … SUB_DT_DT (rewritten to + / -), CONCAT_DATE_TOD
   // `stc test` only
   AdvanceTime, AssertEq, AssertNeq, AssertTrue, AssertFalse, AssertGt, AssertLt, AssertGe, AssertLe, AssertNear,
 };

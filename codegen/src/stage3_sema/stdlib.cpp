@@ -28,7 +28,26 @@ const BuiltinInfo kBuiltins[] = {
     {"RIGHT", Builtin::Right},   {"MID", Builtin::Mid},       {"CONCAT", Builtin::Concat},
     {"FIND", Builtin::Find},     {"INSERT", Builtin::Insert}, {"DELETE", Builtin::Delete},
     {"REPLACE", Builtin::Replace},
+    {"ADD_TOD_TIME", Builtin::DateArith}, {"ADD_DT_TIME", Builtin::DateArith}, {"SUB_TOD_TIME", Builtin::DateArith},
+    {"SUB_DT_TIME", Builtin::DateArith},  {"SUB_DATE_DATE", Builtin::DateArith}, {"SUB_TOD_TOD", Builtin::DateArith},
+    {"SUB_DT_DT", Builtin::DateArith},    {"CONCAT_DATE_TOD", Builtin::ConcatDateTod},
 };
+
+// The named date and time functions of the 2nd edition's Table 30: operand types, operator.
+struct DateSig {
+  const char* name;
+  TypeKind a, b;
+  BinOp op;
+};
+const DateSig kDateSigs[] = {
+    {"ADD_TOD_TIME", TypeKind::Tod, TypeKind::Time, BinOp::Add}, {"ADD_DT_TIME", TypeKind::Dt, TypeKind::Time, BinOp::Add},
+    {"SUB_TOD_TIME", TypeKind::Tod, TypeKind::Time, BinOp::Sub}, {"SUB_DT_TIME", TypeKind::Dt, TypeKind::Time, BinOp::Sub},
+    {"SUB_DATE_DATE", TypeKind::Date, TypeKind::Date, BinOp::Sub}, {"SUB_TOD_TOD", TypeKind::Tod, TypeKind::Tod, BinOp::Sub},
+    {"SUB_DT_DT", TypeKind::Dt, TypeKind::Dt, BinOp::Sub},       {"CONCAT_DATE_TOD", TypeKind::Date, TypeKind::Tod, BinOp::Add},
+};
+const char* kind_name(TypeKind k) {
+  return k == TypeKind::Date ? "a DATE" : k == TypeKind::Tod ? "a TIME_OF_DAY" : k == TypeKind::Dt ? "a DATE_AND_TIME" : "a TIME";
+}
 const BuiltinInfo kTestBuiltins[] = {
     {"ADVANCE_TIME", Builtin::AdvanceTime}, {"ASSERT_EQ", Builtin::AssertEq},
     {"ASSERT_NEQ", Builtin::AssertNeq},     {"ASSERT_TRUE", Builtin::AssertTrue},
@@ -94,8 +113,15 @@ const Type* Sema::conversion_target(const std::string& up, Expr* e) {
       error(a.value->loc, "TRUNC needs a REAL or LREAL argument, found " + q(from->name));
     }
   }
-  if (value_type(from)->kind == TypeKind::Enum || !value_type(from)->is_elementary())
+  const Type* vf = value_type(from);
+  if (vf->kind == TypeKind::Enum || !vf->is_elementary()) {
     error(a.value->loc, "cannot convert " + q(from->name));
+  } else if ((vf->is_date() || to->is_date()) && vf != to) {
+    // DT_TO_DATE, DT_TO_TOD; DATE/TOD/DT to an integer (days / ms / ms since 1970) or a string
+    bool ok = (vf->kind == TypeKind::Dt && (to->kind == TypeKind::Date || to->kind == TypeKind::Tod)) ||
+              (vf->is_date() && (to->kind == TypeKind::Int || to->kind == TypeKind::Bits || to->kind == TypeKind::String));
+    if (!ok) error(a.value->loc, "cannot convert " + q(vf->name) + " to " + q(to->name));
+  }
   e->conv_from = value_type(from);
   return set(e, to);
 }
@@ -249,6 +275,35 @@ const Type* Sema::check_builtin(Expr* e, Builtin b, const std::string& up) {
       ok = int_arg(args[2], up) && ok;
       ok = int_arg(args[3], up) && ok;
       return set(e, ok ? T.string_of(254) : T.error());
+    }
+    case Builtin::DateArith:
+    case Builtin::ConcatDateTod: {
+      if (!arity(2, 2)) return set(e, T.error());
+      const DateSig* sig = nullptr;
+      for (const auto& d : kDateSigs)
+        if (up == d.name) sig = &d;
+      const Type* ta = value_type(check_expr(args[0], nullptr));
+      const Type* tb = value_type(check_expr(args[1], nullptr));
+      if (ta->kind == TypeKind::Error || tb->kind == TypeKind::Error) return set(e, T.error());
+      if (ta->kind != sig->a) return bad_arg(args[0], kind_name(sig->a));
+      if (tb->kind != sig->b) return bad_arg(args[1], kind_name(sig->b));
+      if (b == Builtin::ConcatDateTod) return set(e, T.dt());
+      // The call becomes the operator it names (a parenthesis around it), so the emitter needs no new case.
+      Expr* bin = ast_.make<Expr>();
+      bin->kind = ExprKind::Binary;
+      bin->loc = args[0]->loc;
+      bin->op_loc = e->lhs->loc;
+      bin->binop = sig->op;
+      bin->lhs = args[0];
+      bin->rhs = args[1];
+      bin->depth = std::max(args[0]->depth, args[1]->depth) + 1;
+      bin->op_type = ta;
+      set(bin, sig->a == sig->b ? T.time() : ta);
+      e->kind = ExprKind::Paren;
+      e->builtin = -1;
+      e->lhs = bin;
+      e->args.clear();
+      return set(e, bin->type);
     }
     case Builtin::AdvanceTime: {
       if (!arity(1, 1)) return set(e, T.error());

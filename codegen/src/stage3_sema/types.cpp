@@ -29,6 +29,17 @@ TypeTable::TypeTable() {
   add("REAL", TypeKind::Real, 32, true, "iec::REAL");
   lreal_ = add("LREAL", TypeKind::Real, 64, true, "iec::LREAL");
   time_ = add("TIME", TypeKind::Time, 64, true, "iec::TIME");
+  // Not in the runtime's variable table (no iec::TypeCode): the online tools cannot show them yet.
+  auto add_date = [&](const char* name, TypeKind k, const char* cpp) {
+    Type* t = add(name, k, 64, false, cpp);
+    t->type_code = nullptr;
+    return t;
+  };
+  date_ = add_date("DATE", TypeKind::Date, "iec::DATE");
+  tod_ = add_date("TOD", TypeKind::Tod, "iec::TOD");
+  dt_ = add_date("DT", TypeKind::Dt, "iec::DT");
+  elementary_["TIME_OF_DAY"] = tod_;
+  elementary_["DATE_AND_TIME"] = dt_;
   string_ = string_of(80);
   elementary_["STRING"] = string_;
   Type* ui = make(TypeKind::UntypedInt);

@@ -12,6 +12,7 @@ namespace stc {
 
 enum class TypeKind {
   Bool, Int, Bits, Real, Time, String,
+  Date, Tod, Dt,  // DATE, TIME_OF_DAY, DATE_AND_TIME
   Array, Struct, Enum, Subrange, FunctionBlock, Program,
   UntypedInt, UntypedReal,  // literals before they meet a context
   Void, Error,
@@ -61,8 +62,9 @@ struct Type {
   bool is_untyped() const { return kind == TypeKind::UntypedInt || kind == TypeKind::UntypedReal; }
   bool is_elementary() const {
     return kind == TypeKind::Bool || kind == TypeKind::Int || kind == TypeKind::Bits || kind == TypeKind::Real ||
-           kind == TypeKind::Time || kind == TypeKind::String;
+           kind == TypeKind::Time || kind == TypeKind::String || is_date();
   }
+  bool is_date() const { return kind == TypeKind::Date || kind == TypeKind::Tod || kind == TypeKind::Dt; }
   bool is_pou_instance() const { return kind == TypeKind::FunctionBlock || kind == TypeKind::Program; }
 };
 
@@ -78,6 +80,9 @@ class TypeTable {
   const Type* ulint() const { return ulint_; }
   const Type* int16() const { return int_; }
   const Type* time() const { return time_; }
+  const Type* date() const { return date_; }
+  const Type* tod() const { return tod_; }
+  const Type* dt() const { return dt_; }
   const Type* string80() const { return string_; }
   const Type* untyped_int() const { return uint_lit_; }
   const Type* untyped_real() const { return ureal_lit_; }
@@ -92,7 +97,7 @@ class TypeTable {
   std::deque<Type> store_;
   std::map<std::string, const Type*> elementary_;
   std::map<int64_t, const Type*> strings_;
-  const Type *bool_, *lreal_, *dint_, *lint_, *ulint_, *int_, *time_, *string_, *uint_lit_, *ureal_lit_, *void_,
+  const Type *bool_, *lreal_, *dint_, *lint_, *ulint_, *int_, *time_, *date_, *tod_, *dt_, *string_, *uint_lit_, *ureal_lit_, *void_,
       *error_;
 };
 

@@ -184,7 +184,10 @@ class Emitter {
         if (t->kind == TypeKind::Subrange && t->lo > 0) return int_literal(t->lo, t);
         return "0";
       case TypeKind::Real: return vt->bits == 32 ? "0.0f" : "0.0";
-      case TypeKind::Time: return "iec::TIME{0}";
+      case TypeKind::Time:
+      case TypeKind::Date:
+      case TypeKind::Tod:
+      case TypeKind::Dt: return vt->cpp + "{0}";
       case TypeKind::Enum: return vt->values.empty() ? "{}" : vt->cpp + "::" + proj_.names.inner(vt->values[0].name);
       case TypeKind::Array: {
         const Type* el = value_type(vt->elem);
@@ -308,7 +311,7 @@ class Emitter {
         return "iec::String<" + std::to_string(std::max<std::size_t>(1, e->text.size())) + ">(" +
                cpp_string_literal(e->text) + ")";
       case ExprKind::TimeLit:
-        return "iec::TIME{" + int_literal(static_cast<__int128>(static_cast<int64_t>(e->ival)), proj_.types.lint()) + "}";
+        return value_type(e->type)->cpp + "{" + int_literal(static_cast<__int128>(static_cast<int64_t>(e->ival)), proj_.types.lint()) + "}";
       case ExprKind::TypedLit:
         if (e->sym) return e->sym->cpp;
         if (value_type(t)->kind == TypeKind::Bool && e->lhs->kind == ExprKind::IntLit) return e->lhs->ival ? "true" : "false";
@@ -427,7 +430,7 @@ class Emitter {
     }
     bool time_op = ot->kind == TypeKind::Time;
     std::string l, r;
-    if (time_op && (e->binop == BinOp::Mul || e->binop == BinOp::Div)) {
+    if ((time_op && (e->binop == BinOp::Mul || e->binop == BinOp::Div)) || ot->is_date()) {
       l = ex(e->lhs);
       r = ex(e->rhs);
     } else {
@@ -579,6 +582,7 @@ class Emitter {
       case Builtin::Trunc: return "iec::trunc<" + t->cpp + ">(" + as(a[0], e->conv_from) + ")";
       case Builtin::Convert: return "iec::convert<" + t->cpp + ">(" + as(a[0], e->conv_from) + ")";
       case Builtin::Len: return "iec::LEN(" + ex(a[0]) + ")";
+      case Builtin::ConcatDateTod: return "iec::CONCAT_DATE_TOD(" + ex(a[0]) + ", " + ex(a[1]) + ")";
       case Builtin::Left: return "iec::LEFT(" + ex(a[0]) + ", " + ex(a[1]) + ")";
       case Builtin::Right: return "iec::RIGHT(" + ex(a[0]) + ", " + ex(a[1]) + ")";
       case Builtin::Mid: return "iec::MID(" + ex(a[0]) + ", " + ex(a[1]) + ", " + ex(a[2]) + ")";
@@ -1120,6 +1124,7 @@ class Emitter {
   // ------------------------------------------------------------ variable tables
   void describe_value(const std::string& name_expr, const std::string& ref, const Type* t, const std::string& located) {
     const Type* vt = value_type(t);
+    if (vt->is_elementary() && !vt->type_code) return;  // DATE, TOD, DT: not in the table (no iec::TypeCode)
     if (vt->is_elementary() || vt->kind == TypeKind::Enum) {
       std::string code = vt->kind == TypeKind::Enum ? std::string(value_type(vt->base)->type_code) : vt->type_code;
       std::string cap = vt->kind == TypeKind::String ? std::to_string(vt->length) : "0";

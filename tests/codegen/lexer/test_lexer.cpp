@@ -336,12 +336,47 @@ TEST(Lexer, InvalidTimeLiterals) {
   }
 }
 
-TEST(Lexer, DateLiteralsAreRejected) {
-  for (const char* src : {"D#2024-01-31", "DATE#2024-01-31", "TOD#12:30:00", "DT#2024-01-31-12:00:00"}) {
-    auto l = lex_text(src);
-    ASSERT_EQ(l->errors().size(), 1u) << src;
-    EXPECT_EQ(l->errors()[0], "date and time-of-day literals are not supported") << src;
-    EXPECT_EQ(l->count(), 0u) << src;  // the whole literal is consumed
+TEST(Lexer, DateLiterals) {
+  struct Case {
+    const char* src;
+    const char* kind;
+    int64_t ns;
+  };
+  for (const Case& c : {Case{"D#2024-01-31", "DATE", 19753LL * 86400000000000LL},
+                        Case{"DATE#1970-01-01", "DATE", 0},
+                        Case{"D#1969-12-31", "DATE", -86400000000000LL},
+                        Case{"TOD#12:30:15.5", "TOD", 45015500000000LL},
+                        Case{"TIME_OF_DAY#00:00:00.000000001", "TOD", 1},
+                        Case{"DT#2024-01-31-12:30:15", "DT", 1706704215000000000LL},
+                        Case{"DATE_AND_TIME#2000-02-29-23:59:59", "DT", 951868799000000000LL}}) {
+    auto l = lex_text(c.src);
+    ASSERT_EQ(l->errors().size(), 0u) << c.src;
+    ASSERT_EQ(l->count(), 1u) << c.src;
+    EXPECT_EQ(l->toks[0].kind, Tok::Time) << c.src;
+    EXPECT_EQ(l->toks[0].text, c.kind) << c.src;
+    EXPECT_EQ(static_cast<int64_t>(l->toks[0].ivalue), c.ns) << c.src;
+  }
+}
+
+TEST(Lexer, InvalidDateLiterals) {
+  struct Case {
+    const char* src;
+    const char* why;
+  };
+  for (const Case& c : {Case{"D#2024-02-30", "the day must be 1..29 in 2024-02"},
+                        Case{"D#2023-02-29", "the day must be 1..28 in 2023-02"},
+                        Case{"D#2024-13-01", "the month must be 1..12"},
+                        Case{"D#2024-01", "expected YYYY-MM-DD"},
+                        Case{"TOD#25:00:00", "the hour must be 0..23"},
+                        Case{"TOD#12:60:00", "the minute must be 0..59"},
+                        Case{"TOD#12:30", "expected hh:mm:ss"},
+                        Case{"DT#2024-01-31", "expected YYYY-MM-DD-hh:mm:ss"},
+                        Case{"D#2300-01-01", "outside the years 1678..2262"},
+                        Case{"LDATE#2024-01-01", "3rd edition"}}) {
+    auto l = lex_text(c.src);
+    ASSERT_EQ(l->errors().size(), 1u) << c.src;
+    EXPECT_NE(l->errors()[0].find(c.why), std::string::npos) << c.src << ": " << l->errors()[0];
+    EXPECT_EQ(l->first_error().loc.col, 1u);
   }
 }
 

@@ -50,6 +50,7 @@
 #include <type_traits>
 
 #include "iec_arith.hpp"
+#include "iec_date.hpp"
 #include "iec_runtime.hpp"
 #include "iec_string.hpp"
 #include "iec_types.hpp"
@@ -589,6 +590,39 @@ constexpr void format_time(TextBuf& t, TIME v) noexcept {
   }
 }
 
+// DATE/TOD/DT in the standard's literal form: D#2024-01-31, TOD#12:30:15.5, DT#2024-01-31-12:30:15.5
+// (the fraction of a second without trailing zeros, none when it is zero).
+constexpr void format_2(TextBuf& t, std::int64_t v, int width) noexcept {
+  char d[12] = {};
+  for (int i = width - 1; i >= 0; --i, v /= 10) d[i] = static_cast<char>('0' + v % 10);
+  t.put(d, static_cast<std::size_t>(width));
+}
+constexpr void format_ymd(TextBuf& t, std::int64_t ns) noexcept {
+  const Civil c = civil_from_days(floor_div(ns, kNsPerDay));
+  format_2(t, c.y, 4);
+  t.put('-');
+  format_2(t, c.m, 2);
+  t.put('-');
+  format_2(t, c.d, 2);
+}
+constexpr void format_hms(TextBuf& t, std::int64_t ns) noexcept {
+  std::int64_t r = floor_mod(ns, kNsPerDay);
+  format_2(t, r / 3600000000000, 2);
+  t.put(':');
+  format_2(t, r / 60000000000 % 60, 2);
+  t.put(':');
+  format_2(t, r / 1000000000 % 60, 2);
+  std::int64_t frac = r % 1000000000;
+  if (frac == 0) return;
+  int width = 9;
+  while (frac % 10 == 0) {
+    frac /= 10;
+    --width;
+  }
+  t.put('.');
+  format_2(t, frac, width);
+}
+
 // Shortest text that reads back to the same REAL/LREAL.
 template <class F>
 inline void format_real(TextBuf& t, F v) noexcept {
@@ -611,6 +645,9 @@ inline void format_value(TextBuf& t, const V& v) noexcept {
   else if constexpr (is_int<V>::value) format_int(t, v);
   else if constexpr (std::is_floating_point<V>::value) format_real(t, v);
   else if constexpr (std::is_same<V, TIME>::value) format_time(t, v);
+  else if constexpr (std::is_same<V, DATE>::value) { t.put("D#"); format_ymd(t, v.ns); }
+  else if constexpr (std::is_same<V, TOD>::value) { t.put("TOD#"); format_hms(t, v.ns); }
+  else if constexpr (std::is_same<V, DT>::value) { t.put("DT#"); format_ymd(t, v.ns); t.put('-'); format_hms(t, v.ns); }
   else static_assert(sizeof(V) == 0, "no text form for this type");
 }
 
@@ -665,6 +702,17 @@ constexpr To convert(From v, const char* file = __builtin_FILE(), int line = __b
     } else {
       static_assert(sizeof(To) == 0, "convert: unsupported target type");
     }
+  } else if constexpr (std::is_same<To, DATE>::value || std::is_same<To, TOD>::value) {
+    // ---- DT_TO_DATE, DT_TO_TOD (the checker allows no other source)
+    static_assert(std::is_same<F, DT>::value, "convert: only DT converts to DATE and TOD");
+    if constexpr (std::is_same<To, DATE>::value) return dt_date(v);
+    else return dt_tod(v);
+  } else if constexpr (detail::is_date_kind<F>::value) {
+    // ---- DATE -> days since 1970-01-01, TOD -> ms since midnight, DT -> ms since 1970 (as STruC++;
+    // TIME -> integer counts ms too), wrapped like integer -> integer
+    static_assert(detail::is_int<To>::value, "convert: DATE/TOD/DT convert only to integers and strings");
+    if constexpr (std::is_same<F, DATE>::value) return detail::int_to_int<To>(detail::floor_div(v.ns, detail::kNsPerDay));
+    else return detail::int_to_int<To>(detail::floor_div(v.ns, detail::kNsPerMs));
   } else if constexpr (std::is_same<To, bool>::value) {
     // ---- number/TIME -> BOOL
     if constexpr (std::is_floating_point<F>::value) {

@@ -49,7 +49,8 @@ inline std::string quote_iec(const char* p, std::size_t n) {
 
 template <class T>
 std::string to_display(const T& v) {
-  if constexpr (std::is_same<T, bool>::value || detail::is_int<T>::value || std::is_same<T, TIME>::value) {
+  if constexpr (std::is_same<T, bool>::value || detail::is_int<T>::value || std::is_same<T, TIME>::value ||
+                detail::is_date_kind<T>::value) {
     detail::TextBuf t;
     detail::format_value(t, v);
     return std::string(t.b, t.n);
