@@ -137,7 +137,9 @@ enum class Builtin {
   Shl, Shr, Rol, Ror,
   Trunc, Convert,
   Len, Left, Right, Mid, Concat, Find, Insert, Delete, Replace,
-  DateArith, ConcatDateTod,  // ADD_TOD_TIME … SUB_DT_DT (rewritten to + / -), CONCAT_DATE_TOD
+  DateArith, ConcatDateTod,
+  TimeUnit,  // TIME_TO_NS/US/MS/S: STruC++'s library (not IEC 61131-3; --portable says so)
+   // ADD_TOD_TIME … SUB_DT_DT (rewritten to + / -), CONCAT_DATE_TOD
   // `stc test` only
   AdvanceTime, AssertEq, AssertNeq, AssertTrue, AssertFalse, AssertGt, AssertLt, AssertGe, AssertLe, AssertNear,
 };

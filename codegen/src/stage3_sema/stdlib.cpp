@@ -31,6 +31,8 @@ const BuiltinInfo kBuiltins[] = {
     {"ADD_TOD_TIME", Builtin::DateArith}, {"ADD_DT_TIME", Builtin::DateArith}, {"SUB_TOD_TIME", Builtin::DateArith},
     {"SUB_DT_TIME", Builtin::DateArith},  {"SUB_DATE_DATE", Builtin::DateArith}, {"SUB_TOD_TOD", Builtin::DateArith},
     {"SUB_DT_DT", Builtin::DateArith},    {"CONCAT_DATE_TOD", Builtin::ConcatDateTod},
+    {"TIME_TO_NS", Builtin::TimeUnit},    {"TIME_TO_US", Builtin::TimeUnit},     {"TIME_TO_MS", Builtin::TimeUnit},
+    {"TIME_TO_S", Builtin::TimeUnit},
 };
 
 // The named date and time functions of the 2nd edition's Table 30: operand types, operator.
@@ -304,6 +306,13 @@ const Type* Sema::check_builtin(Expr* e, Builtin b, const std::string& up) {
       e->lhs = bin;
       e->args.clear();
       return set(e, bin->type);
+    }
+    case Builtin::TimeUnit: {
+      if (!arity(1, 1)) return set(e, T.error());
+      const Type* t = check_expr(args[0], T.time());
+      if (t->kind == TypeKind::Error) return set(e, t);
+      if (value_type(t)->kind != TypeKind::Time) return bad_arg(args[0], "a TIME");
+      return set(e, up == "TIME_TO_S" ? T.lreal() : T.lint());
     }
     case Builtin::AdvanceTime: {
       if (!arity(1, 1)) return set(e, T.error());

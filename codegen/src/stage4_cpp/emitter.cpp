@@ -582,6 +582,11 @@ class Emitter {
       case Builtin::Trunc: return "iec::trunc<" + t->cpp + ">(" + as(a[0], e->conv_from) + ")";
       case Builtin::Convert: return "iec::convert<" + t->cpp + ">(" + as(a[0], e->conv_from) + ")";
       case Builtin::Len: return "iec::LEN(" + ex(a[0]) + ")";
+      case Builtin::TimeUnit: {
+        std::string unit = upper(e->lhs->text).substr(8);  // after TIME_TO_
+        for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return "iec::time_to_" + unit + "(" + ex(a[0]) + ")";
+      }
       case Builtin::ConcatDateTod: return "iec::CONCAT_DATE_TOD(" + ex(a[0]) + ", " + ex(a[1]) + ")";
       case Builtin::Left: return "iec::LEFT(" + ex(a[0]) + ", " + ex(a[1]) + ")";
       case Builtin::Right: return "iec::RIGHT(" + ex(a[0]) + ", " + ex(a[1]) + ")";

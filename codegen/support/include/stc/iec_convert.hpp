@@ -762,6 +762,13 @@ constexpr To trunc(From v, const char* file = __builtin_FILE(), int line = __bui
   else return convert<To>(v, file, line);
 }
 
+// STruC++'s TIME_TO_NS/US/MS (LINT, toward zero) and TIME_TO_S (LREAL): not IEC 61131-3, whose
+// TIME_TO_LINT leaves the unit to the implementation (ms in stc); `stc --portable` reports their use.
+constexpr LINT time_to_ns(TIME v) noexcept { return v.ns; }
+constexpr LINT time_to_us(TIME v) noexcept { return v.ns / 1000; }
+constexpr LINT time_to_ms(TIME v) noexcept { return v.ns / detail::kNsPerMs; }
+constexpr LREAL time_to_s(TIME v) noexcept { return static_cast<LREAL>(v.ns) / 1e9; }
+
 // TIME from a REAL/LREAL count of ms / ns: rounded to the nearest ns (ties to even),
 // NaN -> T#0s and saturation raise ConversionOverflow.
 template <class F, std::enable_if_t<std::is_floating_point<F>::value, int> = 0>
