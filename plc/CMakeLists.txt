@@ -3,4 +3,5 @@
 file(GLOB DELTAPLC_PLC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.st)
 list(SORT DELTAPLC_PLC_SOURCES)
 set(DELTAPLC_PLC_SOURCES ${DELTAPLC_PLC_SOURCES} CACHE INTERNAL "plc sources")
-stc_add_library(deltaplc_plc SOURCES ${DELTAPLC_PLC_SOURCES} ${DELTAPLC_ST_LIB_SOURCES} NAMESPACE deltaplc_plc PORTABLE)
+# st_lib first: its data-type files precede plc/PlcTypes.st, which uses them (stc --portable checks the order)
+stc_add_library(deltaplc_plc SOURCES ${DELTAPLC_ST_LIB_SOURCES} ${DELTAPLC_PLC_SOURCES} NAMESPACE deltaplc_plc PORTABLE)

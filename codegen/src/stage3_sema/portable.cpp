@@ -1,6 +1,8 @@
 #include "stage3_sema/portable.hpp"
 
 #include <cctype>
+#include <cfloat>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -147,8 +149,20 @@ class Checker {
   }
 
   int run() {
+    auto order = [](const CompilationUnit* cu, int index) {
+      bool types_only = cu->pous.empty() && cu->globals.empty() && cu->configs.empty();
+      return types_only ? index : index + 1000000;
+    };
+    int index = 0;
     for (const CompilationUnit* cu : ast_.units) {
+      ++index;
+      for (const TypeDecl* td : cu->types) declared_at_[td] = Position{order(cu, index), td->loc.line, td->loc.col};
+    }
+    index = 0;
+    for (const CompilationUnit* cu : ast_.units) {
+      ++index;
       if (!cu->pous.empty() && cu->pous.front()->builtin) continue;  // the prelude
+      unit_ = order(cu, index);
       unit(*cu);
     }
     return count_;
@@ -161,6 +175,39 @@ class Checker {
   PortableOptions opts_;
   int count_ = 0;
   std::map<std::string, std::vector<std::string>> enum_owners_;  // upper-case value -> enumerations
+  // Declaration order as a single-file compiler gets the sources: files that declare only data types
+  // first (as scripts/portability-check.sh and Beremiz's PLCopen import put them), then the others, each
+  // group in command-line order; then line and column.
+  struct Position {
+    int unit;  // types-only files: their place on the command line; others: that plus 1000000
+    uint32_t line, col;
+    bool operator<(const Position& o) const {
+      return unit != o.unit ? unit < o.unit : line != o.line ? line < o.line : col < o.col;
+    }
+  };
+  std::map<const TypeDecl*, Position> declared_at_;
+  std::set<const TypeDecl*> reported_order_;
+  int unit_ = 0;
+
+  // A user type named before the TYPE that declares it, in the order the files are given: matiec and
+  // STruC++'s C++ read one file front to back (an array of a later struct is rejected by one and does
+  // not compile in the other's C++). Reported once per type.
+  void type_order(const TypeSpec* ts) {
+    if (!ts) return;
+    if (ts->kind == TypeSpecKind::Named && ts->resolved && ts->resolved->decl) {
+      const TypeDecl* td = ts->resolved->decl;
+      auto it = declared_at_.find(td);
+      if (it != declared_at_.end() && Position{unit_, ts->loc.line, ts->loc.col} < it->second &&
+          reported_order_.insert(td).second)
+        report(PortableCheck::TypeBeforeDecl, ts->loc,
+               "type " + q(td->name) + " is used before its declaration" +
+                   (it->second.unit == unit_ ? " (line " + std::to_string(it->second.line) + ")" : " (in a later file)") +
+                   "; single-file compilers (matiec, STruC++) read the sources in order",
+               "declare " + q(td->name) + " first: its TYPE earlier, or its file (data types) earlier on the command line");
+    }
+    type_order(ts->elem);
+    for (const VarDecl* m : ts->members) type_order(m->type);
+  }
 
   void report(PortableCheck c, Loc loc, const std::string& what, const std::string& fix) {
     ++count_;
@@ -212,17 +259,27 @@ class Checker {
   }
 
   void blocks(const std::vector<VarBlock*>& bs) {
-    for (const VarBlock* b : bs)
+    for (const VarBlock* b : bs) {
+      const VarDecl* prev = nullptr;
       for (const VarDecl* v : b->vars) {
         const Type* t = v->sym ? v->sym->type : nullptr;
         name(v->name, v->loc, prefixed(var_prefix(t), v->name));
         spec_names(v->type);
+        type_order(v->type);
         fb_array(t, v->loc, v->name);
+        if (prev && prev->type == v->type && t && t->is_pou_instance())
+          report(PortableCheck::FbSharedDecl, v->loc,
+                 "function block instances " + q(prev->name) + " and " + q(v->name) +
+                     " share one declaration (matiec crashes on it)",
+                 "one instance per declaration, '" + prev->name + " : " + spelled(v->type) + "; " + v->name + " : " +
+                     spelled(v->type) + ";'");
+        prev = v;
         if (v->init && v->init->kind == InitKind::Expr && v->init->expr) {
           expr(v->init->expr);
           conversion(v->init->expr, t);
         }
       }
+    }
   }
 
   void unit(const CompilationUnit& cu) {
@@ -232,6 +289,7 @@ class Checker {
       std::string prefix = t && t->kind == TypeKind::Enum ? "E_" : t && t->kind == TypeKind::Struct ? "ST_" : "T_";
       name(td->name, td->loc, prefix + td->name);
       spec_names(td->spec);
+      type_order(td->spec);
       fb_array(t, td->loc, td->name);
     }
     for (const VarBlock* b : cu.globals)
@@ -250,6 +308,17 @@ class Checker {
     const char* prefix = p.kind == PouKind::Function ? "F_" : p.kind == PouKind::FunctionBlock ? "FB_" : "PRG_";
     name(p.name, p.loc, prefix + p.name);
     blocks(p.blocks);
+    if (p.kind == PouKind::Function) {
+      bool constant_seen = false;
+      for (const VarBlock* b : p.blocks) {
+        if (b->section == VarSection::Var && b->constant) constant_seen = true;
+        else if (b->section == VarSection::Var && constant_seen)
+          report(PortableCheck::VarAfterConstant, b->loc,
+                 "a VAR block after VAR CONSTANT in function " + q(p.name) +
+                     " (matiec makes its variables constant too: 'Assignment to CONSTANT variables is not allowed')",
+                 "the VAR CONSTANT block after the other blocks");
+      }
+    }
     if (p.kind == PouKind::Function) {
       bool has_input = false;
       for (const VarBlock* b : p.blocks)
@@ -359,10 +428,54 @@ class Checker {
   }
 
   // ---------------------------------------------------------------- expressions
+  // matiec accepts a real literal only of magnitude 0 or within REAL's normal range, even as LREAL#.
+  void real_literal(const Expr* e) {
+    double m = std::fabs(e->rval);
+    if (m == 0.0 || (m >= static_cast<double>(FLT_MIN) && m <= static_cast<double>(FLT_MAX))) return;
+    report(PortableCheck::RealLiteralRange, e->loc,
+           "real literal " + e->text + " outside +-1.18E-38 .. +-3.40E38, the range matiec accepts for a literal " +
+               "(also for LREAL: 'Numerical value exceeds range')",
+           "a literal in that range (e.g. a threshold of 1.0E-30), or 0.0");
+  }
+
+  // A C++ bool expression in STruC++'s output: a comparison, NOT of something, or AND/OR/XOR of two such.
+  static bool cpp_bool(const Expr* e) {
+    while (e && e->kind == ExprKind::Paren) e = e->lhs;
+    if (!e) return false;
+    if (e->kind == ExprKind::Unary) return e->unop == UnOp::Not;
+    if (e->kind != ExprKind::Binary) return false;
+    switch (e->binop) {
+      case BinOp::Eq: case BinOp::Neq: case BinOp::Lt: case BinOp::Le: case BinOp::Gt: case BinOp::Ge: return true;
+      case BinOp::And: case BinOp::Or: case BinOp::Xor: return cpp_bool(e->lhs) && cpp_bool(e->rhs);
+      default: return false;
+    }
+  }
+
+  void not_of_comparisons(const Expr* e) {
+    const Expr* x = e->lhs;
+    while (x && x->kind == ExprKind::Paren) x = x->lhs;
+    if (!x || x->kind != ExprKind::Binary || !(x->binop == BinOp::And || x->binop == BinOp::Or || x->binop == BinOp::Xor))
+      return;
+    if (!x->type || vt(x->type)->kind != TypeKind::Bool || !cpp_bool(x)) return;
+    report(PortableCheck::NotOfComparisons, e->loc,
+           std::string("NOT of an ") + binop_text(x->binop) + " of comparisons (STruC++ emits C++ NOT(bool " +
+               (x->binop == BinOp::And ? "&" : x->binop == BinOp::Or ? "|" : "^") +
+               " bool), a call of NOT(int) that does not compile)",
+           "assign the " + std::string(binop_text(x->binop)) + " to a BOOL first ('InRange := (a > 0.0) AND (b > 0.0);'), then 'NOT InRange'");
+  }
+
   void expr(const Expr* e) {
     if (!e) return;
     switch (e->kind) {
+      case ExprKind::RealLit: real_literal(e); return;
+      case ExprKind::Unary:
+        if (e->unop == UnOp::Not) not_of_comparisons(e);
+        expr(e->lhs);
+        return;
       case ExprKind::TypedLit:
+        if (e->lhs && e->lhs->kind == ExprKind::RealLit) real_literal(e->lhs);
+        if (e->lhs && e->lhs->kind == ExprKind::Unary && e->lhs->lhs && e->lhs->lhs->kind == ExprKind::RealLit)
+          real_literal(e->lhs->lhs);
         if (e->sym && e->sym->kind == SymKind::EnumValue && e->lhs) {
           const std::string& v = e->lhs->text;
           auto it = enum_owners_.find(upper(v));
@@ -438,6 +551,10 @@ class Checker {
     std::string up = upper(callee);
     if (e->builtin >= 0) {
       auto b = static_cast<Builtin>(e->builtin);
+      if (b == Builtin::TimeUnit)
+        report(PortableCheck::LibraryFunction, e->lhs->loc,
+               q(callee) + " is a function of STruC++'s library, not of IEC 61131-3 (matiec and CODESYS lack it)",
+               "TIME_TO_LINT / TIME_TO_LREAL, whose unit the implementation defines (ms in stc), scaled explicitly");
       if ((b == Builtin::Convert || b == Builtin::Trunc) &&
           (up.rfind("TO_", 0) == 0 || up.rfind("TRUNC_", 0) == 0 || up.find("_TRUNC_") != std::string::npos) &&
           e->conv_from && e->type) {
@@ -542,6 +659,12 @@ const char* portable_check_name(PortableCheck c) {
     case PortableCheck::FbArray: return "fb-array";
     case PortableCheck::PositionalFbCall: return "positional-fb-call";
     case PortableCheck::GlobalList: return "global-variable-list";
+    case PortableCheck::VarAfterConstant: return "var-after-constant";
+    case PortableCheck::FbSharedDecl: return "fb-shared-declaration";
+    case PortableCheck::NotOfComparisons: return "not-of-comparisons";
+    case PortableCheck::TypeBeforeDecl: return "type-before-declaration";
+    case PortableCheck::RealLiteralRange: return "real-literal-range";
+    case PortableCheck::LibraryFunction: return "library-function";
   }
   return "?";
 }

@@ -32,6 +32,12 @@ enum class PortableCheck {
   FbArray,            // arrays of function block instances (matiec)
   PositionalFbCall,   // `fb(1, 2)`: function blocks are called with formal arguments
   GlobalList,         // VAR_GLOBAL outside a CONFIGURATION/RESOURCE (a CODESYS GVL)
+  VarAfterConstant,   // a VAR block after VAR CONSTANT in a FUNCTION (matiec makes it constant)
+  FbSharedDecl,       // `A, B : FB_X;` several FB instances in one declaration (matiec crashes)
+  NotOfComparisons,   // `NOT ((a > 0) AND (b > 0))` (STruC++'s C++ calls NOT(int))
+  TypeBeforeDecl,     // a type used before its declaration in file order (single-file compilers)
+  RealLiteralRange,   // a REAL/LREAL literal outside +-1.18E-38 .. +-3.4E38 (matiec)
+  LibraryFunction,    // a peer's library function that is not IEC 61131-3 (TIME_TO_US, …)
 };
 
 const char* portable_check_name(PortableCheck c);

@@ -92,5 +92,42 @@ TEST(SemaPortable, ExplicitConversionsAndSameTypesAreQuiet) {
   EXPECT_TRUE(warnings(c).empty()) << c.rendered();
 }
 
+TEST(SemaPortable, TypeOrderIsTheFileOrderWithTypesOnlyFilesFirst) {
+  // A file of data types only may come anywhere on the command line (single-file tools put such files
+  // first); a type declared in a file with POUs must come before the files that use it.
+  FrontEndOptions o;
+  o.portable = true;
+  o.warn_unused = false;
+  const char* user = "FUNCTION_BLOCK FB_A\nVAR_OUTPUT s : ST_S; END_VAR\ns.v := 1.0;\nEND_FUNCTION_BLOCK\n";
+  const char* types = "TYPE ST_S : STRUCT v : LREAL; END_STRUCT; END_TYPE\n";
+  std::string types_and_pou = std::string(types) + "FUNCTION_BLOCK FB_B\nVAR_OUTPUT s : ST_S; END_VAR\nEND_FUNCTION_BLOCK\n";
+  Checked ok = check_sources({{"a.st", user}, {"types.st", types}}, false, o);
+  EXPECT_TRUE(warnings(ok).empty()) << ok.rendered();
+  Checked late = check_sources({{"a.st", user}, {"b.st", types_and_pou}}, false, o);
+  ASSERT_EQ(warnings(late).size(), 1u) << late.rendered();
+  EXPECT_NE(warnings(late)[0].find("type 'ST_S' is used before its declaration (in a later file)"), std::string::npos);
+  EXPECT_EQ(late.of(Severity::Warning)[0]->loc.line, 2u);
+  Checked first = check_sources({{"b.st", types_and_pou}, {"a.st", user}}, false, o);
+  EXPECT_TRUE(warnings(first).empty()) << first.rendered();
+}
+
+TEST(SemaPortable, NotOfAChainIsReportedOnlyWhenEveryOperandIsACppBool) {
+  // Verified with STruC++ 0.6.1 + g++: NOT (a AND b) and NOT (a AND (x < 1.0)) compile, NOT of an
+  // AND/OR/XOR of comparisons (or of NOTs) calls NOT(int).
+  auto finds = [](const std::string& e) {
+    Checked c = portable("FUNCTION_BLOCK FB_A\nVAR_INPUT a : BOOL; b : BOOL; x : LREAL; END_VAR\nVAR_OUTPUT y : BOOL; "
+                         "END_VAR\ny := " + e + ";\nEND_FUNCTION_BLOCK\n");
+    EXPECT_TRUE(c.ok) << c.rendered();
+    return warnings(c).size();
+  };
+  EXPECT_EQ(finds("NOT (a AND b)"), 0u);
+  EXPECT_EQ(finds("NOT (a AND (x < 1.0))"), 0u);
+  EXPECT_EQ(finds("NOT (x > 0.0)"), 0u);
+  EXPECT_EQ(finds("NOT ((x > 0.0) AND (x < 1.0))"), 1u);
+  EXPECT_EQ(finds("NOT ((x > 0.0) XOR (x < 1.0))"), 1u);
+  EXPECT_EQ(finds("NOT (NOT a AND NOT b)"), 1u);
+  EXPECT_EQ(finds("NOT ((a = b) AND (b = a) AND (x < 1.0))"), 1u);
+}
+
 }  // namespace
 }  // namespace stc::test

@@ -1,0 +1,14 @@
+(* EXPECT warning 9:3 a VAR block after VAR CONSTANT in function 'F_Scaled' *)
+FUNCTION F_Scaled : LREAL
+  VAR_INPUT
+    X : LREAL;  (* the value, m *)
+  END_VAR
+  VAR CONSTANT
+    Gain : LREAL := 2.0;
+  END_VAR
+  VAR
+    Tmp : LREAL;
+  END_VAR
+  Tmp := X * Gain;
+  F_Scaled := Tmp;
+END_FUNCTION
