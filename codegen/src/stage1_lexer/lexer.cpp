@@ -1,5 +1,7 @@
 #include "stage1_lexer/lexer.hpp"
 
+#include "common/utf8.hpp"
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -464,7 +466,15 @@ class Lexer {
           case 'R': value += '\r'; break;
           case 'T': value += '\t'; break;
           default:
-            if (std::isxdigit(static_cast<unsigned char>(e)) && std::isxdigit(static_cast<unsigned char>(peek()))) {
+            if (quote == '"' && std::isxdigit(static_cast<unsigned char>(e)) &&
+                std::isxdigit(static_cast<unsigned char>(peek())) && std::isxdigit(static_cast<unsigned char>(peek(1))) &&
+                std::isxdigit(static_cast<unsigned char>(peek(2)))) {
+              // WSTRING: $ and four hex digits, one UTF-16 code unit (kept as UTF-8 in the token)
+              char h[5] = {e, peek(), peek(1), peek(2), 0};
+              append_utf8(value, static_cast<uint32_t>(std::strtol(h, nullptr, 16)));
+              advance(3);
+            } else if (quote == '\'' && std::isxdigit(static_cast<unsigned char>(e)) &&
+                       std::isxdigit(static_cast<unsigned char>(peek()))) {
               char h[3] = {e, peek(), 0};
               value += static_cast<char>(std::strtol(h, nullptr, 16));
               advance();

@@ -1,5 +1,7 @@
 #include "stage2_parser/printer.hpp"
 
+#include "common/utf8.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -20,6 +22,20 @@ std::string u128_to_string(unsigned __int128 v) {
 std::string quote(const std::string& s, bool wide) {
   char q = wide ? '"' : '\'';
   std::string out(1, q);
+  if (wide) {
+    // a WSTRING's value is UTF-8 (stage 1): printable ASCII as it is, the rest as $XXXX code units
+    for (char16_t c : utf8_to_utf16(s)) {
+      if (c == u'$') out += "$$";
+      else if (c == u'"') out += "$\"";
+      else if (c >= 0x20 && c < 0x7f) out += static_cast<char>(c);
+      else {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "$%04X", static_cast<unsigned>(c));
+        out += buf;
+      }
+    }
+    return out + q;
+  }
   for (char c : s) {
     unsigned char uc = static_cast<unsigned char>(c);
     if (c == '$') out += "$$";

@@ -2,6 +2,8 @@
 // names, members, indexing, lvalues, operators, and calls of user functions and function blocks.
 #include "stage3_sema/checker.hpp"
 
+#include "common/utf8.hpp"
+
 #include <algorithm>
 
 namespace stc::sema_detail {
@@ -101,11 +103,11 @@ void Sema::convert_to(Expr* e, const Type* et, const Type* t) {
     return;
   }
   if (t->kind == TypeKind::String && et->kind == TypeKind::String && e->kind == ExprKind::StringLit &&
-      static_cast<int64_t>(e->text.size()) > t->length)
-    diags_.warning(e->loc, "string literal of " + std::to_string(e->text.size()) + " characters is truncated to " +
+      t->wide == et->wide && et->length > t->length && !e->text.empty())
+    diags_.warning(e->loc, "string literal of " + std::to_string(et->length) + " characters is truncated to " +
                                q(t->name) + " (" + std::to_string(t->length) + " characters)");
   if (!implicitly_converts(et, t)) {
-    if (t->kind == TypeKind::String && et->kind == TypeKind::String) return;
+    if (t->kind == TypeKind::String && et->kind == TypeKind::String && t->wide == et->wide) return;
     error(e->loc, "implicit conversion from " + q(et->name) + " to " + q(t->name) + " is not allowed");
   } else if (t->kind == TypeKind::Subrange && e->constant && !int_fits(e->cval, t)) {
     error(e->loc, "value " + int128_to_string(e->cval) + " is outside the subrange " + std::to_string(t->lo) +
@@ -178,10 +180,7 @@ const Type* Sema::check_expr(Expr* e, const Type* hint) {
     case ExprKind::RealLit: return set(e, T.untyped_real());
     case ExprKind::BoolLit: return set(e, T.boolean());
     case ExprKind::StringLit:
-      if (e->wide) {
-        error(e->loc, "type 'WSTRING' is not supported by stc");
-        return set(e, T.error());
-      }
+      if (e->wide) return set(e, T.wstring_of(std::max<int64_t>(1, static_cast<int64_t>(utf16_length(e->text)))));
       return set(e, T.string_of(std::max<int64_t>(1, static_cast<int64_t>(e->text.size()))));
     case ExprKind::TimeLit:
       return set(e, e->time_kind == 'D' ? T.date() : e->time_kind == 'T' ? T.tod() : e->time_kind == 'X' ? T.dt() : T.time());
@@ -256,7 +255,7 @@ const Type* Sema::check_typed_literal(Expr* e) {
       return set(e, t);
     }
   } else if (vt->kind == TypeKind::String) {
-    if (inner->kind == TypeKind::String) return set(e, inner);
+    if (inner->kind == TypeKind::String && inner->wide == vt->wide) return set(e, inner);
   }
   error(e->loc, "invalid literal for type " + q(t->name));
   return set(e, T.error());

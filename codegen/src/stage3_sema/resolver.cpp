@@ -224,7 +224,7 @@ const Type* Sema::resolve_spec(TypeSpec* ts, TypeDecl* decl) {
         r = e;
         break;
       }
-      if (up == "WSTRING" || up == "LTIME" || up == "CHAR" || up == "WCHAR" || up == "LDATE" || up == "LTOD" ||
+      if (up == "LTIME" || up == "CHAR" || up == "WCHAR" || up == "LDATE" || up == "LTOD" ||
           up == "LDT") {
         error(ts->loc, "type " + q(up) + " is not supported by stc");
         break;
@@ -243,16 +243,12 @@ const Type* Sema::resolve_spec(TypeSpec* ts, TypeDecl* decl) {
       break;
     }
     case TypeSpecKind::String: {
-      if (ts->wide) {
-        error(ts->loc, "type 'WSTRING' is not supported by stc");
-        break;
-      }
       int64_t n = ts->length ? require_const_int(ts->length, "string length") : 80;
       if (n < 1 || n > 65535) {
         error(ts->length ? ts->length->loc : ts->loc, "string length must be between 1 and 65535");
         n = 80;
       }
-      r = T.string_of(n);
+      r = ts->wide ? T.wstring_of(n) : T.string_of(n);
       break;
     }
     case TypeSpecKind::Array: {

@@ -153,6 +153,18 @@ const Type* Sema::check_builtin(Expr* e, Builtin b, const std::string& up) {
     error(a->loc, std::string("argument of ") + q(up) + " must be " + need + ", found " + q(value_type(a->type)->name));
     return set(e, T.error());
   };
+  // The result of a string function: STRING or WSTRING as its string arguments, which must agree.
+  auto str_result = [&](bool ok, std::initializer_list<Expr*> strs, const Type* result) -> const Type* {
+    if (!ok) return set(e, T.error());
+    const Type* first = value_type((*strs.begin())->type);
+    for (Expr* a : strs)
+      if (value_type(a->type)->wide != first->wide) {
+        error(a->loc, "arguments of different types: " + q(first->name) + " and " + q(value_type(a->type)->name) +
+                          " (STRING_TO_WSTRING / WSTRING_TO_STRING convert)");
+        return set(e, T.error());
+      }
+    return set(e, result ? result : T.string_like(first, 254));
+  };
   switch (b) {
     case Builtin::Abs:
     case Builtin::Sqrt: case Builtin::Ln: case Builtin::Log: case Builtin::Exp: case Builtin::Sin:
@@ -242,33 +254,36 @@ const Type* Sema::check_builtin(Expr* e, Builtin b, const std::string& up) {
       if (!arity(2, 2)) return set(e, T.error());
       bool ok = string_arg(args[0], up);
       ok = int_arg(args[1], up) && ok;
-      return set(e, ok ? T.string_of(254) : T.error());
+      return str_result(ok, {args[0]}, nullptr);
     }
     case Builtin::Mid: case Builtin::Delete: {
       if (!arity(3, 3)) return set(e, T.error());
       bool ok = string_arg(args[0], up);
       ok = int_arg(args[1], up) && ok;
       ok = int_arg(args[2], up) && ok;
-      return set(e, ok ? T.string_of(254) : T.error());
+      return str_result(ok, {args[0]}, nullptr);
     }
     case Builtin::Concat: {
       if (!arity(2, 64)) return set(e, T.error());
       bool ok = true;
       for (Expr* a : args) ok = string_arg(a, up) && ok;
-      return set(e, ok ? T.string_of(254) : T.error());
+      if (!ok) return set(e, T.error());
+      for (Expr* a : args)
+        if (const Type* r = str_result(true, {args[0], a}, nullptr); r->kind == TypeKind::Error) return r;
+      return set(e, T.string_like(value_type(args[0]->type), 254));
     }
     case Builtin::Find: {
       if (!arity(2, 2)) return set(e, T.error());
       bool ok = string_arg(args[0], up);
       ok = string_arg(args[1], up) && ok;
-      return set(e, ok ? T.int16() : T.error());
+      return str_result(ok, {args[0], args[1]}, T.int16());
     }
     case Builtin::Insert: {
       if (!arity(3, 3)) return set(e, T.error());
       bool ok = string_arg(args[0], up);
       ok = string_arg(args[1], up) && ok;
       ok = int_arg(args[2], up) && ok;
-      return set(e, ok ? T.string_of(254) : T.error());
+      return str_result(ok, {args[0], args[1]}, nullptr);
     }
     case Builtin::Replace: {
       if (!arity(4, 4)) return set(e, T.error());
@@ -276,7 +291,7 @@ const Type* Sema::check_builtin(Expr* e, Builtin b, const std::string& up) {
       ok = string_arg(args[1], up) && ok;
       ok = int_arg(args[2], up) && ok;
       ok = int_arg(args[3], up) && ok;
-      return set(e, ok ? T.string_of(254) : T.error());
+      return str_result(ok, {args[0], args[1]}, nullptr);
     }
     case Builtin::DateArith:
     case Builtin::ConcatDateTod: {
@@ -398,7 +413,7 @@ bool Sema::string_arg(Expr* a, const std::string& fn) {
   const Type* t = check_expr(a, nullptr);
   if (t->kind == TypeKind::Error) return false;
   if (t->kind != TypeKind::String) {
-    error(a->loc, "argument of " + q(fn) + " must be a STRING, found " + q(value_type(t)->name));
+    error(a->loc, "argument of " + q(fn) + " must be a STRING or WSTRING, found " + q(value_type(t)->name));
     return false;
   }
   return true;

@@ -42,6 +42,7 @@ TypeTable::TypeTable() {
   elementary_["DATE_AND_TIME"] = dt_;
   string_ = string_of(80);
   elementary_["STRING"] = string_;
+  elementary_["WSTRING"] = wstring_of(80);
   Type* ui = make(TypeKind::UntypedInt);
   ui->name = "ANY_INT";
   uint_lit_ = ui;
@@ -81,6 +82,19 @@ const Type* TypeTable::string_of(int64_t length) {
   return t;
 }
 
+// Not in the runtime's variable table (no iec::TypeCode), like DATE.
+const Type* TypeTable::wstring_of(int64_t length) {
+  auto it = wstrings_.find(length);
+  if (it != wstrings_.end()) return it->second;
+  Type* t = make(TypeKind::String);
+  t->length = length;
+  t->wide = true;
+  t->name = length == 80 ? "WSTRING" : "WSTRING[" + std::to_string(length) + "]";
+  t->cpp = "iec::WString<" + std::to_string(length) + ">";
+  wstrings_[length] = t;
+  return t;
+}
+
 const Type* TypeTable::array_of(const Type* elem, std::vector<ArrayBounds> dims) {
   Type* t = make(TypeKind::Array);
   t->elem = elem;
@@ -106,7 +120,7 @@ const Type* value_type(const Type* t) {
 bool same_type(const Type* a, const Type* b) {
   if (a == b) return true;
   if (!a || !b) return false;
-  if (a->kind == TypeKind::String && b->kind == TypeKind::String) return true;
+  if (a->kind == TypeKind::String && b->kind == TypeKind::String) return a->wide == b->wide;
   if (a->kind == TypeKind::Array && b->kind == TypeKind::Array) {
     if (a->dims.size() != b->dims.size()) return false;
     for (std::size_t i = 0; i < a->dims.size(); ++i)
@@ -161,7 +175,8 @@ const Type* common_type(const Type* a, const Type* b) {
   const Type* va = value_type(a);
   const Type* vb = value_type(b);
   if (va == vb) return va;
-  if (va->kind == TypeKind::String && vb->kind == TypeKind::String) return va->length >= vb->length ? va : vb;
+  if (va->kind == TypeKind::String && vb->kind == TypeKind::String && va->wide == vb->wide)
+    return va->length >= vb->length ? va : vb;
   if (va->is_untyped() && vb->is_untyped()) {
     return (va->kind == TypeKind::UntypedReal || vb->kind == TypeKind::UntypedReal) ? (va->kind == TypeKind::UntypedReal ? va : vb) : va;
   }

@@ -44,6 +44,7 @@ struct Type {
   int bits = 0;         // Int, Bits (BOOL is Bool), Real
   bool is_signed = false;
   int64_t length = 0;   // String capacity
+  bool wide = false;    // String: a WSTRING (UTF-16 code units)
   std::vector<ArrayBounds> dims;  // Array (one entry per dimension)
   const Type* elem = nullptr;     // Array element
   std::vector<StructMember> members;  // Struct
@@ -91,12 +92,14 @@ class TypeTable {
 
   Type* make(TypeKind k);
   const Type* string_of(int64_t length);
+  const Type* wstring_of(int64_t length);
+  const Type* string_like(const Type* t, int64_t length) { return t->wide ? wstring_of(length) : string_of(length); }
   const Type* array_of(const Type* elem, std::vector<ArrayBounds> dims);
 
  private:
   std::deque<Type> store_;
   std::map<std::string, const Type*> elementary_;
-  std::map<int64_t, const Type*> strings_;
+  std::map<int64_t, const Type*> strings_, wstrings_;
   const Type *bool_, *lreal_, *dint_, *lint_, *ulint_, *int_, *time_, *date_, *tod_, *dt_, *string_, *uint_lit_, *ureal_lit_, *void_,
       *error_;
 };

@@ -1,5 +1,7 @@
 #include "stage4_cpp/emitter.hpp"
 
+#include "common/utf8.hpp"
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +33,25 @@ std::string cpp_string_literal(const std::string& s) {
       out += buf;
     } else {
       out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// A WSTRING literal's UTF-8 value as C++ u"…" (what is not printable ASCII as \xHHHH, a literal
+// break after it so that a following hex digit is not read into the escape).
+std::string cpp_u16_literal(const std::string& utf8) {
+  std::string out = "u\"";
+  for (char16_t c : utf8_to_utf16(utf8)) {
+    if (c == u'"' || c == u'\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c >= 0x7f || c == u'?') {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "\\x%04X\" u\"", static_cast<unsigned>(c));
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
     }
   }
   return out + "\"";
@@ -308,6 +329,7 @@ class Emitter {
       }
       case ExprKind::BoolLit: return e->bval ? "true" : "false";
       case ExprKind::StringLit:
+        if (e->wide) return value_type(e->type)->cpp + "(" + cpp_u16_literal(e->text) + ")";
         return "iec::String<" + std::to_string(std::max<std::size_t>(1, e->text.size())) + ">(" +
                cpp_string_literal(e->text) + ")";
       case ExprKind::TimeLit:

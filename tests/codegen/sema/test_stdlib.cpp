@@ -40,7 +40,7 @@ TEST(SemaStdlib, SelectionFunctionsGiveTheCommonType) {
 TEST(SemaStdlib, StringFunctions) {
   EXPECT_TRUE(assign("INT", "LEN(s)").ok);
   EXPECT_TRUE(assign("STRING", "CONCAT(s, 'x', LEFT(s, 2))").ok);
-  EXPECT_EQ(assign("INT", "LEN(a)").single_error().message, "argument of 'LEN' must be a STRING, found 'INT'");
+  EXPECT_EQ(assign("INT", "LEN(a)").single_error().message, "argument of 'LEN' must be a STRING or WSTRING, found 'INT'");
   EXPECT_EQ(assign("STRING", "MID(s, 1.5, 1)").single_error().message,
             "argument of 'MID' must be an integer, found 'LREAL'");
 }

@@ -65,6 +65,34 @@ template <std::size_t N>
 struct is_string<String<N>> : std::true_type {};
 
 template <class T>
+struct is_wstring : std::false_type {};
+template <std::size_t N>
+struct is_wstring<WString<N>> : std::true_type {};
+
+// STRING <-> WSTRING: a byte is the code unit of the same value (ISO 8859-1); a code unit above 255
+// has no STRING character and becomes '?' (no fault: the text stays readable).
+template <std::size_t N, class C, std::size_t M>
+constexpr WString<N> widen(const BasicString<C, M>& s, const char* file, int line) noexcept {
+  WString<N> r;
+  bool ok = true;
+  for (std::size_t i = 0; i < s.len(); ++i)
+    ok = r.push_back(static_cast<char16_t>(static_cast<std::make_unsigned_t<C>>(s.data()[i]))) && ok;
+  if (!ok) raise_fault(Fault::StringOverflow, file, line);
+  return r;
+}
+template <std::size_t N, std::size_t M>
+constexpr String<N> narrow(const WString<M>& s, const char* file, int line) noexcept {
+  String<N> r;
+  bool ok = true;
+  for (std::size_t i = 0; i < s.len(); ++i) {
+    const char16_t c = s.data()[i];
+    ok = r.push_back(c <= 0xFF ? static_cast<char>(static_cast<unsigned char>(c)) : '?') && ok;
+  }
+  if (!ok) raise_fault(Fault::StringOverflow, file, line);
+  return r;
+}
+
+template <class T>
 constexpr bool is_cstr_v = std::is_same<T, const char*>::value || std::is_same<T, char*>::value;
 
 constexpr std::int64_t kNsPerMs = 1000000;
@@ -661,6 +689,18 @@ constexpr To convert(From v, const char* file = __builtin_FILE(), int line = __b
     (void)file;
     (void)line;
     return v;
+  } else if constexpr (detail::is_wstring<To>::value) {
+    // ---- anything -> WSTRING: another WSTRING as it is, the rest as its STRING form, widened
+    if constexpr (detail::is_wstring<F>::value) {
+      To r;
+      r.assign(v, file, line);
+      return r;
+    } else {
+      return detail::widen<To::capacity()>(convert<StringResult>(v, file, line), file, line);
+    }
+  } else if constexpr (detail::is_wstring<F>::value) {
+    // ---- WSTRING -> anything: through its STRING form (numbers, TRUE/FALSE, T#… are ASCII)
+    return convert<To>(detail::narrow<STRING_RESULT_LEN>(v, file, line), file, line);
   } else if constexpr (detail::is_string<To>::value) {
     // ---- anything -> STRING
     if constexpr (detail::is_string<F>::value || detail::is_cstr_v<F>) {

@@ -59,6 +59,23 @@ std::string to_display(const T& v) {
     const int n = std::snprintf(buf, sizeof buf, std::is_same<T, float>::value ? "%.9g" : "%.17g",
                                 static_cast<double>(v));
     return std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0u);
+  } else if constexpr (detail::is_wstring<T>::value) {
+    // "…" with the WSTRING escapes: $" $$ and $XXXX (four hex digits) for what is not printable ASCII
+    std::string r = "\"";
+    static const char* hex = "0123456789ABCDEF";
+    for (std::size_t i = 0; i < v.len(); ++i) {
+      const char16_t c = v.data()[i];
+      if (c == u'"' || c == u'$') {
+        r += '$';
+        r += static_cast<char>(c);
+      } else if (c >= 0x20 && c < 0x7F) {
+        r += static_cast<char>(c);
+      } else {
+        r += '$';
+        for (int k = 12; k >= 0; k -= 4) r += hex[(c >> k) & 15];
+      }
+    }
+    return r + "\"";
   } else if constexpr (detail::is_string<T>::value) {
     const detail::StrView s = detail::view(v);
     return quote_iec(s.p, s.n);
