@@ -240,16 +240,21 @@ class Checker {
       for (const VarDecl* m : ts->members) {
         name(m->name, m->loc, m->name + "Value");
         if (prev && prev->type == m->type)
-          report(PortableCheck::StructSharedDecl, m->loc,
-                 "structure elements " + q(prev->name) + " and " + q(m->name) +
-                     " share one declaration (matiec rejects it)",
-                 "one element per declaration, '" + prev->name + " : " + spelled(m->type) + "; " + m->name + " : " +
-                     spelled(m->type) + ";'");
+          shared_declaration(PortableCheck::StructSharedDecl, *prev, *m, "structure elements", "matiec rejects it",
+                             "element");
         prev = m;
         spec_names(m->type);
       }
     }
     spec_names(ts->elem);
+  }
+
+  // `A, B : T;`: the parser gives both declarations the same TypeSpec.
+  void shared_declaration(PortableCheck c, const VarDecl& prev, const VarDecl& v, const char* what, const char* peer,
+                          const char* one) {
+    report(c, v.loc, std::string(what) + " " + q(prev.name) + " and " + q(v.name) + " share one declaration (" + peer + ")",
+           std::string("one ") + one + " per declaration, '" + prev.name + " : " + spelled(v.type) + "; " + v.name +
+               " : " + spelled(v.type) + ";'");
   }
 
   void fb_array(const Type* t, Loc loc, const std::string& n) {
@@ -268,11 +273,8 @@ class Checker {
         type_order(v->type);
         fb_array(t, v->loc, v->name);
         if (prev && prev->type == v->type && t && t->is_pou_instance())
-          report(PortableCheck::FbSharedDecl, v->loc,
-                 "function block instances " + q(prev->name) + " and " + q(v->name) +
-                     " share one declaration (matiec crashes on it)",
-                 "one instance per declaration, '" + prev->name + " : " + spelled(v->type) + "; " + v->name + " : " +
-                     spelled(v->type) + ";'");
+          shared_declaration(PortableCheck::FbSharedDecl, *prev, *v, "function block instances", "matiec crashes on it",
+                             "instance");
         prev = v;
         if (v->init && v->init->kind == InitKind::Expr && v->init->expr) {
           expr(v->init->expr);
