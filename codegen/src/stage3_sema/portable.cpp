@@ -189,9 +189,9 @@ class Checker {
   std::set<const TypeDecl*> reported_order_;
   int unit_ = 0;
 
-  // A user type named before the TYPE that declares it, in the order the files are given: matiec and
-  // STruC++'s C++ read one file front to back (an array of a later struct is rejected by one and does
-  // not compile in the other's C++). Reported once per type.
+  // A user type named before the TYPE that declares it, in the order the files are given: matiec reads
+  // one file front to back (without -p every such use is an error; with -p still a TYPE naming a later
+  // TYPE, 'invalid specification in structure element declaration'). Reported once per type.
   void type_order(const TypeSpec* ts) {
     if (!ts) return;
     if (ts->kind == TypeSpecKind::Named && ts->resolved && ts->resolved->decl) {
@@ -202,7 +202,7 @@ class Checker {
         report(PortableCheck::TypeBeforeDecl, ts->loc,
                "type " + q(td->name) + " is used before its declaration" +
                    (it->second.unit == unit_ ? " (line " + std::to_string(it->second.line) + ")" : " (in a later file)") +
-                   "; single-file compilers (matiec, STruC++) read the sources in order",
+                   "; matiec reads one file front to back (a TYPE naming a later TYPE is rejected even with -p)",
                "declare " + q(td->name) + " first: its TYPE earlier, or its file (data types) earlier on the command line");
     }
     type_order(ts->elem);

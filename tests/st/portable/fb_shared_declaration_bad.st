@@ -1,12 +1,35 @@
-(* EXPECT warning 4:12 function block instances 'EdgeA' and 'EdgeB' share one declaration *)
-FUNCTION_BLOCK FB_Edges
-  VAR
-    EdgeA, EdgeB : R_TRIG;
-  END_VAR
+(* EXPECT warning 17:13 function block instances 'Drive1' and 'Drive2' share one declaration *) (* EXPECT warning 17:21 function block instances 'Drive2' and 'Drive3' share one declaration *)
+(* matiec 6bb2c33 (iec2c -f -p) crashes on this file with a segmentation fault *)
+FUNCTION_BLOCK FB_Drive
   VAR_INPUT
-    A : BOOL;  (* first signal *)
-    B : BOOL;  (* second signal *)
+    Cmd : INT;  (* commanded position, increments *)
   END_VAR
-  EdgeA(CLK := A);
-  EdgeB(CLK := B);
+  VAR_OUTPUT
+    Pos : LREAL;  (* position, increments *)
+  END_VAR
+  Pos := INT_TO_LREAL(Cmd);
 END_FUNCTION_BLOCK
+FUNCTION_BLOCK FB_Axes
+  VAR_OUTPUT
+    Sum : LREAL;  (* sum of the positions, increments *)
+  END_VAR
+  VAR
+    Drive1, Drive2, Drive3 : FB_Drive;
+  END_VAR
+  Drive1(Cmd := 1);
+  Drive2(Cmd := 2);
+  Drive3(Cmd := 3);
+  Sum := Drive1.Pos + Drive2.Pos + Drive3.Pos;
+END_FUNCTION_BLOCK
+PROGRAM PRG_Main
+  VAR
+    Axes : FB_Axes;
+  END_VAR
+  Axes();
+END_PROGRAM
+CONFIGURATION C_Main
+  RESOURCE R_Main ON PLC
+    TASK T_Main(INTERVAL := T#10ms, PRIORITY := 1);
+    PROGRAM Main WITH T_Main : PRG_Main;
+  END_RESOURCE
+END_CONFIGURATION

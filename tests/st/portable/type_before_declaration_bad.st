@@ -1,12 +1,18 @@
-(* EXPECT warning 4:12 type 'ST_Sample' is used before its declaration (line 9) *)
-FUNCTION_BLOCK FB_Log
-  VAR_OUTPUT
-    Last : ST_Sample;  (* the last sample *)
-  END_VAR
-  Last.Value := Last.Value + 1.0;
-END_FUNCTION_BLOCK
+(* EXPECT warning 5:9 type 'ST_Sample' is used before its declaration (line 9) *)
+(* matiec: 'invalid specification in structure element declaration' (also with -p) *)
+TYPE
+  ST_Pair : STRUCT
+    A : ST_Sample;  (* the first sample *)
+  END_STRUCT;
+END_TYPE
 TYPE
   ST_Sample : STRUCT
     Value : LREAL;  (* the value, m *)
   END_STRUCT;
 END_TYPE
+FUNCTION_BLOCK FB_Log
+  VAR_OUTPUT
+    Last : ST_Pair;  (* the last pair *)
+  END_VAR
+  Last.A.Value := 1.0;
+END_FUNCTION_BLOCK
