@@ -23,6 +23,7 @@ add_executable(test_stc_support
   test_arith.cpp
   test_convert.cpp
   test_string.cpp
+  test_date.cpp
   test_array.cpp
   test_std_fb.cpp
   test_display.cpp

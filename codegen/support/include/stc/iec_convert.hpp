@@ -711,7 +711,7 @@ constexpr To convert(From v, const char* file = __builtin_FILE(), int line = __b
       detail::TextBuf t;
       detail::format_value(t, v);
       To r;
-      r.assign_bytes(t.b, t.n, file, line);
+      r.assign_bytes(t.b, t.n < sizeof(t.b) ? t.n : sizeof(t.b) - 1, file, line);  // (the bound, for -Warray-bounds)
       return r;
     }
   } else if constexpr (detail::is_string<F>::value || detail::is_cstr_v<F>) {

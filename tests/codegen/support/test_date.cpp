@@ -1,0 +1,67 @@
+// DATE / TOD / DT (iec_date.hpp) and their text form (iec_convert.hpp), against the C library's
+// calendar (gmtime_r, an independent implementation) on many random instants, before and after 1970.
+#include <ctime>
+#include <random>
+#include <string>
+
+#include "support_test.hpp"
+
+using namespace iec;
+
+namespace {
+constexpr std::int64_t kSec = 1000000000;
+
+std::string text(const StringResult& s) { return std::string(s.data(), s.len()); }
+
+std::string gm(std::int64_t seconds, const char* fmt) {
+  std::time_t t = static_cast<std::time_t>(seconds);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, fmt, &tm);
+  return buf;
+}
+}  // namespace
+
+static_assert(CONCAT_DATE_TOD(DATE{86400 * kSec}, TOD{kSec}) == DT{86401 * kSec}, "");
+static_assert(TOD{23 * 3600 * kSec} + TIME{2 * 3600 * kSec} == TOD{3600 * kSec}, "a TOD wraps at midnight");
+static_assert(TOD{0} - TIME{1} == TOD{86400 * kSec - 1}, "");
+static_assert(DT{5} - DT{7} == TIME{-2}, "");
+
+TEST(Date, TextAndPartsMatchTheCLibraryCalendar) {
+  std::mt19937_64 rng(20261220);
+  // 1678..2261 is what 64-bit ns since 1970 holds; stay a day inside it.
+  std::uniform_int_distribution<std::int64_t> secs(-9'200'000'000LL, 9'200'000'000LL);
+  for (int i = 0; i < 20000; ++i) {
+    const std::int64_t s = secs(rng);
+    const DT dt{s * kSec};
+    ASSERT_EQ(text(convert<StringResult>(dt)), "DT#" + gm(s, "%Y-%m-%d-%H:%M:%S")) << s;
+    ASSERT_EQ(text(convert<StringResult>(convert<DATE>(dt))), "D#" + gm(s, "%Y-%m-%d")) << s;
+    ASSERT_EQ(text(convert<StringResult>(convert<TOD>(dt))), "TOD#" + gm(s, "%H:%M:%S")) << s;
+    // the parts put together again, and the integer views (days, ms)
+    ASSERT_EQ(CONCAT_DATE_TOD(convert<DATE>(dt), convert<TOD>(dt)), dt) << s;
+    const std::int64_t days = s >= 0 ? s / 86400 : -((-s + 86399) / 86400);
+    ASSERT_EQ(convert<LINT>(convert<DATE>(dt)), days) << s;
+    ASSERT_EQ(convert<LINT>(dt), s * 1000) << s;
+  }
+}
+
+TEST(Date, FractionsOfASecondWithoutTrailingZeros) {
+  EXPECT_EQ(text(convert<StringResult>(TOD{12 * 3600 * kSec + 500000000})), "TOD#12:00:00.5");
+  EXPECT_EQ(text(convert<StringResult>(TOD{1})), "TOD#00:00:00.000000001");
+  EXPECT_EQ(text(convert<StringResult>(DT{-1})), "DT#1969-12-31-23:59:59.999999999");
+  EXPECT_EQ(convert<DINT>(TOD{45015 * 1000000LL * 1000 + 500 * 1000000LL}), 45015500);
+}
+
+TEST(WString, FunctionsAndConversions) {
+  const WSTRING w = u"h\u00E9llo";
+  EXPECT_EQ(LEN(w), 5);
+  EXPECT_TRUE(CONCAT(w, u" w") == u"h\u00E9llo w");
+  EXPECT_TRUE(MID(w, 2, 2) == u"\u00E9l");
+  EXPECT_EQ(FIND(w, u"llo"), 3);
+  EXPECT_EQ(text(convert<StringResult>(WString<8>(u"\u20ACx\u00E9"))), std::string("?x\xE9"));
+  EXPECT_TRUE(convert<WSTRING>(STRING("caf\xE9")) == u"caf\u00E9");
+  EXPECT_EQ(convert<INT>(WSTRING(u"-42")), -42);
+  EXPECT_TRUE(convert<WSTRING>(static_cast<DINT>(-7)) == u"-7");
+  EXPECT_TRUE(WSTRING(u"abc") < WSTRING(u"abd"));
+}
