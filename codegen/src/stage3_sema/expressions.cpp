@@ -2,6 +2,8 @@
 // names, members, indexing, lvalues, operators, and calls of user functions and function blocks.
 #include "stage3_sema/checker.hpp"
 
+#include "common/utf8.hpp"
+
 #include <algorithm>
 
 namespace stc::sema_detail {
@@ -101,11 +103,11 @@ void Sema::convert_to(Expr* e, const Type* et, const Type* t) {
     return;
   }
   if (t->kind == TypeKind::String && et->kind == TypeKind::String && e->kind == ExprKind::StringLit &&
-      static_cast<int64_t>(e->text.size()) > t->length)
-    diags_.warning(e->loc, "string literal of " + std::to_string(e->text.size()) + " characters is truncated to " +
+      t->wide == et->wide && et->length > t->length && !e->text.empty())
+    diags_.warning(e->loc, "string literal of " + std::to_string(et->length) + " characters is truncated to " +
                                q(t->name) + " (" + std::to_string(t->length) + " characters)");
   if (!implicitly_converts(et, t)) {
-    if (t->kind == TypeKind::String && et->kind == TypeKind::String) return;
+    if (t->kind == TypeKind::String && et->kind == TypeKind::String && t->wide == et->wide) return;
     error(e->loc, "implicit conversion from " + q(et->name) + " to " + q(t->name) + " is not allowed");
   } else if (t->kind == TypeKind::Subrange && e->constant && !int_fits(e->cval, t)) {
     error(e->loc, "value " + int128_to_string(e->cval) + " is outside the subrange " + std::to_string(t->lo) +
@@ -178,12 +180,10 @@ const Type* Sema::check_expr(Expr* e, const Type* hint) {
     case ExprKind::RealLit: return set(e, T.untyped_real());
     case ExprKind::BoolLit: return set(e, T.boolean());
     case ExprKind::StringLit:
-      if (e->wide) {
-        error(e->loc, "type 'WSTRING' is not supported by stc");
-        return set(e, T.error());
-      }
+      if (e->wide) return set(e, T.wstring_of(std::max<int64_t>(1, static_cast<int64_t>(utf16_length(e->text)))));
       return set(e, T.string_of(std::max<int64_t>(1, static_cast<int64_t>(e->text.size()))));
-    case ExprKind::TimeLit: return set(e, T.time());
+    case ExprKind::TimeLit:
+      return set(e, e->time_kind == 'D' ? T.date() : e->time_kind == 'T' ? T.tod() : e->time_kind == 'X' ? T.dt() : T.time());
     case ExprKind::TypedLit: return check_typed_literal(e);
     case ExprKind::Paren: {
       const Type* t = check_expr(e->lhs, hint);
@@ -255,7 +255,7 @@ const Type* Sema::check_typed_literal(Expr* e) {
       return set(e, t);
     }
   } else if (vt->kind == TypeKind::String) {
-    if (inner->kind == TypeKind::String) return set(e, inner);
+    if (inner->kind == TypeKind::String && inner->wide == vt->wide) return set(e, inner);
   }
   error(e->loc, "invalid literal for type " + q(t->name));
   return set(e, T.error());
@@ -565,6 +565,24 @@ const Type* Sema::check_binary(Expr* e, const Type* hint) {
     if (vb->is_untyped()) coerce(e->rhs, vb->kind == TypeKind::UntypedInt ? T.dint() : base);
     e->op_type = base;
     return set(e, base);
+  }
+
+  // DATE, TOD, DT (2nd ed. Table 30): comparisons of one type; TOD/DT +- TIME; the difference of two
+  if (va->is_date() || vb->is_date()) {
+    if (cmp && va == vb) {
+      e->op_type = va;
+      return set(e, T.boolean());
+    }
+    if ((op == BinOp::Add || op == BinOp::Sub) && (va->kind == TypeKind::Tod || va->kind == TypeKind::Dt) &&
+        vb->kind == TypeKind::Time) {
+      e->op_type = va;
+      return set(e, va);
+    }
+    if (op == BinOp::Sub && va == vb) {
+      e->op_type = va;
+      return set(e, T.time());
+    }
+    return bad_operands(e, a, b);
   }
 
   // TIME arithmetic

@@ -12,6 +12,7 @@ namespace stc {
 
 enum class TypeKind {
   Bool, Int, Bits, Real, Time, String,
+  Date, Tod, Dt,  // DATE, TIME_OF_DAY, DATE_AND_TIME
   Array, Struct, Enum, Subrange, FunctionBlock, Program,
   UntypedInt, UntypedReal,  // literals before they meet a context
   Void, Error,
@@ -43,6 +44,7 @@ struct Type {
   int bits = 0;         // Int, Bits (BOOL is Bool), Real
   bool is_signed = false;
   int64_t length = 0;   // String capacity
+  bool wide = false;    // String: a WSTRING (UTF-16 code units)
   std::vector<ArrayBounds> dims;  // Array (one entry per dimension)
   const Type* elem = nullptr;     // Array element
   std::vector<StructMember> members;  // Struct
@@ -61,8 +63,9 @@ struct Type {
   bool is_untyped() const { return kind == TypeKind::UntypedInt || kind == TypeKind::UntypedReal; }
   bool is_elementary() const {
     return kind == TypeKind::Bool || kind == TypeKind::Int || kind == TypeKind::Bits || kind == TypeKind::Real ||
-           kind == TypeKind::Time || kind == TypeKind::String;
+           kind == TypeKind::Time || kind == TypeKind::String || is_date();
   }
+  bool is_date() const { return kind == TypeKind::Date || kind == TypeKind::Tod || kind == TypeKind::Dt; }
   bool is_pou_instance() const { return kind == TypeKind::FunctionBlock || kind == TypeKind::Program; }
 };
 
@@ -78,6 +81,9 @@ class TypeTable {
   const Type* ulint() const { return ulint_; }
   const Type* int16() const { return int_; }
   const Type* time() const { return time_; }
+  const Type* date() const { return date_; }
+  const Type* tod() const { return tod_; }
+  const Type* dt() const { return dt_; }
   const Type* string80() const { return string_; }
   const Type* untyped_int() const { return uint_lit_; }
   const Type* untyped_real() const { return ureal_lit_; }
@@ -86,13 +92,15 @@ class TypeTable {
 
   Type* make(TypeKind k);
   const Type* string_of(int64_t length);
+  const Type* wstring_of(int64_t length);
+  const Type* string_like(const Type* t, int64_t length) { return t->wide ? wstring_of(length) : string_of(length); }
   const Type* array_of(const Type* elem, std::vector<ArrayBounds> dims);
 
  private:
   std::deque<Type> store_;
   std::map<std::string, const Type*> elementary_;
-  std::map<int64_t, const Type*> strings_;
-  const Type *bool_, *lreal_, *dint_, *lint_, *ulint_, *int_, *time_, *string_, *uint_lit_, *ureal_lit_, *void_,
+  std::map<int64_t, const Type*> strings_, wstrings_;
+  const Type *bool_, *lreal_, *dint_, *lint_, *ulint_, *int_, *time_, *date_, *tod_, *dt_, *string_, *uint_lit_, *ureal_lit_, *void_,
       *error_;
 };
 

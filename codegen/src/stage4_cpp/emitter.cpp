@@ -1,5 +1,7 @@
 #include "stage4_cpp/emitter.hpp"
 
+#include "common/utf8.hpp"
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +33,25 @@ std::string cpp_string_literal(const std::string& s) {
       out += buf;
     } else {
       out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// A WSTRING literal's UTF-8 value as C++ u"…" (what is not printable ASCII as \xHHHH, a literal
+// break after it so that a following hex digit is not read into the escape).
+std::string cpp_u16_literal(const std::string& utf8) {
+  std::string out = "u\"";
+  for (char16_t c : utf8_to_utf16(utf8)) {
+    if (c == u'"' || c == u'\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c >= 0x7f || c == u'?') {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "\\x%04X\" u\"", static_cast<unsigned>(c));
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
     }
   }
   return out + "\"";
@@ -184,7 +205,10 @@ class Emitter {
         if (t->kind == TypeKind::Subrange && t->lo > 0) return int_literal(t->lo, t);
         return "0";
       case TypeKind::Real: return vt->bits == 32 ? "0.0f" : "0.0";
-      case TypeKind::Time: return "iec::TIME{0}";
+      case TypeKind::Time:
+      case TypeKind::Date:
+      case TypeKind::Tod:
+      case TypeKind::Dt: return vt->cpp + "{0}";
       case TypeKind::Enum: return vt->values.empty() ? "{}" : vt->cpp + "::" + proj_.names.inner(vt->values[0].name);
       case TypeKind::Array: {
         const Type* el = value_type(vt->elem);
@@ -305,10 +329,11 @@ class Emitter {
       }
       case ExprKind::BoolLit: return e->bval ? "true" : "false";
       case ExprKind::StringLit:
+        if (e->wide) return value_type(e->type)->cpp + "(" + cpp_u16_literal(e->text) + ")";
         return "iec::String<" + std::to_string(std::max<std::size_t>(1, e->text.size())) + ">(" +
                cpp_string_literal(e->text) + ")";
       case ExprKind::TimeLit:
-        return "iec::TIME{" + int_literal(static_cast<__int128>(static_cast<int64_t>(e->ival)), proj_.types.lint()) + "}";
+        return value_type(e->type)->cpp + "{" + int_literal(static_cast<__int128>(static_cast<int64_t>(e->ival)), proj_.types.lint()) + "}";
       case ExprKind::TypedLit:
         if (e->sym) return e->sym->cpp;
         if (value_type(t)->kind == TypeKind::Bool && e->lhs->kind == ExprKind::IntLit) return e->lhs->ival ? "true" : "false";
@@ -427,7 +452,7 @@ class Emitter {
     }
     bool time_op = ot->kind == TypeKind::Time;
     std::string l, r;
-    if (time_op && (e->binop == BinOp::Mul || e->binop == BinOp::Div)) {
+    if ((time_op && (e->binop == BinOp::Mul || e->binop == BinOp::Div)) || ot->is_date()) {
       l = ex(e->lhs);
       r = ex(e->rhs);
     } else {
@@ -579,6 +604,12 @@ class Emitter {
       case Builtin::Trunc: return "iec::trunc<" + t->cpp + ">(" + as(a[0], e->conv_from) + ")";
       case Builtin::Convert: return "iec::convert<" + t->cpp + ">(" + as(a[0], e->conv_from) + ")";
       case Builtin::Len: return "iec::LEN(" + ex(a[0]) + ")";
+      case Builtin::TimeUnit: {
+        std::string unit = upper(e->lhs->text).substr(8);  // after TIME_TO_
+        for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return "iec::time_to_" + unit + "(" + ex(a[0]) + ")";
+      }
+      case Builtin::ConcatDateTod: return "iec::CONCAT_DATE_TOD(" + ex(a[0]) + ", " + ex(a[1]) + ")";
       case Builtin::Left: return "iec::LEFT(" + ex(a[0]) + ", " + ex(a[1]) + ")";
       case Builtin::Right: return "iec::RIGHT(" + ex(a[0]) + ", " + ex(a[1]) + ")";
       case Builtin::Mid: return "iec::MID(" + ex(a[0]) + ", " + ex(a[1]) + ", " + ex(a[2]) + ")";
@@ -1120,6 +1151,7 @@ class Emitter {
   // ------------------------------------------------------------ variable tables
   void describe_value(const std::string& name_expr, const std::string& ref, const Type* t, const std::string& located) {
     const Type* vt = value_type(t);
+    if (vt->is_elementary() && !vt->type_code) return;  // DATE, TOD, DT: not in the table (no iec::TypeCode)
     if (vt->is_elementary() || vt->kind == TypeKind::Enum) {
       std::string code = vt->kind == TypeKind::Enum ? std::string(value_type(vt->base)->type_code) : vt->type_code;
       std::string cap = vt->kind == TypeKind::String ? std::to_string(vt->length) : "0";

@@ -50,6 +50,7 @@
 #include <type_traits>
 
 #include "iec_arith.hpp"
+#include "iec_date.hpp"
 #include "iec_runtime.hpp"
 #include "iec_string.hpp"
 #include "iec_types.hpp"
@@ -62,6 +63,34 @@ template <class T>
 struct is_string : std::false_type {};
 template <std::size_t N>
 struct is_string<String<N>> : std::true_type {};
+
+template <class T>
+struct is_wstring : std::false_type {};
+template <std::size_t N>
+struct is_wstring<WString<N>> : std::true_type {};
+
+// STRING <-> WSTRING: a byte is the code unit of the same value (ISO 8859-1); a code unit above 255
+// has no STRING character and becomes '?' (no fault: the text stays readable).
+template <std::size_t N, class C, std::size_t M>
+constexpr WString<N> widen(const BasicString<C, M>& s, const char* file, int line) noexcept {
+  WString<N> r;
+  bool ok = true;
+  for (std::size_t i = 0; i < s.len(); ++i)
+    ok = r.push_back(static_cast<char16_t>(static_cast<std::make_unsigned_t<C>>(s.data()[i]))) && ok;
+  if (!ok) raise_fault(Fault::StringOverflow, file, line);
+  return r;
+}
+template <std::size_t N, std::size_t M>
+constexpr String<N> narrow(const WString<M>& s, const char* file, int line) noexcept {
+  String<N> r;
+  bool ok = true;
+  for (std::size_t i = 0; i < s.len(); ++i) {
+    const char16_t c = s.data()[i];
+    ok = r.push_back(c <= 0xFF ? static_cast<char>(static_cast<unsigned char>(c)) : '?') && ok;
+  }
+  if (!ok) raise_fault(Fault::StringOverflow, file, line);
+  return r;
+}
 
 template <class T>
 constexpr bool is_cstr_v = std::is_same<T, const char*>::value || std::is_same<T, char*>::value;
@@ -589,6 +618,39 @@ constexpr void format_time(TextBuf& t, TIME v) noexcept {
   }
 }
 
+// DATE/TOD/DT in the standard's literal form: D#2024-01-31, TOD#12:30:15.5, DT#2024-01-31-12:30:15.5
+// (the fraction of a second without trailing zeros, none when it is zero).
+constexpr void format_2(TextBuf& t, std::int64_t v, int width) noexcept {
+  char d[12] = {};
+  for (int i = width - 1; i >= 0; --i, v /= 10) d[i] = static_cast<char>('0' + v % 10);
+  t.put(d, static_cast<std::size_t>(width));
+}
+constexpr void format_ymd(TextBuf& t, std::int64_t ns) noexcept {
+  const Civil c = civil_from_days(floor_div(ns, kNsPerDay));
+  format_2(t, c.y, 4);
+  t.put('-');
+  format_2(t, c.m, 2);
+  t.put('-');
+  format_2(t, c.d, 2);
+}
+constexpr void format_hms(TextBuf& t, std::int64_t ns) noexcept {
+  std::int64_t r = floor_mod(ns, kNsPerDay);
+  format_2(t, r / 3600000000000, 2);
+  t.put(':');
+  format_2(t, r / 60000000000 % 60, 2);
+  t.put(':');
+  format_2(t, r / 1000000000 % 60, 2);
+  std::int64_t frac = r % 1000000000;
+  if (frac == 0) return;
+  int width = 9;
+  while (frac % 10 == 0) {
+    frac /= 10;
+    --width;
+  }
+  t.put('.');
+  format_2(t, frac, width);
+}
+
 // Shortest text that reads back to the same REAL/LREAL.
 template <class F>
 inline void format_real(TextBuf& t, F v) noexcept {
@@ -611,6 +673,9 @@ inline void format_value(TextBuf& t, const V& v) noexcept {
   else if constexpr (is_int<V>::value) format_int(t, v);
   else if constexpr (std::is_floating_point<V>::value) format_real(t, v);
   else if constexpr (std::is_same<V, TIME>::value) format_time(t, v);
+  else if constexpr (std::is_same<V, DATE>::value) { t.put("D#"); format_ymd(t, v.ns); }
+  else if constexpr (std::is_same<V, TOD>::value) { t.put("TOD#"); format_hms(t, v.ns); }
+  else if constexpr (std::is_same<V, DT>::value) { t.put("DT#"); format_ymd(t, v.ns); t.put('-'); format_hms(t, v.ns); }
   else static_assert(sizeof(V) == 0, "no text form for this type");
 }
 
@@ -624,6 +689,18 @@ constexpr To convert(From v, const char* file = __builtin_FILE(), int line = __b
     (void)file;
     (void)line;
     return v;
+  } else if constexpr (detail::is_wstring<To>::value) {
+    // ---- anything -> WSTRING: another WSTRING as it is, the rest as its STRING form, widened
+    if constexpr (detail::is_wstring<F>::value) {
+      To r;
+      r.assign(v, file, line);
+      return r;
+    } else {
+      return detail::widen<To::capacity()>(convert<StringResult>(v, file, line), file, line);
+    }
+  } else if constexpr (detail::is_wstring<F>::value) {
+    // ---- WSTRING -> anything: through its STRING form (numbers, TRUE/FALSE, T#… are ASCII)
+    return convert<To>(detail::narrow<STRING_RESULT_LEN>(v, file, line), file, line);
   } else if constexpr (detail::is_string<To>::value) {
     // ---- anything -> STRING
     if constexpr (detail::is_string<F>::value || detail::is_cstr_v<F>) {
@@ -634,7 +711,7 @@ constexpr To convert(From v, const char* file = __builtin_FILE(), int line = __b
       detail::TextBuf t;
       detail::format_value(t, v);
       To r;
-      r.assign_bytes(t.b, t.n, file, line);
+      r.assign_bytes(t.b, t.n < sizeof(t.b) ? t.n : sizeof(t.b) - 1, file, line);  // (the bound, for -Warray-bounds)
       return r;
     }
   } else if constexpr (detail::is_string<F>::value || detail::is_cstr_v<F>) {
@@ -665,6 +742,17 @@ constexpr To convert(From v, const char* file = __builtin_FILE(), int line = __b
     } else {
       static_assert(sizeof(To) == 0, "convert: unsupported target type");
     }
+  } else if constexpr (std::is_same<To, DATE>::value || std::is_same<To, TOD>::value) {
+    // ---- DT_TO_DATE, DT_TO_TOD (the checker allows no other source)
+    static_assert(std::is_same<F, DT>::value, "convert: only DT converts to DATE and TOD");
+    if constexpr (std::is_same<To, DATE>::value) return dt_date(v);
+    else return dt_tod(v);
+  } else if constexpr (detail::is_date_kind<F>::value) {
+    // ---- DATE -> days since 1970-01-01, TOD -> ms since midnight, DT -> ms since 1970 (as STruC++;
+    // TIME -> integer counts ms too), wrapped like integer -> integer
+    static_assert(detail::is_int<To>::value, "convert: DATE/TOD/DT convert only to integers and strings");
+    if constexpr (std::is_same<F, DATE>::value) return detail::int_to_int<To>(detail::floor_div(v.ns, detail::kNsPerDay));
+    else return detail::int_to_int<To>(detail::floor_div(v.ns, detail::kNsPerMs));
   } else if constexpr (std::is_same<To, bool>::value) {
     // ---- number/TIME -> BOOL
     if constexpr (std::is_floating_point<F>::value) {
@@ -713,6 +801,13 @@ constexpr To trunc(From v, const char* file = __builtin_FILE(), int line = __bui
   if constexpr (std::is_floating_point<From>::value) return detail::real_to_int_trunc<To>(v, file, line);
   else return convert<To>(v, file, line);
 }
+
+// STruC++'s TIME_TO_NS/US/MS (LINT, toward zero) and TIME_TO_S (LREAL): not IEC 61131-3, whose
+// TIME_TO_LINT leaves the unit to the implementation (ms in stc); `stc --portable` reports their use.
+constexpr LINT time_to_ns(TIME v) noexcept { return v.ns; }
+constexpr LINT time_to_us(TIME v) noexcept { return v.ns / 1000; }
+constexpr LINT time_to_ms(TIME v) noexcept { return v.ns / detail::kNsPerMs; }
+constexpr LREAL time_to_s(TIME v) noexcept { return static_cast<LREAL>(v.ns) / 1e9; }
 
 // TIME from a REAL/LREAL count of ms / ns: rounded to the nearest ns (ties to even),
 // NaN -> T#0s and saturation raise ConversionOverflow.
