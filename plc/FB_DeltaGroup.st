@@ -29,7 +29,9 @@
                      (FB_TimeScale, StopTime) or by its ramp (jog, homing);
                      at rest the stop is Done; Standby once StopHold falls.
      GroupErrorStop  e-stop, drive fault, drive dropped out, limit switch,
-                     following error, controller refusal, non-finite torque:
+                     following error, an implausible encoder (a count step
+                     beyond the motor's speed, a count standing while the
+                     setpoint travels), controller refusal, non-finite torque:
                      quick stop (0x6040 = 2) to every drive and torque 0 in
                      the same cycle; FB_GroupReset resets the drive faults,
                      re-enables (when PowerRequest) and returns to Standby
@@ -104,6 +106,14 @@ VAR
     ApprT       : LREAL;              (* approach duration, s *)
     PrevNeg, PrevPos : ARRAY[1..3] OF BOOL;  (* limit switches last cycle, - *)
     CfgOk       : BOOL;               (* configuration checked valid, - *)
+    CountsPrev  : ARRAY[1..3] OF DINT;  (* 0x6064 of the previous cycle, counts *)
+    PrevEnabled : BOOL;               (* all drives were enabled in the previous cycle, - *)
+    StillCount  : ARRAY[1..3] OF DINT;  (* count since which the joint has not moved, counts *)
+    StillTravel : T_Joint3;           (* setpoint travel against the joint since then, rad *)
+    ErrPrev     : T_Joint3;           (* QSet - Q of the previous cycle, rad *)
+    StillTorque : T_Joint3;           (* controller torque at the last count change, N*m *)
+    StillTime   : T_Joint3;           (* time the torque has differed from it by StillTorqueMax, s *)
+    PrevSupervised : BOOL;            (* operating under a controller in the previous cycle, - *)
 END_VAR
 VAR_TEMP
     I        : INT;
@@ -134,6 +144,8 @@ VAR_TEMP
     DQ       : LREAL;
     Err      : LREAL;
     NewRef   : T_Joint3;
+    StepMax  : LREAL;           (* largest plausible joint step in one cycle, rad *)
+    Supervised : BOOL;          (* operating under a controller in this cycle, - *)
 END_VAR
 
 CycT := Group.Config.CycleTime;
@@ -163,6 +175,8 @@ IF NOT RefInit OR ((Group.State = GroupDisabled) AND NOT Group.Homed) THEN
         QSet[I] := M[I].Q;
         PrevNeg[I] := M[I].NegLimit;
         PrevPos[I] := M[I].PosLimit;
+        CountsPrev[I] := M[I].Counts;
+        StillCount[I] := M[I].Counts;
     END_FOR;
 END_IF;
 M[1] := F_Cia402Measure(In1, Group.Config.Scaling, RefCount[1], RefAngle[1]);
@@ -201,6 +215,7 @@ IF Group.State <> GroupErrorStop THEN
     ELSIF (Group.State <> GroupDisabled) AND NOT AllEnabled THEN
         Fail := ErrDriveDisabled;
     ELSIF Group.State <> GroupDisabled THEN
+        StepMax := Group.Config.JointSpeedMax * Group.Config.EncoderStepFactor * CycT;
         FOR I := 1 TO 3 DO
             (* a switch becoming active is an error, except the negative one
                during the reference search and the one a joint jog runs into
@@ -213,13 +228,23 @@ IF Group.State <> GroupErrorStop THEN
                     FailAxis := I;
                 END_IF;
             END_IF;
+            (* a count step in one cycle that no motor speed explains (thesis 5.1:
+               6000 r/min / 16): lost pulses, a glitch or a corrupted PDO *)
+            IF PrevEnabled AND (Fail = MotionOk)
+               AND NOT (ABS(DINT_TO_LREAL(M[I].Counts - CountsPrev[I]))  (* modulo 2^32, as F_JointAngle *)
+                        * ABS(F_JointPerCount(Group.Config.Scaling)) <= StepMax) THEN
+                Fail := ErrEncoderImplausible;
+                FailAxis := I;
+            END_IF;
         END_FOR;
     END_IF;
 END_IF;
 FOR I := 1 TO 3 DO
     PrevNeg[I] := M[I].NegLimit;
     PrevPos[I] := M[I].PosLimit;
+    CountsPrev[I] := M[I].Counts;
 END_FOR;
+PrevEnabled := AllEnabled;
 
 (* --------------------------------- 3. power, disabled, error stop and reset *)
 IF (Fail = MotionOk) AND (Group.State <> GroupErrorStop) THEN
@@ -762,6 +787,38 @@ ELSE
     END_FOR;
 END_IF;
 
+(* ------------------------------- 6b. encoder plausibility: a count that stands *)
+(* A live encoder moves within a cycle or two of its setpoint; a stale count
+   (a frozen PDO, a dead encoder) stands while the setpoint runs away from it
+   and the controller pushes the arm on without feedback.  While the count
+   stands: the travel of QSet - Q is summed (a shift of the reference at
+   homing moves both and counts nothing), and the time the torque differs
+   from the torque at the last count change by StillTorqueMax (torque that
+   would have turned the joint). *)
+Supervised := (Group.Ctrl <> CtrlOff) AND AllEnabled
+    AND (Group.State <> GroupDisabled) AND (Group.State <> GroupErrorStop);
+FOR I := 1 TO 3 DO
+    Err := QSet[I] - Q[I];
+    IF Supervised AND PrevSupervised AND (M[I].Counts = StillCount[I]) THEN
+        StillTravel[I] := StillTravel[I] + ABS(Err - ErrPrev[I]);
+        IF ABS(TauCmd[I] - StillTorque[I]) > Group.Config.StillTorqueMax THEN
+            StillTime[I] := StillTime[I] + CycT;
+        END_IF;
+        IF ((StillTravel[I] > Group.Config.FrozenTravelMax) OR (StillTime[I] > Group.Config.StillTorqueTime))
+           AND (Fail = MotionOk) THEN
+            Fail := ErrEncoderImplausible;
+            FailAxis := I;
+        END_IF;
+    ELSE
+        StillCount[I] := M[I].Counts;
+        StillTravel[I] := 0.0;
+        StillTorque[I] := TauCmd[I];
+        StillTime[I] := 0.0;
+    END_IF;
+    ErrPrev[I] := Err;
+END_FOR;
+PrevSupervised := Supervised;
+
 (* ----------------------------------------------------- 7. safety stage *)
 TorqueOff := EStop OR (Fail <> MotionOk) OR (Group.State = GroupErrorStop)
     OR (Group.State = GroupDisabled) OR (Group.Ctrl = CtrlOff) OR NOT AllEnabled;
@@ -777,8 +834,8 @@ IF (Fail <> MotionOk) AND (Group.State <> GroupErrorStop) THEN
     Group.ErrorAxis := FailAxis;
     IF (FailAxis >= 1) AND (FailAxis <= 3) THEN
         Group.DriveError := M[FailAxis].ErrorCode;
-        IF M[FailAxis].ErrorCode = WORD#16#7305 THEN
-            (* encoder fault: the reference is lost *)
+        IF (M[FailAxis].ErrorCode AND WORD#16#FF00) = WORD#16#7300 THEN
+            (* CiA 402 error code 0x73xx, a sensor (encoder) fault: the reference is lost *)
             Group.Homed := FALSE;
         END_IF;
     ELSE
@@ -789,7 +846,9 @@ IF (Fail <> MotionOk) AND (Group.State <> GroupErrorStop) THEN
         Group.FailID := Fail;
         Group.ActiveSeq := 0;
     END_IF;
-    IF Motion = MoSearch THEN
+    IF (Motion = MoSearch) OR (Fail = ErrFollowingError) OR (Fail = ErrEncoderImplausible) THEN
+        (* the measured joints and the mechanism disagree (lost pulses, a dead
+           encoder, a slip): the reference is not trusted, FB_GroupHome searches again *)
         Group.Homed := FALSE;
     END_IF;
     Motion := MoIdle;

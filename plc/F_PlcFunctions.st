@@ -163,6 +163,20 @@ C.StandstillVel := 0.01;
 C.EnableTimeout := 1.0;
 C.ResetTimeout := 2.0;
 C.VelFromPosition := FALSE;
+(* encoder plausibility (FB_DeltaGroup): Sanyo R2AA08075F, 6000 r/min / 16 = 39.27 rad/s
+   (thesis 5.1); a drive trips on overspeed at about 1.2 x its maximum, so a count step above
+   1.2 x 39.27 rad/s x 1 ms = 47 mrad (15 700 counts) in one cycle cannot be motion.  5 mrad
+   (1 670 counts) of setpoint travel with the count standing: a live encoder moves within one
+   cycle of the setpoint (CTC feedforward); even at the thesis's largest joint acceleration
+   (1937.5 rad/s^2) the setpoint needs 2.3 ms from rest to travel that far.  A standing
+   count while the torque has changed by a quarter of the rated 36.358 N*m for 5 ms: on
+   the reflected motor inertia alone (2.0733e-4 kg*m^2 * 16^2 = 0.053 kg*m^2) 9.1 N*m
+   turns the joint by 1.1 mrad (360 counts) in 5 ms. *)
+C.JointSpeedMax := 39.27;
+C.EncoderStepFactor := 1.2;
+C.FrozenTravelMax := 0.005;
+C.StillTorqueMax := 9.09;
+C.StillTorqueTime := 0.005;
 F_GroupConfigThesis := C;
 END_FUNCTION
 
@@ -187,6 +201,11 @@ F_GroupConfigValid := (C.Geo.ActiveArm > 0.0) AND (C.Geo.PassiveArm > 0.0)
     AND (C.SearchVelocity > 0.0) AND (C.IndexVelocity > 0.0) AND (C.HomingAcc > 0.0)
     AND (C.SearchRange > 0.0) AND (C.IndexRange > 0.0) AND (C.OriginJointVel > 0.0)
     AND (C.MaxPosError > 0.0) AND (C.MaxJointError > 0.0)
+    AND F_IsFiniteBounded(C.JointSpeedMax, 1.0E4) AND (C.JointSpeedMax > 0.0)
+    AND F_IsFiniteBounded(C.EncoderStepFactor, 100.0) AND (C.EncoderStepFactor >= 1.0)
+    AND F_IsFiniteBounded(C.FrozenTravelMax, 10.0) AND (C.FrozenTravelMax > 0.0)
+    AND F_IsFiniteBounded(C.StillTorqueMax, 1.0E4) AND (C.StillTorqueMax > 0.0)
+    AND F_IsFiniteBounded(C.StillTorqueTime, 10.0) AND (C.StillTorqueTime > 0.0)
     AND (C.Scaling.RatedTorque > 0.0) AND (F_JointPerCount(C.Scaling) <> 0.0);
 END_FUNCTION
 

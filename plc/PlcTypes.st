@@ -99,7 +99,8 @@ TYPE
         ErrControllerFault,      (* 29 the controller block refused (E_CtrlError) *)
         ErrTorqueNotFinite,      (* 30 a non-finite torque reached the safety stage (0 was sent) *)
         ErrHomingFailed,         (* 31 limit switch or index not found within the search range *)
-        ErrInvalidConfig         (* 32 ST_GroupConfig unusable *)
+        ErrInvalidConfig,        (* 32 ST_GroupConfig unusable *)
+        ErrEncoderImplausible    (* 33 a count step faster than the motor can turn, or no count while the setpoint travels *)
     );
 
     (* Command kinds of the group mailbox *)
@@ -258,6 +259,11 @@ TYPE
         EnableTimeout     : LREAL;   (* CiA 402 enable sequence, s *)
         ResetTimeout      : LREAL;   (* fault reset and re-enable, s *)
         VelFromPosition   : BOOL;    (* joint velocity from the position difference instead of 0x606C, - *)
+        JointSpeedMax     : LREAL;   (* fastest a joint can turn: motor maximum speed / reducer, rad/s *)
+        EncoderStepFactor : LREAL;   (* a count step per cycle above JointSpeedMax * CycleTime * this is implausible, - *)
+        FrozenTravelMax   : LREAL;   (* setpoint travel against the measured joint allowed with no count changing, rad *)
+        StillTorqueMax    : LREAL;   (* torque change against the torque at the last count change that a standing joint may hold, N*m *)
+        StillTorqueTime   : LREAL;   (* how long it may hold it with no count changing, s *)
     END_STRUCT;
 
     (* The axes group: what the PLCopen blocks and the group kernel

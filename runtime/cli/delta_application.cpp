@@ -36,8 +36,8 @@ constexpr const char* kErrorNames[] = {
     "ErrInvalidParameter", "ErrInvalidAxis",     "ErrVelocityOutOfRange", "ErrPlanFailed",       "ErrPlanTimeout",
     "ErrPeriodTooShort",  "ErrEStop",            "ErrEStopActive",        "ErrDriveFault",       "ErrDriveEnableTimeout",
     "ErrDriveDisabled",   "ErrResetFailed",      "ErrLimitSwitch",        "ErrFollowingError",   "ErrControllerFault",
-    "ErrTorqueNotFinite", "ErrHomingFailed",     "ErrInvalidConfig"};
-static_assert(static_cast<int>(plc::E_MotionError::ErrInvalidConfig) == 32, "E_MotionError changed: update kErrorNames");
+    "ErrTorqueNotFinite", "ErrHomingFailed",     "ErrInvalidConfig",      "ErrEncoderImplausible"};
+static_assert(static_cast<int>(plc::E_MotionError::ErrEncoderImplausible) == 33, "E_MotionError changed: update kErrorNames");
 
 template <std::size_t N>
 const char* name_of(const char* const (&names)[N], int v) noexcept {
@@ -315,6 +315,7 @@ void DeltaApplication::prepare(Runtime& rt) {
 }
 
 void DeltaApplication::on_fault(const FaultReport&) { faulted_ = true; }
+void DeltaApplication::on_fault_acknowledged() { faulted_ = false; }
 
 void DeltaApplication::begin_controlled_stop(OnlineAccess& online) {
   stop_requested_ = true;

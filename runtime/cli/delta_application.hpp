@@ -110,6 +110,7 @@ class DeltaApplication final : public HostedApplication {
   void begin_controlled_stop(OnlineAccess& online) override;
   bool controlled_stop_done(OnlineAccess& online) override;
   void on_fault(const FaultReport& r) override;
+  void on_fault_acknowledged() override;  // the host side runs again (heartbeat, sequence)
   void io_cycle_done(OnlineAccess& online, std::int64_t release_ns) override;
   std::string status_line(const Runtime& rt) override;
   std::string summary_json(const Runtime& rt) override;
@@ -158,7 +159,7 @@ class DeltaApplication final : public HostedApplication {
   std::array<bool, 5> error_seen_{};  // last Error output per block
   std::int64_t now_ns_ = 0;
   std::uint32_t heartbeat_ = 0;
-  bool faulted_ = false;
+  std::atomic<bool> faulted_{false};  // set by the faulting thread, cleared by acknowledge_fault()'s
   int refused_error_ = 0;
   int stop_error_ = 0;  // ErrorID of a Stop the PLC refused while the robot moved
 };

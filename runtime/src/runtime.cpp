@@ -859,9 +859,10 @@ std::optional<FaultReport> Runtime::fault() const {
 std::uint64_t Runtime::safe_output_writes() const noexcept { return impl_->safe_writes.load(); }
 void Runtime::acknowledge_fault() {
   int expected = 2;
-  impl_->fault_state.compare_exchange_strong(expected, 0);
+  const bool left = impl_->fault_state.compare_exchange_strong(expected, 0);
   if (!impl_->running)
     for (auto& t : impl_->tasks) t->consecutive = 0;
+  if (left) impl_->app.on_fault_acknowledged();
 }
 
 const VariableTable& Runtime::variables() const noexcept { return impl_->vars; }

@@ -51,6 +51,9 @@ END_VAR
 IF NOT Init THEN
     Init := TRUE;
     G.Config := F_GroupConfigThesis(0.001);
+    (* the fake joints follow the command, not the torque: the standing-count
+       torque check means nothing here (its own test turns it back on) *)
+    G.Config.StillTorqueMax := 1.0E3;
     P1 := F_Vec3(0.15, 0.0, 0.75);
     P2 := F_Vec3(-0.15, 0.0, 0.75);
 END_IF;
@@ -681,23 +684,40 @@ END_TEST
 TEST 'supervision: following error, limit switch, controller refusal with a NaN gain -> GroupErrorStop, torque 0'
     VAR J : INT; END_VAR
     F(DoReady := TRUE);
-    (* the mechanism stops following: following error under computed torque *)
+    (* the mechanism stops following, its encoders alive (one count back and
+       forth every cycle): following error under computed torque; the reference
+       is not trusted any more (issue 14), the reset leaves the group not homed *)
     F.R.Follow := FALSE;
     F.JogMode := JogCartesian;
     F.JogAxis := 1;
     F.JogVel := 0.2;
     F.JogEx := TRUE;
     FOR J := 1 TO 1000 DO
+        IF (J MOD 2) = 0 THEN
+            F.R.Theta[1] := F.R.Theta[1] + 4.0E-6;
+            F.R.Theta[2] := F.R.Theta[2] + 4.0E-6;
+            F.R.Theta[3] := F.R.Theta[3] + 4.0E-6;
+        ELSE
+            F.R.Theta[1] := F.R.Theta[1] - 4.0E-6;
+            F.R.Theta[2] := F.R.Theta[2] - 4.0E-6;
+            F.R.Theta[3] := F.R.Theta[3] - 4.0E-6;
+        END_IF;
         F(N := 1);
         IF F.G.State = GroupErrorStop THEN EXIT; END_IF;
     END_FOR;
     ASSERT_EQ(F.G.ErrorID, ErrFollowingError);
     ASSERT_EQ(F.K.Out1.TargetTorque, 0);
+    ASSERT_FALSE(F.G.Homed, 'a following error clears Homed');
     F(N := 1);
     ASSERT_EQ(F.Jog.ErrorID, ErrFollowingError);
     F.R.Follow := TRUE;
+    F.JogEx := FALSE;
     F(DoRelease := TRUE);
     ASSERT_TRUE(F.ResetOk);
+    ASSERT_FALSE(F.G.Homed OR F.G.Ready, 'still not homed after the reset');
+    F(DoReady := TRUE);
+    ASSERT_TRUE(F.ReadyOk, 'a new reference search');
+    ASSERT_TRUE(F.G.Homed);
     (* a limit switch outside the reference search *)
     F(N := 10);
     F.R.Theta[2] := 1.7;
@@ -719,4 +739,52 @@ TEST 'supervision: following error, limit switch, controller refusal with a NaN 
     ASSERT_EQ(F.K.Out2.TargetTorque, 0);
     ASSERT_EQ(F.K.Out3.TargetTorque, 0);
     ASSERT_EQ(F.G.Torque[1], 0.0);
+END_TEST
+
+TEST 'a count that stands while the setpoint runs (a dead encoder): ErrEncoderImplausible within FrozenTravelMax, long before the following error; Homed cleared'
+    VAR J : INT; X0 : LREAL; END_VAR
+    F(DoReady := TRUE);
+    ASSERT_TRUE(F.ReadyOk);
+    X0 := F.G.CmdPos.X;
+    F.R.Follow := FALSE;
+    F.JogMode := JogCartesian;
+    F.JogAxis := 1;
+    F.JogVel := 0.2;
+    F.JogEx := TRUE;
+    FOR J := 1 TO 1000 DO
+        F(N := 1);
+        IF F.G.State = GroupErrorStop THEN EXIT; END_IF;
+    END_FOR;
+    ASSERT_EQ(F.G.ErrorID, ErrEncoderImplausible);
+    ASSERT_TRUE(F.EStopReaction, 'quick stop and torque 0 in the cycle that sees it');
+    ASSERT_LT(ABS(F.G.CmdPos.X - X0), 0.005, 'the setpoint ran less than 5 mm (the following error allows 20 mm)');
+    ASSERT_FALSE(F.G.Homed, 'the reference is not trusted any more');
+    F.R.Follow := TRUE;
+    F.JogEx := FALSE;
+    F(DoRelease := TRUE);
+    ASSERT_TRUE(F.ResetOk);
+    ASSERT_FALSE(F.G.Homed);
+END_TEST
+
+TEST 'a count step beyond the motor speed (lost pulses, a glitch): ErrEncoderImplausible in the next exchange, Homed cleared; a step the motor can make is motion'
+    VAR J : INT; END_VAR
+    F(DoReady := TRUE);
+    ASSERT_TRUE(F.ReadyOk);
+    (* 40 mrad in 1 ms is 40 rad/s: below 1.2 x 39.27 rad/s (6000 r/min / 16), possible *)
+    F.R.Theta[1] := F.R.Theta[1] + 0.040;
+    F(N := 3);
+    ASSERT_TRUE(F.G.State = GroupStandby, 'a step the motor can make');
+    ASSERT_TRUE(F.G.Homed);
+    F(N := 200);
+    (* 50 mrad in one cycle is 50 rad/s: no motor of this robot turns that fast *)
+    F.R.Theta[2] := F.R.Theta[2] - 0.050;
+    FOR J := 1 TO 3 DO
+        F(N := 1);
+        IF F.G.State = GroupErrorStop THEN EXIT; END_IF;
+    END_FOR;
+    ASSERT_LE(J, 2, 'seen in the next exchange');
+    ASSERT_EQ(F.G.ErrorID, ErrEncoderImplausible);
+    ASSERT_EQ(F.G.ErrorAxis, 2);
+    ASSERT_TRUE(F.EStopReaction);
+    ASSERT_FALSE(F.G.Homed);
 END_TEST

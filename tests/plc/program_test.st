@@ -124,6 +124,10 @@ END_TEST
 
 TEST 'automatic cycle with the time-optimal plan from PRG_Planning (10 ms task)'
     VAR K : INT; Ticks : INT; END_VAR
+    (* the fake joints follow the command, not the torque: no standing-count torque check *)
+    G_Config := F_GroupConfigThesis(0.001);
+    G_Config.StillTorqueMax := 1.0E3;
+    G_ConfigSet := TRUE;
     G_HostCmd.Power := TRUE;
     G_HostCmd.Home := TRUE;
     Motion();

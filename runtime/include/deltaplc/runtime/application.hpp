@@ -50,6 +50,8 @@ class Application {
   virtual void safe_outputs(IoImage& image) { image.clear(IoArea::Output); }
   // After the safe outputs of a fault were written (same thread, same rules).
   virtual void on_fault(const FaultReport&) {}
+  // After acknowledge_fault() left the fault state (the caller's thread): programs run again.
+  virtual void on_fault_acknowledged() {}
 
   // Graceful shutdown: 1. ask the program to bring the machine to a controlled stop (e.g. set a
   // stop request); 2. the runtime keeps cycling until controlled_stop_done() (polled between
