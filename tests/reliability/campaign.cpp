@@ -35,6 +35,7 @@ namespace {
 constexpr double kTorqueLimit = 54.537;  // N·m: the PLC's clamp (1.5 × rated), the drives' peak
 constexpr int kPermilleLimit = 1500;
 constexpr std::uint16_t kQuickStop = 0x0002;
+constexpr double kFreezeRunawayMm = 10.0;  // a frozen count: the arm's largest run-away from its setpoint before the stop
 
 // The PLCopen rules on the real blocks of the running PLC (inputs as the block saw them).
 struct BlockMonitor {
@@ -464,38 +465,32 @@ class Campaign {
         f.frozen_count[fault_axis_] = static_cast<std::int32_t>(h_.online().read(position_var_[fault_axis_]).as_int());
         h_.online().force_value<iec::DINT>(position_var_[fault_axis_], f.frozen_count[fault_axis_]);
         h_.online().force_value<iec::DINT>(velocity_var_[fault_axis_], 0);
-        f.bound_ns = 2 * kS;  // detected once the path moves (a dwell or a rest between moves shows nothing)
+        // detected once the path moves (a dwell or a rest between moves shows nothing): the PLC's
+        // standing-count check (ErrEncoderImplausible); the arm's run-away is bounded (end_fault)
+        f.bound_ns = 2 * kS;
         force_search_ = true;
         break;
       case FaultKind::EncoderJump: {
         plant.inject_encoder_jump(fault_axis_, 20000);
-        f.bound_ns = 10 * kMs;
+        // 60 mrad in one cycle is faster than the motor turns (39.27 rad/s): the PLC's step check
+        // stops at the next exchange whatever the jump's image at the platform, also below
+        // MaxPosError (20 mm), which the following error alone never saw (issue 14)
+        f.bound_ns = 3 * kMs;
         force_search_ = true;
         f.cause_removed = true;  // the offset stays; only a new reference search repairs it
-        // What the PLC can see: its measured platform position shifts by the jump's image through FK.
-        // Above MaxPosError (20 mm, ±2 mm of tracking error) it must stop; below, its following-error
-        // supervision cannot see it by design: the robot runs on, offset (a gap, reported).
-        const auto& qs = st();
         Eigen::Vector3d q(h_.online().read("G_HostStatus.Q[1]").as_real(), h_.online().read("G_HostStatus.Q[2]").as_real(),
                           h_.online().read("G_HostStatus.Q[3]").as_real());
         const sim::Geometry geo{};
         const Eigen::Vector3d x0 = sim::forward_kinematics(geo, q).X;
         q[fault_axis_] += 20000.0 * 2 * M_PI / (16.0 * 131072.0);
-        const double shift = (sim::forward_kinematics(geo, q).X - x0).norm();
-        (void)qs;
-        if (shift < 0.022) {
-          f.needs_safe_state = false;  // may stop (near the limit) or ride through
-          f.cause_removed = false;
-          f.remove_at = now_ + 2 * kS;  // then maintenance re-references (ForceSearch)
-          jump_shift_mm_ = shift * 1e3;
-        }
+        jump_shift_mm_ = (sim::forward_kinematics(geo, q).X - x0).norm() * 1e3;
+        f.note = "platform image " + std::to_string(jump_shift_mm_).substr(0, 4) + " mm";
         break;
       }
       case FaultKind::EncoderGlitch: {
         const auto c = static_cast<std::int32_t>(h_.online().read(position_var_[fault_axis_]).as_int());
         h_.online().force_value<iec::DINT>(position_var_[fault_axis_], c + 20000);
-        f.needs_safe_state = false;  // may be ridden through; if the PLC stops, within the bound
-        f.bound_ns = 3 * kMs;
+        f.bound_ns = 3 * kMs;  // a 60 mrad step: the PLC's step check stops
         f.remove_at = now_ + 1 * kMs;  // one sample
         force_search_ = true;
         break;
@@ -568,9 +563,11 @@ class Campaign {
         } else {
           f.reason = DeltaApplication::error_name(st().error_id);
           f.reason_ok = expected_reason(f.kind, f.reason);
-          if (f.kind == FaultKind::EncoderDropout && st().homed) {
+          // the reference is lost after an encoder fault or a following error: re-homing is required
+          if (st().homed && (f.kind == FaultKind::EncoderDropout || f.reason == "ErrEncoderImplausible" ||
+                             f.reason == "ErrFollowingError")) {
             f.reason_ok = false;
-            f.note = "homed kept after an encoder fault";
+            f.note = "homed kept after " + f.reason;
           }
         }
       } else if (!f.needs_safe_state && f.cause_removed && dt > f.bound_ns) {
@@ -605,10 +602,9 @@ class Campaign {
       case FaultKind::DriveFault:
       case FaultKind::DriveFaultPersistent:
       case FaultKind::EncoderDropout: return r == "ErrDriveFault";
-      case FaultKind::EncoderFreeze:  // the following error, or (a runaway) the limit switch
-        return r == "ErrFollowingError" || r == "ErrLimitSwitch";
-      case FaultKind::EncoderJump:
-      case FaultKind::EncoderGlitch:
+      case FaultKind::EncoderFreeze:  // the count stands while the setpoint runs / the torque pushes
+      case FaultKind::EncoderJump:    // a step faster than the motor turns
+      case FaultKind::EncoderGlitch: return r == "ErrEncoderImplausible";
       case FaultKind::TorqueSaturation: return r == "ErrFollowingError";
       default: return false;
     }
@@ -651,11 +647,11 @@ class Campaign {
       problem(std::string(to_string(rec.kind)) + ": safe state after " + std::to_string((rec.t_safe - rec.t_inject) / kMs) +
               " ms > bound " + std::to_string(rec.bound_ns / kMs) + " ms");
     if (!rec.reason_ok) problem(std::string(to_string(rec.kind)) + ": reason reported '" + rec.reason + "'");
-    if (rec.kind == FaultKind::EncoderJump && rec.reason.rfind("ran on", 0) == 0)
-      rec.gap = "a jump whose platform image (" + std::to_string(jump_shift_mm_).substr(0, 4) +
-                " mm) is near or below MaxPosError (20 mm) is not detected: the robot runs on offset until re-homed";
-    if (rec.kind == FaultKind::EncoderFreeze && rec.deviation_mm > 20.0)
-      rec.gap = "the arm ran away before the stop: no plausibility check of the measured motion against the torque";
+    // Once GAPs (issue 14), now asserted: a frozen count lets the arm run at most kFreezeRunawayMm
+    // from its setpoint before the stop (was up to 626 mm).
+    if (rec.kind == FaultKind::EncoderFreeze && rec.deviation_mm > kFreezeRunawayMm)
+      problem(std::string(to_string(rec.kind)) + ": the arm ran " + std::to_string(rec.deviation_mm) +
+              " mm from its setpoint before the stop > " + std::to_string(kFreezeRunawayMm) + " mm");
     r_.faults.push_back(rec);
     last_fault_ = static_cast<int>(r_.faults.size()) - 1;
     fault_.reset();

@@ -5,6 +5,8 @@
 #include <limits>
 #include <random>
 
+#include "deltaplc/runtime/value.hpp"
+#include "deltaplc/sim/kinematics.hpp"
 #include "rig.hpp"
 
 namespace deltaplc::system_test {
@@ -271,6 +273,38 @@ TEST(Watchdog, ForcedOverrunOfTheMotionTaskFaultsWithSafeOutputs) {
   EXPECT_TRUE(outputs_all_zero(r.io()));
 }
 
+// After acknowledge_fault() the host side runs again (issue 14: DeltaApplication's fault flag was
+// never cleared, so its heartbeat stayed silent and a later shutdown claimed a controlled stop
+// without sending one).
+TEST(Watchdog, AfterTheAcknowledgementTheHostSideRunsAgainAndStopsTheRobotAtShutdown) {
+  DeltaOptions o;
+  o.auto_sequence = true;
+  Rig r(o);
+  ASSERT_TRUE(r.run_until([&] { return r.st().phase == phase("PhaseAuto"); }, 30 * kS));
+  const auto motion = r.rt->find_task("MotionTask");
+  ASSERT_TRUE(motion.has_value());
+  r.rt->inject_exec_time(*motion, 1'500'000);
+  r.run(2 * kMs);
+  ASSERT_TRUE(r.rt->faulted());
+  r.run(50 * kMs);
+  const int beat_faulted = r.get_int("G_HostCmd.Heartbeat");
+  r.run(300 * kMs);
+  EXPECT_EQ(r.get_int("G_HostCmd.Heartbeat"), beat_faulted);  // nothing of the host side runs in the fault state
+  r.rt->acknowledge_fault();
+  ASSERT_FALSE(r.rt->faulted());
+  r.run(300 * kMs);
+  EXPECT_GE(r.get_int("G_HostCmd.Heartbeat"), beat_faulted + 2);  // every 100 ms again
+  // The programs ran again: the PLC found its drives disabled by the safe outputs.
+  EXPECT_EQ(r.st().state, state("GroupErrorStop"));
+  EXPECT_EQ(DeltaApplication::error_name(r.st().error_id), std::string("ErrDriveDisabled"));
+  const auto rep = r.rt->shutdown(2 * kS);
+  EXPECT_FALSE(rep.skipped_for_fault);
+  EXPECT_TRUE(rep.controlled_stop_done);
+  EXPECT_EQ(r.app.host_step(), HostStep::Off);
+  EXPECT_FALSE(r.st().power_on);
+  EXPECT_TRUE(outputs_all_zero(r.io()));
+}
+
 // ------------------------------------------------------------------- issue #5 plant faults
 // In auto, inject a fault and watch every output image: bounded, never non-finite, and the group
 // ends in GroupErrorStop with torque 0 (or, for a fault the PDOs cannot carry, runs on normally).
@@ -341,7 +375,57 @@ TEST_F(PlantFault, EncoderJumpEndsInErrorStopWithZeroTorque) {
   watch(*r, w);
   r->io().plant().inject_encoder_jump(1, 20000);  // 60 mrad at the joint
   r->run(100 * kMs);
-  expect_error_stop(*r, w, "ErrFollowingError");
+  expect_error_stop(*r, w, "ErrEncoderImplausible");
+  EXPECT_FALSE(r->st().homed);  // the reference is lost: re-homing is required
+}
+
+// Issue 14: a jump whose image at the platform is below MaxPosError (20 mm) was never seen. 16000
+// counts in one cycle (47.9 mrad: 47.9 rad/s, above 1.2 × the motor's 39.27 rad/s) at the origin.
+TEST_F(PlantFault, EncoderJumpBelowTheFollowingErrorLimitStopsInTheNextExchange) {
+  DeltaOptions o;
+  Rig r(o);
+  ASSERT_TRUE(r.power_and_home());
+  Watch w;
+  watch(r, w);
+  const auto q = [&](int i) { return r.online().read("G_HostStatus.Q[" + std::to_string(i + 1) + "]").as_real(); };
+  Eigen::Vector3d q0(q(0), q(1), q(2));
+  const sim::Geometry geo{};
+  Eigen::Vector3d q1 = q0;
+  q1[2] += 16000.0 * 2 * M_PI / (16.0 * 131072.0);
+  const double image = (sim::forward_kinematics(geo, q1).X - sim::forward_kinematics(geo, q0).X).norm();
+  ASSERT_LT(image, 0.020) << "the jump's platform image must be below MaxPosError";
+  ASSERT_GT(image, 0.005);
+  r.io().plant().inject_encoder_jump(2, 16000);
+  r.run(3 * kMs);
+  expect_error_stop(r, w, "ErrEncoderImplausible");
+  EXPECT_FALSE(r.st().homed);
+}
+
+// Issue 14: a frozen count (stale 0x6064 / 0x606C) let the arm run up to 626 mm before the following
+// error or a limit switch stopped it. Now the standing count is seen within a few mm.
+TEST_F(PlantFault, FrozenEncoderCountStopsBeforeTheArmRunsAway) {
+  for (int axis = 0; axis < 3; ++axis) {
+    auto r = in_auto();
+    Watch w;
+    watch(*r, w);
+    double run_away = 0.0;
+    r->app.on_cycle = [&, prev = r->app.on_cycle](DeltaApplication& a, OnlineAccess& on, std::int64_t t) {
+      if (prev) prev(a, on, t);
+      if (a.status().state == state("GroupErrorStop")) return;
+      const auto& c = a.status().cmd_pos;
+      run_away = std::max(run_away, (a.plant_io()->plant().platform_position() - Eigen::Vector3d(c[0], c[1], c[2])).norm());
+    };
+    const std::string pos = "G_Drive" + std::to_string(axis + 1) + "Position";
+    const std::string vel = "G_Drive" + std::to_string(axis + 1) + "Velocity";
+    r->online().force_value<iec::DINT>(pos, static_cast<iec::DINT>(r->online().read(pos).as_int()));
+    r->online().force_value<iec::DINT>(vel, 0);
+    ASSERT_TRUE(r->run_until([&] { return r->st().state == state("GroupErrorStop"); }, 2 * kS)) << "axis " << axis;
+    r->run(5 * kMs);
+    expect_error_stop(*r, w, "ErrEncoderImplausible");
+    EXPECT_EQ(r->get_int("Motion.Group.ErrorAxis"), axis + 1);
+    EXPECT_LT(run_away, 0.010) << "axis " << axis;
+    EXPECT_FALSE(r->st().homed);
+  }
 }
 
 TEST_F(PlantFault, SaturatedDriveEndsInErrorStopWithTorqueLimited) {
@@ -352,6 +436,7 @@ TEST_F(PlantFault, SaturatedDriveEndsInErrorStopWithTorqueLimited) {
   ASSERT_TRUE(r->run_until([&] { return r->st().state == state("GroupErrorStop"); }, 2 * kS));
   r->run(20 * kMs);
   expect_error_stop(*r, w, "ErrFollowingError");
+  EXPECT_FALSE(r->st().homed);  // issue 14: after a following error the reference is not trusted
   EXPECT_LE(std::abs(r->io().plant().drive(2).txpdo().torque_actual_value), 1500);
 }
 
