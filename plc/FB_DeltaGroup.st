@@ -111,7 +111,8 @@ VAR
     StillCount  : ARRAY[1..3] OF DINT;  (* count since which the joint has not moved, counts *)
     StillTravel : T_Joint3;           (* setpoint travel against the joint since then, rad *)
     ErrPrev     : T_Joint3;           (* QSet - Q of the previous cycle, rad *)
-    StillTorque : T_Joint3;           (* controller torque at the last count change, N*m *)
+    StillTorque : T_Joint3;           (* torque a standing joint should need: the model's, or the last at a count change, N*m *)
+    QdPrev      : T_Joint3;           (* Qd of the previous cycle, rad/s *)
     StillTime   : T_Joint3;           (* time the torque has differed from it by StillTorqueMax, s *)
     PrevSupervised : BOOL;            (* operating under a controller in the previous cycle, - *)
 END_VAR
@@ -146,6 +147,9 @@ VAR_TEMP
     NewRef   : T_Joint3;
     StepMax  : LREAL;           (* largest plausible joint step in one cycle, rad *)
     Supervised : BOOL;          (* operating under a controller in this cycle, - *)
+    ModelOk  : BOOL;            (* Dyn holds the model torque of the measured motion, - *)
+    Qdd      : T_Joint3;        (* measured joint accelerations, rad/s^2 *)
+    Dyn      : ST_DeltaDynResult;  (* inverse dynamics of the measured motion *)
 END_VAR
 
 CycT := Group.Config.CycleTime;
@@ -792,12 +796,27 @@ END_IF;
    (a frozen PDO, a dead encoder) stands while the setpoint runs away from it
    and the controller pushes the arm on without feedback.  While the count
    stands: the travel of QSet - Q is summed (a shift of the reference at
-   homing moves both and counts nothing), and the time the torque differs
-   from the torque at the last count change by StillTorqueMax (torque that
-   would have turned the joint). *)
+   homing moves both and counts nothing), and the time the torque differs by
+   StillTorqueMax from the torque the measured motion needs (torque that
+   would have turned the joint): once homed the controller's model,
+   F_DeltaDynJoint(Q, Qd, Qdd measured) (eq. 3-37 family, joint space); before
+   (the angles are relative) the torque at the last count change. *)
 Supervised := (Group.Ctrl <> CtrlOff) AND AllEnabled
     AND (Group.State <> GroupDisabled) AND (Group.State <> GroupErrorStop);
+ModelOk := FALSE;
+IF Supervised AND Group.Homed AND (CycT > 0.0)
+   AND ((M[1].Counts = StillCount[1]) OR (M[2].Counts = StillCount[2]) OR (M[3].Counts = StillCount[3])) THEN
+    FOR I := 1 TO 3 DO
+        Qdd[I] := (Qd[I] - QdPrev[I]) / CycT;
+    END_FOR;
+    Dyn := F_DeltaDynJoint(Group.Config.Geo, Group.Config.CtrlMass, Q, Qd, Qdd);
+    ModelOk := Dyn.Error = KinOk;
+END_IF;
+QdPrev := Qd;
 FOR I := 1 TO 3 DO
+    IF ModelOk THEN
+        StillTorque[I] := Dyn.Total[I];
+    END_IF;
     Err := QSet[I] - Q[I];
     IF Supervised AND PrevSupervised AND (M[I].Counts = StillCount[I]) THEN
         StillTravel[I] := StillTravel[I] + ABS(Err - ErrPrev[I]);
@@ -812,7 +831,7 @@ FOR I := 1 TO 3 DO
     ELSE
         StillCount[I] := M[I].Counts;
         StillTravel[I] := 0.0;
-        StillTorque[I] := TauCmd[I];
+        StillTorque[I] := TauCmd[I];  (* reference torque until homed *)
         StillTime[I] := 0.0;
     END_IF;
     ErrPrev[I] := Err;

@@ -85,6 +85,10 @@ TEST 'first cycle: the configuration is set, the outputs are the safe all-zero i
 END_TEST
 
 TEST 'host: power and homing through G_HostCmd, e-stop through %IX96.0 stops the torque in the same cycle'
+    (* the fake joints follow the command, not the torque: no standing-count torque check *)
+    G_Config := F_GroupConfigThesis(0.001);
+    G_Config.StillTorqueMax := 1.0E3;
+    G_ConfigSet := TRUE;
     G_HostCmd.Power := TRUE;
     FOR J := 1 TO 30 DO
         Motion();
@@ -180,6 +184,10 @@ END_TEST
 
 TEST 'jog dead-man: once the host sends a heartbeat, a stale one stops the jog'
     VAR K : INT; Beat : UDINT; END_VAR
+    (* the fake joints follow the command, not the torque: no standing-count torque check *)
+    G_Config := F_GroupConfigThesis(0.001);
+    G_Config.StillTorqueMax := 1.0E3;
+    G_ConfigSet := TRUE;
     G_HostCmd.Power := TRUE;
     FOR J := 1 TO 30 DO
         Motion();
