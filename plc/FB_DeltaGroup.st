@@ -798,13 +798,14 @@ END_IF;
    stands: the travel of QSet - Q is summed (a shift of the reference at
    homing moves both and counts nothing), and the time the torque differs by
    StillTorqueMax from the torque the measured motion needs (torque that
-   would have turned the joint): once homed the controller's model,
-   F_DeltaDynJoint(Q, Qd, Qdd measured) (eq. 3-37 family, joint space); before
-   (the angles are relative) the torque at the last count change. *)
+   would have turned the joint): under computed torque the controller's
+   model, F_DeltaDynJoint(Q, Qd, Qdd measured); under the joint PID (angles
+   relative before homing, torque from the integrator) the torque at the
+   last count change. *)
 Supervised := (Group.Ctrl <> CtrlOff) AND AllEnabled
     AND (Group.State <> GroupDisabled) AND (Group.State <> GroupErrorStop);
 ModelOk := FALSE;
-IF Supervised AND Group.Homed AND (CycT > 0.0)
+IF Supervised AND Group.Homed AND (Group.Ctrl = CtrlComputedTorque) AND (CycT > 0.0)
    AND ((M[1].Counts = StillCount[1]) OR (M[2].Counts = StillCount[2]) OR (M[3].Counts = StillCount[3])) THEN
     FOR I := 1 TO 3 DO
         Qdd[I] := (Qd[I] - QdPrev[I]) / CycT;

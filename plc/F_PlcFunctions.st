@@ -165,16 +165,17 @@ C.ResetTimeout := 2.0;
 C.VelFromPosition := FALSE;
 (* encoder plausibility (FB_DeltaGroup): Sanyo R2AA08075F, 6000 r/min / 16 = 39.27 rad/s
    (thesis 5.1); a drive trips on overspeed at about 1.2 x its maximum, so a count step above
-   1.2 x 39.27 rad/s x 1 ms = 47 mrad (15 700 counts) in one cycle cannot be motion.  5 mrad
-   (1 670 counts) of setpoint travel with the count standing: a live encoder moves within one
-   cycle of the setpoint (CTC feedforward); even at the thesis's largest joint acceleration
-   (1937.5 rad/s^2) the setpoint needs 2.3 ms from rest to travel that far.  A standing
-   count while the torque has changed by a quarter of the rated 36.358 N*m for 5 ms: on
+   1.2 x 39.27 rad/s x 1 ms = 47 mrad (15 700 counts) in one cycle cannot be motion.  1 mrad
+   (333 counts) of setpoint travel with the count standing: a live encoder moves within a
+   cycle of the setpoint (CTC feedforward; any joint faster than 3 mrad/s changes its count
+   every cycle); from rest the setpoint travels 1 mrad in 2 ms only at 500 rad/s^2.  A standing
+   count while the torque differs by a quarter of the rated 36.358 N*m from what the measured
+   motion needs (FB_DeltaGroup 6b) for 5 ms: on
    the reflected motor inertia alone (2.0733e-4 kg*m^2 * 16^2 = 0.053 kg*m^2) 9.1 N*m
    turns the joint by 1.1 mrad (360 counts) in 5 ms. *)
 C.JointSpeedMax := 39.27;
 C.EncoderStepFactor := 1.2;
-C.FrozenTravelMax := 0.005;
+C.FrozenTravelMax := 0.001;
 C.StillTorqueMax := 9.09;
 C.StillTorqueTime := 0.005;
 F_GroupConfigThesis := C;
