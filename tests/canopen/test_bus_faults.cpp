@@ -117,12 +117,36 @@ TEST(BusFault, PureHeartbeatTimeoutIsMeasuredInTaskTime) {
   o.bus.heartbeat_timeout_ns = 120 * kMs;
   BusRig r(o);
   r.to_auto();
+  // The silent node's position stands in its last TPDO while the arm moves: the PLC's own
+  // standing-count check (ErrEncoderImplausible, issue 14) would stop first (next test). Off here,
+  // so that the heartbeat consumer's timing is what is measured.
+  r.rt->online().set<double>("Motion.Group.Config.FrozenTravelMax", 1e3);
+  r.rt->online().set<double>("Motion.Group.Config.StillTorqueTime", 1e3);
   r.sim().node(2).set_silent(true);
   const std::int64_t t = r.time_to_error_stop(2 * kS);
   ASSERT_GE(t, 0);
   EXPECT_GE(t, 120 * kMs - 50 * kMs);
   EXPECT_LE(t, 120 * kMs + 3 * kMs);
   EXPECT_EQ(r.read("G_Drive3ErrorCode"), canopen::emcy::kHeartbeat);
+}
+
+// With the PLC's checks on, a silent node's stale position (its last TPDO) is seen by the PLC
+// before the 120 ms heartbeat consumer: ErrEncoderImplausible on that axis, torque 0.
+TEST(BusFault, StalePositionOfASilentNodeIsSeenByThePlcBeforeTheHeartbeatTimeout) {
+  DeltaOptions o = BusRig::options();
+  o.bus.tpdo_missing_limit = 100000;
+  o.bus.heartbeat_timeout_ns = 120 * kMs;
+  BusRig r(o);
+  r.to_auto();
+  r.sim().node(2).set_silent(true);
+  const std::int64_t t = r.time_to_error_stop(2 * kS);
+  ASSERT_GE(t, 0);
+  EXPECT_LT(t, 120 * kMs);
+  EXPECT_STREQ(DeltaApplication::error_name(r.app.status().error_id), "ErrEncoderImplausible");
+  EXPECT_EQ(r.rt->online().read("Motion.Group.ErrorAxis").as_int(), 3);
+  EXPECT_FALSE(r.app.status().homed);
+  r.rt->run_for(200 * kMs);
+  EXPECT_EQ(r.nonzero_torque_in_error_stop, 0);
 }
 
 TEST(BusFault, DriveFaultArrivesByStatuswordAndEmcyAndResets) {

@@ -484,7 +484,7 @@ class Campaign {
         const Eigen::Vector3d x0 = sim::forward_kinematics(geo, q).X;
         q[fault_axis_] += 20000.0 * 2 * M_PI / (16.0 * 131072.0);
         jump_shift_mm_ = (sim::forward_kinematics(geo, q).X - x0).norm() * 1e3;
-        f.note = "platform image " + std::to_string(jump_shift_mm_).substr(0, 4) + " mm";
+        if (jump_shift_mm_ < 20.0) f.note = "caught with a platform image below MaxPosError (20 mm)";
         break;
       }
       case FaultKind::EncoderGlitch: {

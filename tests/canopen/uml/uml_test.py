@@ -133,7 +133,10 @@ def check_heartbeat(d):
     if a is None:
         return
     n2 = a["bus"]["nodes"][1]
-    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"GroupErrorStop, ErrDriveFault ({a['group_state']}, {a['error_id']})")
+    # the silent node's position stands in its last TPDO while the arm moves: the PLC's standing-count
+    # check (ErrEncoderImplausible) may stop before the heartbeat consumer does (issue 14)
+    check(a["group_state"] == "GroupErrorStop" and a["error_id"] in ("ErrDriveFault", "ErrEncoderImplausible"),
+          f"GroupErrorStop, ErrDriveFault or ErrEncoderImplausible ({a['group_state']}, {a['error_id']})")
     check(n2["comm_fault"] == 0x8130, f"node 2 raised 0x8130 heartbeat error (got {n2['comm_fault']:#x})")
     t = first_error_t(a)
     check(t is not None and 1.2 <= t <= 1.2 + 0.200 + 0.050 + 0.005,
@@ -167,7 +170,8 @@ def check_linkdown(d):
     if a is None:
         return
     b = a["bus"]
-    check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"interface down: GroupErrorStop ({a['group_state']}, {a['error_id']})")
+    check(a["group_state"] == "GroupErrorStop" and a["error_id"] in ("ErrDriveFault", "ErrEncoderImplausible"),
+          f"interface down: GroupErrorStop ({a['group_state']}, {a['error_id']})")
     check(all(n["comm_fault"] == 0x8140 for n in b["nodes"]), f"every node raised 0x8140 ({[hex(n['comm_fault']) for n in b['nodes']]})")
     check(b["transport"]["send_errors"] > 0, f"sends refused while down ({b['transport']['send_errors']})")
 
