@@ -134,8 +134,11 @@ def first_error_t(a):
     return min((c["t_s"] for c in a["command_errors"]), default=None)
 
 
-def drive_fault_stop(a, what="GroupErrorStop, ErrDriveFault"):
-    return check(a["group_state"] == "GroupErrorStop" and a["error_id"] == "ErrDriveFault", f"{what} ({a['group_state']}, {a['error_id']})")
+# A node whose TPDOs stop leaves its last position standing while the arm moves: the PLC's standing-count check
+# (ErrEncoderImplausible, issue 14) may stop before the bus supervision does; stale=True accepts either.
+def drive_fault_stop(a, what="GroupErrorStop, ErrDriveFault", stale=False):
+    ids = ("ErrDriveFault", "ErrEncoderImplausible") if stale else ("ErrDriveFault",)
+    return check(a["group_state"] == "GroupErrorStop" and a["error_id"] in ids, f"{what} ({a['group_state']}, {a['error_id']})")
 
 
 def check_heartbeat(d):
@@ -143,7 +146,7 @@ def check_heartbeat(d):
     if a is None:
         return
     n2 = a["bus"]["nodes"][1]
-    drive_fault_stop(a)
+    drive_fault_stop(a, "GroupErrorStop, ErrDriveFault or ErrEncoderImplausible", stale=True)
     check(n2["comm_fault"] == 0x8130, f"node 2 raised 0x8130 heartbeat error (got {n2['comm_fault']:#x})")
     t = first_error_t(a)
     check(t is not None and 1.2 <= t <= 1.2 + 0.200 + 0.050 + 0.005,
@@ -210,7 +213,7 @@ def check_linkdown(d):
     if a is None:
         return
     b = a["bus"]
-    drive_fault_stop(a, "interface down: GroupErrorStop")
+    drive_fault_stop(a, "interface down: GroupErrorStop", stale=True)
     check(all(n["comm_fault"] == 0x8140 for n in b["nodes"]), f"every node raised 0x8140 ({[hex(n['comm_fault']) for n in b['nodes']]})")
     check(b["transport"]["send_errors"] > 0, f"sends refused while down ({b['transport']['send_errors']})")
 
