@@ -110,7 +110,7 @@ class TestLcmDownload(unittest.TestCase):
                     break
                 offset = r.received
             self.assertFalse(r.accepted)
-            self.assertIn("corrupt transfer: the SHA-256 of the 402", r.text)
+            self.assertIn(f"corrupt transfer: the SHA-256 of the {len(data)} received bytes does not match", r.text)
             # Incomplete: the sender goes silent after the first chunk -> refused after 2 s.
             h = Host("host-silent")
             h.chunk(7, data, 0)

@@ -290,10 +290,14 @@ TEST(Watchdog, AfterTheAcknowledgementTheHostSideRunsAgainAndStopsTheRobotAtShut
   const int beat_faulted = r.get_int("G_HostCmd.Heartbeat");
   r.run(300 * kMs);
   EXPECT_EQ(r.get_int("G_HostCmd.Heartbeat"), beat_faulted);  // nothing of the host side runs in the fault state
+  EXPECT_EQ(r.app.host_step(), HostStep::Auto);               // its sequence is frozen where the fault found it
   r.rt->acknowledge_fault();
   ASSERT_FALSE(r.rt->faulted());
   r.run(300 * kMs);
-  EXPECT_GE(r.get_int("G_HostCmd.Heartbeat"), beat_faulted + 2);  // every 100 ms again
+  // The sequence runs again and sees the aborted move; having stopped commanding the robot it no
+  // longer beats (issue 15: the runtime is a host only while its own sequence commands the robot).
+  EXPECT_EQ(r.app.host_step(), HostStep::Aborted);
+  EXPECT_EQ(r.get_int("G_HostCmd.Heartbeat"), beat_faulted);
   // The programs ran again: the PLC found its drives disabled by the safe outputs.
   EXPECT_EQ(r.st().state, state("GroupErrorStop"));
   EXPECT_EQ(DeltaApplication::error_name(r.st().error_id), std::string("ErrDriveDisabled"));
