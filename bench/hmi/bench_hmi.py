@@ -12,11 +12,13 @@ The machine is shared and its load drifts: each phase runs in DELTAPLC_HMI_BENCH
 (default 3), in the order A L G B, then B G L A, ...; a phase's figure is the median over its rounds
 of the runtime's p99, and each round's figures are printed.
 
-Placement (DELTAPLC_HMI_BENCH_PLACEMENT): "split" (the default on two or more CPUs) gives the
-motion task a CPU of its own — deltaplc-runtime --cpu LAST (its task threads there, its watchdog and
-LCM bridge threads on the others) — and runs the gateway and chromium, which on a real cell live on
-the host computer, on the other CPUs (sched_setaffinity, inherited by their children); "shared"
-pins nothing (every process anywhere). The same placement holds in every phase.
+Placement (DELTAPLC_HMI_BENCH_PLACEMENT): "shared" (the default) pins nothing (every process
+anywhere); "split" gives the motion task a CPU of its own — deltaplc-runtime --cpu LAST (its task
+threads there, its watchdog and LCM bridge threads on the others) — and runs the gateway and chromium,
+which on a real cell live on the host computer, on the other CPUs (sched_setaffinity, inherited by
+their children). On a quiet 2-core VM both met the motion-task goal (B/A exec p99 0.96x shared, 0.91x
+split), but split starves the software-rendered page on one CPU (latency p99 114 ms, 34 fps vs 39 ms,
+59 fps shared), so shared is what judges all goals at once. The same placement holds in every phase.
 
 Measured: status messages lost between the runtime and the gateway (sequence gaps; goal 0), latency
 runtime -> browser (the cycle's wall-clock time in the status vs the page's clock when it arrives;
@@ -203,7 +205,7 @@ def main():
         os.execv(NETNS, [NETNS, sys.executable, os.path.abspath(__file__), *sys.argv[1:]])
     sys.path.insert(0, os.path.join(build, "lcmtypes", "python"))
     seconds = int(os.environ.get("DELTAPLC_HMI_BENCH_SECONDS", "60"))
-    placement = Placement(os.environ.get("DELTAPLC_HMI_BENCH_PLACEMENT", "split"))
+    placement = Placement(os.environ.get("DELTAPLC_HMI_BENCH_PLACEMENT", "shared"))
     placement.enter_host_side()
     log_dir = os.path.join(build, "bench")
     os.makedirs(log_dir, exist_ok=True)

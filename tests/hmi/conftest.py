@@ -1,6 +1,7 @@
 """Fixtures of the HMI tests: the runtime (deltaplc-runtime --lcm, paced, simulated robot) and the
 gateway (deltaplc hmi serve) in this test's network namespace (in_netns.sh)."""
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -19,16 +20,43 @@ class Proc:
     def __init__(self, args, log):
         self.log_path = log
         self.log = open(log, "w")
-        self.p = subprocess.Popen(args, stdout=self.log, stderr=subprocess.STDOUT)
+        # Its own process group: PyPI lcm's lcm-logger/lcm-logplayer are Python wrappers that start the
+        # real binary as a child, which a signal to the wrapper alone left running after the test.
+        self.p = subprocess.Popen(args, stdout=self.log, stderr=subprocess.STDOUT, start_new_session=True)
+
+    def _signal_group(self, sig):
+        """True while a process of the group is left to signal."""
+        try:
+            os.killpg(self.p.pid, sig)
+            return True
+        except ProcessLookupError:
+            return False
+
+    def _group_alive(self):
+        """A live (not zombie: an orphan's zombie may never be reaped here) process in the group."""
+        for d in os.listdir("/proc"):
+            if d.isdigit():
+                try:
+                    with open(f"/proc/{d}/stat") as f:
+                        fields = f.read().rsplit(")", 1)[1].split()
+                except OSError:
+                    continue
+                if int(fields[2]) == self.p.pid and fields[0] != "Z":
+                    return True
+        return False
 
     def stop(self, sig_timeout=15):
         if self.p.poll() is None:
-            self.p.terminate()  # SIGTERM: the runtime's controlled stop
+            self._signal_group(signal.SIGTERM)  # SIGTERM: the runtime's controlled stop
             try:
                 self.p.wait(sig_timeout)
             except subprocess.TimeoutExpired:
-                self.p.kill()
+                self._signal_group(signal.SIGKILL)
                 self.p.wait()
+        end = time.time() + sig_timeout  # the rest of the group finishes its own SIGTERM handling
+        while self._group_alive() and time.time() < end:
+            time.sleep(0.02)
+        self._signal_group(signal.SIGKILL)  # whatever of the group outlived that
         self.log.close()
         return self.p.returncode
 
