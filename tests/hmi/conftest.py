@@ -87,3 +87,15 @@ def start_gateway(name, users, audit, port=8080, *extra):
 def add_user(users, name, role, password):
     subprocess.run([TOOL, "hmi", "adduser", name, "--role", role, "--users", users, "--password-stdin"],
                    input=password + "\n", text=True, check=True, capture_output=True)
+
+
+def fresh_users(users, audit, extra=(("eng", "engineer", "engineer-pass"),)):
+    """A new users file (op/operator, view/viewer and EXTRA as (name, role, password)) and no audit log."""
+    os.makedirs(OUT, exist_ok=True)
+    for f in (users, audit):
+        if os.path.exists(f):
+            os.remove(f)
+    add_user(users, "op", "operator", "operator-pass")
+    add_user(users, "view", "viewer", "viewer-pass")
+    for name, role, password in extra:
+        add_user(users, name, role, password)

@@ -10,7 +10,7 @@ import time
 import pytest
 from playwright.sync_api import sync_playwright
 
-from conftest import OUT, add_user, start_gateway, start_runtime
+from conftest import OUT, fresh_users, start_gateway, start_runtime
 
 URL = "http://127.0.0.1:8080"
 USERS = os.path.join(OUT, "browser-users.json")
@@ -20,13 +20,7 @@ COMMANDS = ["power_on", "power_off", "home", "auto", "stop", "reset", "estop"]
 
 @pytest.fixture(scope="module")
 def hmi():
-    os.makedirs(OUT, exist_ok=True)
-    for f in (USERS, AUDIT):
-        if os.path.exists(f):
-            os.remove(f)
-    add_user(USERS, "op", "operator", "operator-pass")
-    add_user(USERS, "view", "viewer", "viewer-pass")
-    add_user(USERS, "eng", "engineer", "engineer-pass")
+    fresh_users(USERS, AUDIT)
     rt = start_runtime("browser")
     gw = start_gateway("browser", USERS, AUDIT)
     yield

@@ -8,7 +8,7 @@ import os
 
 import pytest
 
-from conftest import BUILD, OUT, add_user, start_gateway, start_runtime
+from conftest import BUILD, OUT, fresh_users, start_gateway, start_runtime
 from test_browser import browser, login  # noqa: F401  (chromium on this module's hmi; log in, first status)
 
 USERS = os.path.join(OUT, "download-users.json")
@@ -18,13 +18,7 @@ DELTA = os.path.join(BUILD, "tests", "loader", "apps", "delta.dplc")
 
 @pytest.fixture(scope="module")
 def hmi():
-    os.makedirs(OUT, exist_ok=True)
-    for f in (USERS, AUDIT):
-        if os.path.exists(f):
-            os.remove(f)
-    add_user(USERS, "op", "operator", "operator-pass")
-    add_user(USERS, "view", "viewer", "viewer-pass")
-    add_user(USERS, "eng", "engineer", "engineer-pass")
+    fresh_users(USERS, AUDIT)
     rt = start_runtime("download", "--app", "delta", "--app-file", DELTA, "--lcm-download")
     gw = start_gateway("download", USERS, AUDIT)
     yield rt

@@ -12,7 +12,7 @@ import aiohttp
 import pytest
 import yarl
 
-from conftest import OUT, add_user, start_gateway, start_runtime
+from conftest import OUT, fresh_users, start_gateway, start_runtime
 
 PORT = 8081
 BASE = f"http://127.0.0.1:{PORT}"
@@ -22,13 +22,7 @@ AUDIT = os.path.join(OUT, "gateway-audit.jsonl")
 
 @pytest.fixture(scope="module")
 def gateway():
-    os.makedirs(OUT, exist_ok=True)
-    for f in (USERS, AUDIT):
-        if os.path.exists(f):
-            os.remove(f)
-    add_user(USERS, "op", "operator", "operator-pass")
-    add_user(USERS, "view", "viewer", "viewer-pass")
-    add_user(USERS, "guessed", "operator", "guessed-pass")
+    fresh_users(USERS, AUDIT, extra=(("guessed", "operator", "guessed-pass"),))
     rt = start_runtime("gateway")
     gw = start_gateway("gateway", USERS, AUDIT, PORT)
     yield gw

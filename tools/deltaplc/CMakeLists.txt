@@ -8,6 +8,7 @@ add_executable(deltaplc
   output.cpp
   st_bridge.cpp
   plc_bridge.cpp
+  host_python.cpp
   cmd_kin.cpp
   cmd_dyn.cpp
   cmd_plan.cpp

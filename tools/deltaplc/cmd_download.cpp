@@ -2,14 +2,12 @@
 // into a running `deltaplc-runtime --app-file … --lcm URL --lcm-download` over LCM (issue 11). The
 // transfer (32 KiB chunks, ACKs, SHA-256) is host_ui/deltaplc_hmi/download.py, which the HMI's
 // engineer download uses too; run with the build's venv and the lcm-gen bindings.
-#include <unistd.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
+#include "host_python.hpp"
 
 namespace deltaplc::cli {
 
@@ -34,16 +32,7 @@ int download_run(const std::vector<std::string>& args) {
     download_help(args.empty() ? stderr : stdout);
     return args.empty() ? kExitUsage : kExitOk;
   }
-  const std::string pythonpath = std::string(DELTAPLC_HMI_SOURCE) + ":" + DELTAPLC_LCMTYPES_PYTHON;
-  setenv("PYTHONPATH", pythonpath.c_str(), 1);
-  std::vector<std::string> argv_s = {DELTAPLC_HMI_PYTHON, "-m", "deltaplc_hmi.download"};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  execv(argv[0], argv.data());
-  std::perror("deltaplc download: cannot run " DELTAPLC_HMI_PYTHON " (run `make deps`)");
-  return kExitInternal;
+  return exec_host_python("deltaplc download", "deltaplc_hmi.download", args);
 }
 
 }  // namespace

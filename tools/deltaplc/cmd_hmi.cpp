@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "host_python.hpp"
 
 namespace deltaplc::cli {
 
@@ -33,8 +34,6 @@ int hmi_run(const std::vector<std::string>& args) {
     hmi_help(args.empty() ? stderr : stdout);
     return args.empty() ? kExitUsage : kExitOk;
   }
-  const std::string pythonpath = std::string(DELTAPLC_HMI_SOURCE) + ":" + DELTAPLC_LCMTYPES_PYTHON;
-  setenv("PYTHONPATH", pythonpath.c_str(), 1);
   setenv("DELTAPLC_HMI_WEB", DELTAPLC_HMI_WEB_DIR, 0);
   char self[4096];
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
@@ -42,14 +41,7 @@ int hmi_run(const std::vector<std::string>& args) {
     self[n] = '\0';
     setenv("DELTAPLC_TOOL", self, 0);  // the gateway's plan preview runs `deltaplc plan` (compiled ST)
   }
-  std::vector<std::string> argv_s = {DELTAPLC_HMI_PYTHON, "-m", "deltaplc_hmi"};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  execv(argv[0], argv.data());
-  std::perror("deltaplc hmi: cannot run " DELTAPLC_HMI_PYTHON " (run `make deps`)");
-  return kExitInternal;
+  return exec_host_python("deltaplc hmi", "deltaplc_hmi", args);
 }
 
 }  // namespace
