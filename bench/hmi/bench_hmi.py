@@ -257,6 +257,10 @@ def main():
         "BM_HmiGatewayCpuPercent": statistics.median(gw_cpu),
         "BM_HmiPagePlotFps": statistics.median(plot_fps),
         "BM_HmiDroppedTicks": gw["dropped_ticks"],
+        # The noise the 1.05x goal is judged against: the runtime alone, its slowest round's p99 over its
+        # fastest's (a ratio, not ns). Above 1.05 the machine cannot tell a 5 % effect of the HMI.
+        "BM_HmiMotionExecP99_NoHmiRoundSpread": max(x["exec"] for x in runs["A"]) / max(1, min(x["exec"] for x in runs["A"])),
+        "BM_HmiMotionJitterP99_NoHmiRoundSpread": max(x["jitter"] for x in runs["A"]) / max(1, min(x["jitter"] for x in runs["A"])),
     }
     base = med["A"]
     for k in PHASES:
@@ -273,7 +277,9 @@ def main():
           f"runtime->gateway mean {figures['BM_HmiLatencyToGatewayMean'] / 1e6:.2f} ms); with the HMI vs alone: exec p99 "
           f"{ratio(med['B']['exec'], base['exec']):.3f}x, jitter p99 {ratio(med['B']['jitter'], base['jitter']):.3f}x; "
           f"gateway CPU {figures['BM_HmiGatewayCpuPercent']:.1f} % of a core; page plots {figures['BM_HmiPagePlotFps']:.1f} "
-          f"fps; slow-browser ticks dropped {figures['BM_HmiDroppedTicks']}; load average {load0[0]:.2f} before, "
+          f"fps; slow-browser ticks dropped {figures['BM_HmiDroppedTicks']}; noise: the runtime alone's rounds spread "
+          f"{figures['BM_HmiMotionExecP99_NoHmiRoundSpread']:.2f}x (exec p99), "
+          f"{figures['BM_HmiMotionJitterP99_NoHmiRoundSpread']:.2f}x (jitter p99); load average {load0[0]:.2f} before, "
           f"{load1[0]:.2f} after", flush=True)
     bench = []
     for name, v in figures.items():
