@@ -114,7 +114,12 @@ class Parser {
       return s;
     }
     if (loc) *loc = cur().loc;
-    expected("identifier");
+    std::string up = cur().text;
+    for (char& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (!at_end() && is_keyword(up))  // e.g. STEP (SFC), R_EDGE (edge qualifier): peers reject them too
+      error_here("expected identifier, found " + describe(cur()) + ": a keyword of IEC 61131-3 cannot be a name");
+    else
+      expected("identifier");
     return {};
   }
 

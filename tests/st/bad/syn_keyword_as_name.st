@@ -1,4 +1,4 @@
-(* EXPECT error 4:5 expected identifier, found 'IF' *)
+(* EXPECT error 4:5 expected identifier, found 'IF': a keyword of IEC 61131-3 cannot be a name *)
 PROGRAM P_Main
   VAR
     IF : INT;
