@@ -21,6 +21,8 @@ class FileApplication final : public HostedApplication {
   const AppManifest& manifest() const noexcept { return image_.manifest; }
   std::string summary_json(const Runtime&) override;
   std::string summary_text(const Runtime&) override;
+  // A user's program without an I/O driver of its own: its safe outputs are all zero, no drives.
+  bool has_drives() const override { return false; }
 
  private:
   AppImage image_;

@@ -368,6 +368,7 @@ int run_front_end(int argc, char** argv) {
 
   RunInfo info;
   info.application = entry ? entry->name : session_options.app_file;
+  info.has_drives = app->has_drives();
   info.paced = s.rt.pace;
   info.run_for_ns = s.run_for;
   info.stop_reason = stop_signal                ? signal_name(stop_signal)
@@ -384,8 +385,9 @@ int run_front_end(int argc, char** argv) {
   info.stop_problem = app->controlled_stop_problem();
   std::cerr << "deltaplc-runtime: controlled stop " << controlled_stop_text(info)
             << (info.stop_problem.empty() ? "" : ": " + info.stop_problem) << ", tasks stopped, outputs "
-            << (info.shutdown.outputs_safe ? "safe" : "NOT SAFE") << ", drives "
-            << (info.shutdown.drives_disabled ? "disabled" : "NOT DISABLED") << "\n";
+            << (info.shutdown.outputs_safe ? "safe" : "NOT SAFE")
+            << (!info.has_drives ? ", no drives" : info.shutdown.drives_disabled ? ", drives disabled" : ", drives NOT DISABLED")
+            << "\n";
   for (const std::string& w : s.watch) info.watched.push_back({rt->variables().at(w).name, rt->online().read_text(w)});
   info.application_json = app->summary_json(*rt);
   info.application_text = app->summary_text(*rt);

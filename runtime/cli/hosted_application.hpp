@@ -22,6 +22,8 @@ class HostedApplication : public Application {
   // Called after parsing, before the runtime is built: the driver and plant must be ready then.
   virtual IoDriver& io_driver() { return null_driver_; }
   virtual SimulatedPlant* plant() { return nullptr; }
+  // Whether its outputs command drives (the shutdown report says "drives disabled" only then).
+  virtual bool has_drives() const { return true; }
   // After parsing, before the runtime is built: refuse (throw UsageError) every option value that
   // can be checked before anything moves.
   virtual void check_options() {}

@@ -84,7 +84,7 @@ void write_summary_json(std::ostream& os, const Runtime& rt, const RunInfo& info
      << ", \"controlled_stop_problem\": " << (info.stop_problem.empty() ? "null" : json_string(info.stop_problem))
      << ", \"controlled_stop_ns\": " << info.shutdown.controlled_stop_ns
      << ", \"outputs_safe\": " << b(info.shutdown.outputs_safe)
-     << ", \"drives_disabled\": " << b(info.shutdown.drives_disabled) << "},\n";
+     << ", \"drives_disabled\": " << (info.has_drives ? b(info.shutdown.drives_disabled) : "null") << "},\n";
   os << "  \"application_summary\": " << (info.application_json.empty() ? "null" : info.application_json) << ",\n";
   if (!info.retain_json.empty()) os << "  \"retain\": " << info.retain_json << ",\n";
   os << "  \"tasks\": [\n";
@@ -133,7 +133,8 @@ void write_summary_text(std::ostream& os, const Runtime& rt, const RunInfo& info
   os << "  shutdown: controlled stop " << controlled_stop_text(info)
      << (info.stop_problem.empty() ? "" : " (" + info.stop_problem + ")") << " ("
      << format_duration(info.shutdown.controlled_stop_ns) << "), outputs safe "
-     << (info.shutdown.outputs_safe ? "yes" : "no") << ", drives disabled " << (info.shutdown.drives_disabled ? "yes" : "no")
+     << (info.shutdown.outputs_safe ? "yes" : "no")
+     << (info.has_drives ? (info.shutdown.drives_disabled ? ", drives disabled yes" : ", drives disabled no") : ", no drives")
      << "\n";
   char line[512];
   std::snprintf(line, sizeof line, "  %-12s %10s %9s %9s %9s  %-37s  %s\n", "task", "cycles", "overruns", "skipped",

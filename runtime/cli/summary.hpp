@@ -13,6 +13,7 @@ namespace deltaplc::runtime::cli {
 
 struct RunInfo {
   std::string application;
+  bool has_drives = true;        // false: the shutdown report has no drives to call disabled
   bool paced = false;
   std::int64_t run_for_ns = 0;  // 0: until a signal
   std::int64_t wall_ns = 0;

@@ -95,6 +95,10 @@ class TestApp(unittest.TestCase):
         self.assertEqual(s["application_summary"]["configuration"], "C_Conveyor")
         tasks = {t["name"]: t["cycles"] for t in s["tasks"]}
         self.assertEqual(tasks, {"T_Belt": 1000, "T_Lamp": 100})
+        # A conveyor has no drives: the shutdown report does not call any disabled.
+        self.assertTrue(s["shutdown"]["outputs_safe"])
+        self.assertIsNone(s["shutdown"]["drives_disabled"])
+        self.assertIn("outputs safe, no drives", r.stderr)
 
     def test_box_at_the_end_stops_the_belt_and_blinks(self):
         r = run("--app-file", CONVEYOR, "--run-for", "1s", "--force", "G_StartButton=TRUE",
@@ -491,6 +495,7 @@ class TestDelta(unittest.TestCase):
                     "--watch-period", "1h", timeout=120)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("retain: warm start", r.stderr)
+            self.assertIs(summary(r.stdout)["shutdown"]["drives_disabled"], True)  # the Delta host drives three
             w = summary(r.stdout)["watched"]
             self.assertEqual(w["G_Retain.TotalPicks"], str(picks))
             self.assertAlmostEqual(float(w["G_HostCmd.P2.X"]), -0.15)
