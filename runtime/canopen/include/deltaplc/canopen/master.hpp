@@ -60,7 +60,7 @@ struct MasterConfig {
   /// false: 0x1006 = 0 — the SYNC is lock-stepped to a simulated clock, it has no wall-clock period
   /// a drive could time out on (a stalled host would fault it).
   bool announce_cycle_period = true;
-  std::int64_t sdo_timeout_ns = 500'000'000;  // generous: a loaded host stalls a VM for 100 ms
+  std::int64_t sdo_timeout_ns = 1'000'000'000;  // a common master default; a drive answers in ms, but a loaded host stalls a VM (UML: 0.5 s seen)
   std::int64_t mode_check_timeout_ns = 1'000'000'000;  ///< 0x6061 must show 10 within this after NMT start
   std::vector<PdoConfig> tpdos;                    ///< compact_tpdos() (derive_velocity) or full_tpdos()
   std::vector<PdoConfig> rpdos;                    ///< default_rpdos()
