@@ -4,6 +4,7 @@ conveyor_v2.dplc, counter.dplc, DELTAPLC_LOADER_SRC). Every program here is an S
 not the Delta robot, run by the one deltaplc-runtime binary."""
 import hashlib
 import json
+import stat
 import os
 import shutil
 import socket
@@ -437,6 +438,11 @@ class TestBuild(unittest.TestCase):
         r = self.build(proj, "-o", os.path.join(self.tmp, "x.dplc"))
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(read_bytes(os.path.join(self.tmp, "x.dplc"))[:8], b"DPLC-APP")
+        # A full disk is an error; the device is written into, never replaced by a rename (it was).
+        r = self.build(proj, "-o", "/dev/full")
+        self.assertEqual(r.returncode, 1, r.stdout)
+        self.assertIn("cannot write /dev/full: No space left on device", r.stderr)
+        self.assertTrue(stat.S_ISCHR(os.stat("/dev/full").st_mode))
 
     def test_errors(self):
         lib = os.path.join(self.tmp, "lib")

@@ -2,11 +2,13 @@
 // frame it (stc/app_file.hpp). A translation unit of its own: it sees the support library's stc::
 // types, which the compiler's stc:: types would clash with.
 #include "driver/app_package.hpp"
+#include "driver/files.hpp"
 
 #include <dlfcn.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -136,18 +138,7 @@ bool package_app(const std::string& so_path, const std::vector<std::string>& fil
   so << in.rdbuf();
   if (!in) return fail("cannot read " + so_path);
   const std::string file = pack_app_file(abi, m.str(), so.str());
-  const std::string tmp = out + ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << file;
-    if (!f) return fail("cannot write " + out);
-  }
-  std::error_code ec;
-  fs::rename(tmp, out, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return fail("cannot write " + out);
-  }
+  if (!write_atomically(out, file)) return fail("cannot write " + out + ": " + std::strerror(errno));
   return true;
 }
 

@@ -12,6 +12,16 @@ namespace fs = std::filesystem;
 namespace stc {
 
 bool write_atomically(const fs::path& path, const std::string& text) {
+  std::error_code st_ec;
+  const fs::file_status st = fs::status(path, st_ec);
+  if (!st_ec && fs::exists(st) && !fs::is_regular_file(st)) {
+    // A device or FIFO (/dev/stdout, /dev/full): written into, never replaced by a rename.
+    std::ofstream out(path, std::ios::binary);
+    if (!out) return false;
+    out << text;
+    out.close();
+    return static_cast<bool>(out);
+  }
   fs::path tmp = path;
   tmp += ".tmp" + std::to_string(getpid());
   {
