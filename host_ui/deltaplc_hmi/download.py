@@ -96,6 +96,8 @@ def main(argv=None):
     p.add_argument("--user", default=os.environ.get("USER", ""), help="user name for the runtime's log")
     p.add_argument("--timeout", type=float, default=20.0, help="seconds to wait for the runtime's verdict (default 20)")
     a = p.parse_args(argv)
+    if not (0.1 <= a.timeout <= 3600):  # also NaN: every comparison with it is False
+        p.error("--timeout must be a number of seconds in 0.1..3600, not %r" % a.timeout)
     try:
         with open(a.file, "rb") as f:
             data = f.read()

@@ -172,6 +172,10 @@ class TestLcmDownload(unittest.TestCase):
         r = subprocess.run([TOOL, "download", os.path.join(self.tmp, "missing.dplc")], capture_output=True, text=True)
         self.assertEqual(r.returncode, 2)
         self.assertIn("cannot read", r.stderr)
+        for bad in ("nan", "-1", "0", "inf"):  # checked before anything is sent
+            r = subprocess.run([TOOL, "download", CONVEYOR, "--timeout", bad], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 2, bad)
+            self.assertIn("--timeout must be a number of seconds", r.stderr)
 
 
 if __name__ == "__main__":
