@@ -1,6 +1,7 @@
 // deltaplc::drive_sim — CiA 402 drive nodes on a CAN bus around the simulated robot.
 #include "deltaplc/drive_sim/drive_sim.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -321,12 +322,22 @@ DriveSim::DriveSim(Transport& bus, DriveSimConfig config) : bus_(bus), cfg_(std:
   for (auto& n : nodes_) n->boot(0);
 }
 
-std::size_t DriveSim::pump(std::int64_t wall_ns) {
+std::size_t DriveSim::pump(std::int64_t wall_ns, std::int64_t (*clock)()) {
   std::size_t handled = 0;
   BatchScope batch(bus_);  // every answer to this burst in one burst
   CanFrame f;
-  while (bus_.receive(f)) {
+  const std::int64_t start_ns = wall_ns;
+  // With a clock, at most 5 ms (the main loop's poll) per call: a simulator that only just keeps up
+  // would otherwise never leave a steady stream, and tick() — SYNC timeout, heartbeats — would wait.
+  drained_ = false;
+  while (true) {
+    if (clock && wall_ns - start_ns >= 5'000'000) break;
+    if (!bus_.receive(f)) {
+      drained_ = true;
+      break;
+    }
     ++handled;
+    if (clock) wall_ns = clock();
     if (f.err || f.ext) continue;
     if (f.id == kCobSync && !f.rtr) {
       last_sync_wall_ = wall_ns;
@@ -358,14 +369,23 @@ std::size_t DriveSim::pump(std::int64_t wall_ns) {
 
 void DriveSim::tick(std::int64_t wall_ns) {
   BatchScope batch(bus_);
+  if (last_tick_wall_ >= 0) longest_tick_gap_ns_ = std::max(longest_tick_gap_ns_, wall_ns - last_tick_wall_);
+  last_tick_wall_ = wall_ns;
   const bool running = last_sync_wall_ >= 0 && wall_ns - last_sync_wall_ < 100'000'000;
   for (auto& n : nodes_) n->tick(wall_ns, running);
+}
+
+void DriveSim::serve(std::int64_t (*clock)()) {
+  const std::int64_t now = clock();
+  pump(now, clock);
+  if (drained_) tick(now);
 }
 
 std::string DriveSim::summary_json() const {
   std::ostringstream os;
   os << "{\"syncs\": " << syncs_ << ", \"plant_time_s\": " << static_cast<double>(plant_ns_) * 1e-9
-     << ", \"failed_steps\": " << failed_ << ", \"unknown_frames\": " << unknown_ << ", \"nodes\": [";
+     << ", \"failed_steps\": " << failed_ << ", \"unknown_frames\": " << unknown_
+     << ", \"longest_tick_gap_s\": " << static_cast<double>(longest_tick_gap_ns_) * 1e-9 << ", \"nodes\": [";
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const DriveNode& n = *nodes_[i];
     const NodeCounters& c = n.counters();

@@ -130,9 +130,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "deltaplc-drive-sim: nodes %d,%d,%d on %s\n", cfg.nodes[0], cfg.nodes[1], cfg.nodes[2], iface.c_str());
     while (!g_stop) {
       can.wait(5'000'000);
-      const std::int64_t now = wall_ns();
-      sim.pump(now);
-      sim.tick(now);
+      sim.serve(wall_ns);
       for (Injection& in : inject) {
         if (in.done || sim.plant_ns() < in.t_ns) continue;
         in.done = true;

@@ -623,6 +623,74 @@ TEST(DriveSim, SyncLossAfterItsTimeoutFaultsEveryDriveOnlyWhenArmed) {
   }
 }
 
+namespace {
+std::int64_t g_clock_ns = 0, g_clock_step_ns = 1'000'000;
+std::int64_t fake_clock() { return g_clock_ns += g_clock_step_ns; }  // each reading g_clock_step_ns later
+}  // namespace
+
+TEST(DriveSim, ASyncTakenLateInALongBurstIsDatedWhenTakenNotAtTheBurstsStart) {
+  // The UML masterloss scenario under hypervisor steal: wait() returned, the clock was read, then the
+  // drive simulator worked through SYNCs for milliseconds while the last SYNC arrived; dated to the
+  // burst's start, its SYNC timeout fired 198 ms after that SYNC instead of >= 200 ms.
+  System s;
+  ASSERT_TRUE(s.io.start());
+  s.enable_all();
+  s.sim.pump(0);  // the last cycle's RPDOs
+  for (int k = 0; k < 8; ++k) ASSERT_TRUE(s.m->send(make_frame(kCobSync, {})));
+  g_clock_ns = 0;
+  g_clock_step_ns = 1'000'000;  // a frame takes 1 ms
+  // 5 ms of work per call, the rest left for the next call (tick() must not wait for a long stream)
+  EXPECT_EQ(s.sim.pump(0, fake_clock), 5u);
+  EXPECT_FALSE(s.sim.drained());
+  const std::uint64_t before = s.sim.syncs();
+  g_clock_ns = 0;
+  EXPECT_EQ(s.sim.pump(0, fake_clock), 3u);  // the last SYNC read at 3 ms
+  EXPECT_TRUE(s.sim.drained());
+  EXPECT_EQ(s.sim.syncs(), before + 3);
+  s.sim.tick(202'000'000);  // 199 ms after it (dated at the burst's start: 202 ms, a timeout)
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, 0u) << d;
+  s.sim.tick(204'000'000);
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, 1u) << d;
+  EXPECT_EQ(s.sim.longest_tick_gap_ns(), 2'000'000);  // between the two ticks: what a test allows for a late detection
+}
+
+namespace {
+// A clock whose 5th reading comes after a 300 ms stall of the simulator, during which the master sent
+// three SYNCs (they wait in the simulator's queue).
+int g_stall_reads = 0;
+InProcessEndpoint* g_stall_master = nullptr;
+std::int64_t stalling_clock() {
+  if (++g_stall_reads == 5) {
+    g_clock_ns += 300'000'000;
+    for (int k = 0; k < 3; ++k) (void)g_stall_master->send(make_frame(kCobSync, {}));
+  }
+  return g_clock_ns += 10'000;
+}
+}  // namespace
+
+TEST(DriveSim, AStallOfTheSimulatorWithSyncsQueuedIsNoSyncLoss) {
+  // serve() reads the time before the queue and judges the timeout only once the queue is empty: a
+  // stall after the pump (longer than the 200 ms SYNC timeout) is not taken for a silence. With the
+  // time read after the pump, the 5th reading would have judged 300 ms without SYNC.
+  System s;
+  ASSERT_TRUE(s.io.start());
+  s.enable_all();
+  s.sim.pump(0);
+  g_clock_ns = 0;
+  g_stall_reads = 0;
+  g_stall_master = s.m.get();
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(s.m->send(make_frame(kCobSync, {})));
+  s.sim.serve(stalling_clock);  // reads 1..4: the time, then one per frame
+  EXPECT_EQ(g_stall_reads, 4);
+  s.sim.serve(stalling_clock);  // read 5: after the stall, the three SYNCs queued
+  s.sim.serve(stalling_clock);
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, 0u) << d;
+  EXPECT_GE(s.sim.longest_tick_gap_ns(), 300'000'000);  // the stall is reported
+  g_clock_ns += 250'000'000;  // a real silence
+  s.sim.serve(stalling_clock);
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(s.sim.node(d).counters().sync_timeouts, 1u) << d;
+}
+
 TEST(DriveSim, ReceiveQueueOverflowIsReportedByEmcy8110OncePerEpisode) {
   // Overload seen from the drives: their receive queue overflows (frames lost, SO_RXQ_OVFL on a
   // real socket); each drive sends EMCY 0x8110 once per episode — a warning, the robot runs on.

@@ -185,17 +185,27 @@ def check_masterloss(d):
     print(f"masterloss: runtime exit {rc} (SIGKILL)", flush=True)
     check(rc == 137, f"the runtime was killed (exit {rc})")
     sim = load(os.path.join(d, "sim.json"))
-    if sim:
-        check(sim["syncs"] > 100 and all(n["sync_timeouts"] == 1 and n["nmt"] == "operational" for n in sim["nodes"]),
-              f"every drive detected the SYNC loss once ({[n['sync_timeouts'] for n in sim['nodes']]}, {sim['syncs']} SYNCs)")
     frames = capture(os.path.join(d, "candump.log"))
     syncs = [f[0] for f in frames if f[1] == 0x080]
+    # One detection per silence longer than the 200 ms SYNC timeout: the kill's, and any stall of the
+    # runtime before it (a VM whose CPU is stolen can hold the real-time task that long). A gap within
+    # 50 ms of the timeout may go either way (the drive dates a SYNC when it reads it).
+    gaps = [b - a for a, b in zip(syncs, syncs[1:])]
+    lo, hi = 1 + sum(g > 0.25 for g in gaps), 1 + sum(g > 0.15 for g in gaps)
+    if sim:
+        got = [n["sync_timeouts"] for n in sim["nodes"]]
+        check(sim["syncs"] > 100 and all(lo <= n <= hi for n in got) and all(n["nmt"] == "operational" for n in sim["nodes"]),
+              f"every drive detected the SYNC loss once per silence over 200 ms ({got}, {lo}..{hi} expected; {sim['syncs']} SYNCs, "
+              f"longest gap before the kill {max(gaps, default=0):.3f} s)")
     emcy = {f[1]: f[0] for f in frames if f[1] in (0x081, 0x082, 0x083) and f[4].upper().startswith("008111")}
     check(bool(syncs) and sorted(emcy) == [0x081, 0x082, 0x083], f"EMCY 0x8100 (error register 0x11) from all three drives ({sorted(hex(i) for i in emcy)})")
-    if syncs and emcy:
+    if syncs and emcy and sim:
         late = [round(t - syncs[-1], 3) for t in emcy.values()]
-        # the drive simulator's timeout (200 ms) after the last SYNC, its 5 ms poll, a VM's stalls
-        check(all(0.2 <= x <= 0.45 for x in late), f"EMCYs 200 ms after the last SYNC (after {late} s)")
+        # never before the drive simulator's 200 ms timeout; after it, within its 5 ms poll plus the
+        # longest time the simulator went unscheduled (it reports that gap) and 50 ms of slack
+        stall = sim.get("longest_tick_gap_s", 0.0)
+        check(all(0.2 <= x <= 0.2 + 0.055 + stall for x in late),
+              f"EMCYs 200 ms after the last SYNC (after {late} s; the simulator's longest stall {stall:.3f} s)")
 
 
 def check_garbage(d):

@@ -101,9 +101,20 @@ class DriveSim {
  public:
   DriveSim(canopen::Transport& bus, DriveSimConfig config = {});
   /// Handle every pending frame (a SYNC steps the plant). Returns the number handled.
-  std::size_t pump(std::int64_t wall_ns);
+  /// With a clock, each frame is dated by its reading as the frame is taken from the bus: a burst
+  /// that takes milliseconds to work through must not date the SYNCs that came during it to its
+  /// start (the SYNC timeout would then fire early); and the call returns after 5 ms of work, the
+  /// rest left queued for the next. Without one, every frame gets wall_ns and all are handled.
+  std::size_t pump(std::int64_t wall_ns, std::int64_t (*clock)() = nullptr);
+  /// The last pump() left the receive queue empty: every frame that came before its wall_ns is
+  /// handled, so tick(wall_ns) may judge the SYNC timeout (with frames left, a SYNC may be queued).
+  bool drained() const { return drained_; }
   /// Heartbeats when no SYNC comes.
   void tick(std::int64_t wall_ns);
+  /// One round of a simulator on a real bus: the time read before the queue, pump() with the
+  /// clock, then tick() at that time if the queue was emptied. Read after the pump instead, a stall
+  /// of the process in between (a stolen CPU) would look like a silence while SYNCs wait queued.
+  void serve(std::int64_t (*clock)());
 
   sim::plant::Plant& plant() { return plant_; }
   const sim::plant::Plant& plant() const { return plant_; }
@@ -112,6 +123,9 @@ class DriveSim {
   std::uint64_t syncs() const { return syncs_; }
   std::uint64_t failed_steps() const { return failed_; }
   std::int64_t plant_ns() const { return plant_ns_; }
+  /// Longest wall time between two tick() calls: how late a timeout can be noticed when the
+  /// process is not scheduled (a loaded or stolen CPU), so that a test can judge its timing.
+  std::int64_t longest_tick_gap_ns() const { return longest_tick_gap_ns_; }
   /// The JSON the command prints at the end.
   std::string summary_json() const;
 
@@ -124,6 +138,8 @@ class DriveSim {
   std::uint64_t drops_seen_ = 0;  // the transport's rx_dropped at the last pump
   bool overrun_episode_ = false;  // frames lost at the last pump too: one EMCY per overload episode
   std::int64_t plant_ns_ = 0, last_sync_wall_ = -1;
+  std::int64_t last_tick_wall_ = -1, longest_tick_gap_ns_ = 0;
+  bool drained_ = true;
 };
 
 /// The object dictionary of a node as a CiA 306 EDS file.
