@@ -152,6 +152,7 @@ void BM_Plan_SplineEval(benchmark::State& state) {
   constexpr int samples = static_cast<int>(decltype(ST_SplineBasisTable::B)::upper);
   for (int k = 0; k <= samples; ++k) bt.B[k] = F_SplineBasisAt(double(k) / samples);
   iec::Array<iec::LREAL, 1, 26> x, g;  // T_SplineFree
+  static T_SplineWarm warm;
   static iec::Array<iec::Array<iec::LREAL, 1, 26>, 1, 26> h;  // T_SplineHess
   for (int k = 1; k <= 26; ++k) x[k] = double(k) / 27.0;
   ST_PlanModel m{};
@@ -161,7 +162,7 @@ void BM_Plan_SplineEval(benchmark::State& state) {
   double sum = 0.0;
   for (auto _ : state) {
     ST_SplineProfile prof = F_SplineFromFree(x);
-    sum += F_SplineObjectiveAt(tab, bt, prof, g, h, m, 2000.0, 300, 0.25, 300, 1).Smooth;
+    sum += F_SplineObjectiveAt(tab, bt, prof, g, h, warm, m, 2000.0, 300, 0.25, 300, 1, 0.0).Smooth;
     x[13] += 1e-9;
     benchmark::DoNotOptimize(sum);
   }

@@ -66,18 +66,23 @@ VAR
     Tab     : ST_PlanPathTable;
     Coef    : ST_PlanPathCoef;
     Bt      : ST_SplineBasisTable;
+    Warm    : T_SplineWarm;          (* torque-rate roots at the samples from the last evaluation (F_SplineSampleAt) *)
+    Poly    : T_SplinePoly;          (* the basis as polynomials, for the final T *)
+    WarmNone, Zero3 : T_Joint3;      (* no root known: the final T and the peaks (Zero3 stays 0) *)
     Basis   : ST_SplineBasis;
     Smp     : ST_SplineSample;
     Obj     : ST_SplineObjective;
     Shape   : ST_SplineProfile;
     Xv, Xt, Gv, GTrial, Dv, BestX : T_SplineFree;
-    Hv, HTrial : T_SplineHess;       (* Gauss-Newton matrices at Xv and at the trial *)
+    Hv, HTrial : T_SplineHess;       (* band parts of the Gauss-Newton matrices at Xv and at the trial *)
+    Cv      : LREAL;                 (* rank-one weight of Hv (F_SplineLmStep), 1/s *)
     Lambda  : LREAL;                 (* Levenberg-Marquardt damping, - *)
     PStage  : INT;                   (* 1..6: P = 20, 80, 320, 1280, 5120, 10000 *)
     PExp    : INT;                   (* exponent of the p-norm *)
     Stride  : INT;                   (* every Stride-th planner sample in this stage *)
     TRef    : LREAL;                 (* its scale, s *)
     F0, Ft, FPrev, TFine, U, Xinv : LREAL;
+    TSkipFine : LREAL;               (* bounds below it are not solved in the final T, s *)
     BestT   : LREAL;                 (* smallest T on all 301 samples so far (of BestX), s *)
     TCur    : LREAL;                 (* largest required T of Xv on its stage's samples (0: not known), s *)
     Iter, I, J, K : INT;
@@ -85,6 +90,7 @@ VAR
     Budget  : INT;
     Finish  : E_PlanError;
     Ok      : BOOL;
+    Summed  : BOOL;                  (* a bound entered the sums (F_SplineSampleAt; not used here) *)
     NextStage : BOOL;
 END_VAR
 VAR CONSTANT
@@ -97,6 +103,7 @@ VAR CONSTANT
     StageIter : INT := 100;          (* accepted steps per stage at most *)
     StageTol : LREAL := 1.0E-5;      (* a stage ends when a step gains less than this fraction of F *)
     LambdaStart : LREAL := 1.0E-3;   (* damping at the start of a stage, - *)
+    FloorFactor : LREAL := 0.95;     (* a trial's largest T is expected above this fraction of the current one *)
 END_VAR
 
 Trig(CLK := Execute);
@@ -195,6 +202,10 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             U := U / 5.0;
             Xv[K] := U * U * U * U * (35.0 + U * (-84.0 + U * (70.0 - 20.0 * U)));
         END_FOR;
+        FOR K := 0 TO GC_SplineSamples DO
+            Warm[K] := Zero3;
+        END_FOR;
+        Ok := F_SplinePolyFill(Poly := Poly);  (* for the final T's 1001 samples *)
         PStage := 1;
         BestX := Xv;
         BestT := 1.0E30;
@@ -212,15 +223,20 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             Stride := 1;
         END_IF;
         IF TCur <= 0.0 THEN
-            Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Hess := Hv, Model := Model,
-                                       RateLim := RateLim, PInt := 1, TRef := 1.0, Samples := GC_SplineSamples, Stride := Stride);
+            Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Hess := Hv, Warm := Warm, Model := Model,
+                                       RateLim := RateLim, PInt := 1, TRef := 1.0, Samples := GC_SplineSamples, Stride := Stride,
+                                       TFloor := 0.0);
             TRef := Obj.TMax;
         ELSE
             TRef := TCur;
         END_IF;
-        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Hess := Hv, Model := Model,
-                                   RateLim := RateLim, PInt := PExp, TRef := TRef, Samples := GC_SplineSamples, Stride := Stride);
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := Gv, Hess := Hv, Warm := Warm, Model := Model,
+                                   RateLim := RateLim, PInt := PExp, TRef := TRef, Samples := GC_SplineSamples, Stride := Stride,
+                                   TFloor := FloorFactor * TRef);
         Evaluations := Evaluations + 1;
+        IF Obj.Repeated THEN
+            Evaluations := Evaluations + 1;
+        END_IF;
         IF Obj.Infeasible THEN
             Finish := PlanInfeasible;
             State := 9;
@@ -231,9 +247,10 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
                 BestX := Xv;
             END_IF;
             F0 := Obj.Smooth;
+            Cv := Obj.RankOne;
             Iter := 0;
             Lambda := LambdaStart;
-            IF F_SplineLmStep(H := Hv, Gv := Gv, Dv := Dv, Lambda := Lambda) THEN
+            IF F_SplineLmStep(H := Hv, Gv := Gv, Dv := Dv, Lambda := Lambda, C := Cv) THEN
                 State := 5;
             ELSE
                 NextStage := TRUE;  (* zero gradient *)
@@ -244,9 +261,13 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             Xt[I] := Xv[I] + Dv[I];
         END_FOR;
         Shape := F_SplineFromFree(Xt);
-        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := GTrial, Hess := HTrial, Model := Model,
-                                   RateLim := RateLim, PInt := PExp, TRef := TRef, Samples := GC_SplineSamples, Stride := Stride);
+        Obj := F_SplineObjectiveAt(Tab := Tab, Bt := Bt, Prof := Shape, Grad := GTrial, Hess := HTrial, Warm := Warm, Model := Model,
+                                   RateLim := RateLim, PInt := PExp, TRef := TRef, Samples := GC_SplineSamples, Stride := Stride,
+                                   TFloor := FloorFactor * TCur);
         Evaluations := Evaluations + 1;
+        IF Obj.Repeated THEN
+            Evaluations := Evaluations + 1;
+        END_IF;
         Ft := Obj.Smooth;
         IF (NOT Obj.Infeasible) AND (Stride = 1) AND (Obj.TMax < BestT) THEN
             BestT := Obj.TMax;
@@ -257,6 +278,7 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             TCur := Obj.TMax;
             Gv := GTrial;
             Hv := HTrial;
+            Cv := Obj.RankOne;
             FPrev := F0;
             F0 := Ft;
             Iter := Iter + 1;
@@ -271,19 +293,27 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
             END_IF;
         END_IF;
         IF NOT NextStage THEN
-            IF NOT F_SplineLmStep(H := Hv, Gv := Gv, Dv := Dv, Lambda := Lambda) THEN
+            IF NOT F_SplineLmStep(H := Hv, Gv := Gv, Dv := Dv, Lambda := Lambda, C := Cv) THEN
                 NextStage := TRUE;
             END_IF;
         END_IF;
     6:  (* T on the fine grid with the best shape *)
         Shape := F_SplineFromFree(BestX);
-        TFine := 0.0;
-        FOR K := 0 TO GC_SplineFine DO
-            Basis := F_SplineBasisAt(INT_TO_LREAL(K) / INT_TO_LREAL(GC_SplineFine));
-            Smp := F_SplineSampleAt(Tab := Tab, Basis := Basis, Prof := Shape, Model := Model, RateLim := RateLim,
-                                    X := 0.0, TRef := 0.0, PInt := 1);
-            TFine := MAX(TFine, Smp.TReq);
-        END_FOR;
+        TSkipFine := FloorFactor * MIN(BestT, 1.0E6);  (* only the maximum is wanted: bounds below it are not solved *)
+        REPEAT
+            TFine := 0.0;
+            FOR K := 0 TO GC_SplineFine DO
+                Basis := F_SplineBasisPoly(Poly := Poly, U := INT_TO_LREAL(K) / INT_TO_LREAL(GC_SplineFine));
+                WarmNone := Zero3;
+                Summed := F_SplineSampleAt(Res := Smp, Tab := Tab, Basis := Basis, Prof := Shape, Warm := WarmNone,
+                                           Model := Model, RateLim := RateLim, X := 0.0, TRef := 0.0, PInt := 1,
+                                           RMin := 0.0, TSkip := TSkipFine);
+                TFine := MAX(TFine, Smp.TReq);
+            END_FOR;
+            Ok := TFine >= TSkipFine;  (* else the maximum is below the guess: once more, every bound solved *)
+            TSkipFine := 0.0;
+        UNTIL Ok
+        END_REPEAT;
         IF NOT (TFine > 0.0) THEN
             Finish := PlanInfeasible;
             State := 9;
@@ -293,8 +323,10 @@ WHILE (Budget > 0) AND (State >= 1) AND (State <= 7) DO
     7:  (* peaks at T, on the planner's samples *)
         Xinv := 1.0 / TFine;
         FOR K := 0 TO GC_SplineSamples DO
-            Smp := F_SplineSampleAt(Tab := Tab, Basis := Bt.B[K], Prof := Shape, Model := Model, RateLim := RateLim,
-                                    X := Xinv, TRef := 0.0, PInt := 1);
+            WarmNone := Zero3;
+            Summed := F_SplineSampleAt(Res := Smp, Tab := Tab, Basis := Bt.B[K], Prof := Shape, Warm := WarmNone,
+                                       Model := Model, RateLim := RateLim, X := Xinv, TRef := 0.0, PInt := 1,
+                                       RMin := 0.0, TSkip := 0.0);
             FOR I := 1 TO 3 DO
                 PeakTorque[I] := MAX(PeakTorque[I], Smp.Tau[I]);
                 PeakTorqueRate[I] := MAX(PeakTorqueRate[I], Smp.Rate[I]);

@@ -119,6 +119,81 @@ END_FOR;
 F_SplineBasisAt := Res;
 END_FUNCTION
 
+(* F_SplinePolyFill - the basis of every knot span as polynomials (Taylor
+   about the span's middle um): values and three derivatives from
+   F_SplineBasisAt at um, the fourth and fifth from its third derivative at
+   um - H/4, um, um + H/4 (a quadratic in a span of a quintic: the central
+   differences are exact).  Evaluating them (F_SplineBasisPoly) costs a
+   fifth of F_SplineBasisAt; FALSE if a span was not the expected one *)
+FUNCTION F_SplinePolyFill : BOOL
+VAR_IN_OUT
+    Poly : T_SplinePoly;  (* filled, - *)
+END_VAR
+VAR
+    Sp, J : INT;
+    Hs, Um : LREAL;
+    Bm, Bl, Br : ST_SplineBasis;
+    Ok : BOOL;
+END_VAR
+Ok := TRUE;
+Hs := 1.0 / 27.0;
+FOR Sp := 5 TO 31 DO
+    Um := (INT_TO_LREAL(Sp - 5) + 0.5) * Hs;
+    Bm := F_SplineBasisAt(Um);
+    Bl := F_SplineBasisAt(Um - 0.25 * Hs);
+    Br := F_SplineBasisAt(Um + 0.25 * Hs);
+    Ok := Ok AND (Bm.Span = Sp) AND (Bl.Span = Sp) AND (Br.Span = Sp);
+    FOR J := 0 TO 5 DO
+        Poly[Sp, J, 0] := Bm.D[0, J];
+        Poly[Sp, J, 1] := Bm.D[1, J];
+        Poly[Sp, J, 2] := Bm.D[2, J] / 2.0;
+        Poly[Sp, J, 3] := Bm.D[3, J] / 6.0;
+        Poly[Sp, J, 4] := (Br.D[3, J] - Bl.D[3, J]) / (0.5 * Hs) / 24.0;
+        Poly[Sp, J, 5] := (Br.D[3, J] - 2.0 * Bm.D[3, J] + Bl.D[3, J]) / (0.0625 * Hs * Hs) / 120.0;
+    END_FOR;
+END_FOR;
+F_SplinePolyFill := Ok;
+END_FUNCTION
+
+(* F_SplineBasisPoly - F_SplineBasisAt from the polynomials of
+   F_SplinePolyFill (the same span choice; equal to ~1e-13) *)
+FUNCTION F_SplineBasisPoly : ST_SplineBasis
+VAR_IN_OUT
+    Poly : T_SplinePoly;  (* from F_SplinePolyFill *)
+END_VAR
+VAR_INPUT
+    U : LREAL;  (* normalised time t/T, clamped to [0, 1], - *)
+END_VAR
+VAR
+    Res : ST_SplineBasis;
+    X, H : LREAL;
+    Sp : DINT;
+    J, K : INT;
+END_VAR
+IF U > 0.0 THEN
+    X := U;
+ELSE
+    X := 0.0;  (* also a NaN *)
+END_IF;
+IF X > 1.0 THEN
+    X := 1.0;
+END_IF;
+Sp := TRUNC(X * 27.0);
+IF Sp > 26 THEN
+    Sp := 26;
+END_IF;
+K := 5 + DINT_TO_INT(Sp);
+Res.Span := K;
+H := X - (DINT_TO_LREAL(Sp) + 0.5) / 27.0;
+FOR J := 0 TO 5 DO
+    Res.D[0, J] := ((((Poly[K, J, 5] * H + Poly[K, J, 4]) * H + Poly[K, J, 3]) * H + Poly[K, J, 2]) * H + Poly[K, J, 1]) * H + Poly[K, J, 0];
+    Res.D[1, J] := (((5.0 * Poly[K, J, 5] * H + 4.0 * Poly[K, J, 4]) * H + 3.0 * Poly[K, J, 3]) * H + 2.0 * Poly[K, J, 2]) * H + Poly[K, J, 1];
+    Res.D[2, J] := ((20.0 * Poly[K, J, 5] * H + 12.0 * Poly[K, J, 4]) * H + 6.0 * Poly[K, J, 3]) * H + 2.0 * Poly[K, J, 2];
+    Res.D[3, J] := (60.0 * Poly[K, J, 5] * H + 24.0 * Poly[K, J, 4]) * H + 6.0 * Poly[K, J, 3];
+END_FOR;
+F_SplineBasisPoly := Res;
+END_FUNCTION
+
 (* F_SplineCombine - S, dS/du, d2S/du2, d3S/du3 of the coefficients on a basis *)
 FUNCTION F_SplineCombine : ST_ProfilePoint
 VAR_IN_OUT

@@ -261,6 +261,12 @@ TYPE
 
     (* Gauss-Newton block of the six coefficients of one knot span *)
     T_SplineBlock : ARRAY[0..5, 0..5] OF LREAL;
+    (* The basis as polynomials: the Taylor coefficients of basis J of knot span Sp about the span's
+       middle, N_J(u) = SUM(P[Sp, J, M]*h^M), h = u - middle (F_SplinePolyFill, F_SplineBasisPoly) *)
+    T_SplinePoly : ARRAY[5..31, 0..5, 0..5] OF LREAL;
+
+    (* the torque-rate roots per joint at the planner's samples, kept from one evaluation to the next *)
+    T_SplineWarm : ARRAY[0..300] OF T_Joint3;
 
     (* Basis functions of the planner's samples u = K/300 (K = 0..300) *)
     ST_SplineBasisTable :
@@ -283,7 +289,9 @@ TYPE
         G1         : LREAL;     (* the same for dT_c/dS', - *)
         G2         : LREAL;     (* the same for dT_c/dS'', - *)
         G3         : LREAL;     (* the same for dT_c/dS''', - *)
-        M          : ARRAY[0..3, 0..3] OF LREAL;  (* Gauss-Newton sum of r^(P-2)/TRef^2*A*A' over the bounds, 1/s^2 * s^2 = - *)
+        NBound     : INT;       (* bounds in the sums (at most two per joint), - *)
+        BW         : ARRAY[1..6] OF LREAL;          (* their Gauss-Newton weights r^(P-2)/TRef^2, 1/s^2 *)
+        BA         : ARRAY[1..6, 0..3] OF LREAL;    (* their A = dT_c/d(S, S', S'', S'''), s *)
     END_STRUCT;
 
     (* Smooth and exact maximum of the required T over the samples *)
@@ -292,5 +300,7 @@ TYPE
         Smooth     : LREAL;  (* p-norm mean of the required T over the samples, s *)
         TMax       : LREAL;  (* largest required T, s *)
         Infeasible : BOOL;   (* gravity alone exceeds the torque bound somewhere *)
+        Repeated   : BOOL;   (* the largest T stayed below TSkip: evaluated a second time with every bound solved *)
+        RankOne    : LREAL;  (* weight C of the Gauss-Newton matrix's rank-one part: Hess - C*Grad*Grad', 1/s *)
     END_STRUCT;
 END_TYPE

@@ -249,6 +249,22 @@ TEST(SplineProfile, PickPlaceTrajectoryFollowsTheSpline) {
 }
 
 // The B-spline basis: partition of unity and its derivatives (sum 0), at random u.
+TEST(SplineProfile, PolynomialBasisEqualsTheRecursion) {
+  static iec::Array<iec::Array<iec::Array<iec::LREAL, 0, 5>, 0, 5>, 5, 31> poly;  // T_SplinePoly
+  ASSERT_TRUE(F_SplinePolyFill(poly));
+  double worst[4] = {0, 0, 0, 0};
+  for (int k = 0; k <= 20000; ++k) {
+    const double u = k == 20000 ? 1.0 : k / 20000.0 + (k % 7) * 1e-6;
+    const ST_SplineBasis a = F_SplineBasisAt(u), b = F_SplineBasisPoly(poly, u);
+    ASSERT_EQ(a.Span, b.Span) << u;
+    for (int d = 0; d < 4; ++d)
+      for (int j = 0; j < 6; ++j) worst[d] = std::max(worst[d], std::abs(a.D[d][j] - b.D[d][j]) / std::pow(27.0, d));
+  }
+  // relative to the derivatives' scale 27^d: the polynomials are the recursion's to rounding
+  for (int d = 0; d < 4; ++d) EXPECT_LT(worst[d], 1e-12) << "derivative " << d;
+  std::printf("polynomial basis vs recursion, worst / 27^d: %.2e %.2e %.2e %.2e\n", worst[0], worst[1], worst[2], worst[3]);
+}
+
 TEST(SplineProfile, BasisIsAPartitionOfUnityAndProfileIsC2) {
   ST_SplineProfile p{};
   for (int k = 0; k < 32; ++k) p.Coef[k] = k < 3 ? 0.0 : (k > 28 ? 1.0 : std::sin(0.3 * k) * 0.2 + k / 31.0);
