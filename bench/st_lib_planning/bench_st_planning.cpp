@@ -152,7 +152,7 @@ void BM_Plan_SplineEval(benchmark::State& state) {
   constexpr int samples = static_cast<int>(decltype(ST_SplineBasisTable::B)::upper);
   for (int k = 0; k <= samples; ++k) bt.B[k] = F_SplineBasisAt(double(k) / samples);
   iec::Array<iec::LREAL, 1, 26> x, g;  // T_SplineFree
-  static T_SplineWarm warm;
+  static iec::Array<iec::Array<iec::LREAL, 1, 3>, 0, 300> warm;  // T_SplineWarm
   static iec::Array<iec::Array<iec::LREAL, 1, 26>, 1, 26> h;  // T_SplineHess
   for (int k = 1; k <= 26; ++k) x[k] = double(k) / 27.0;
   ST_PlanModel m{};
