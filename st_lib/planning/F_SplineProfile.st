@@ -144,12 +144,12 @@ FOR Sp := 5 TO 31 DO
     Br := F_SplineBasisAt(Um + 0.25 * Hs);
     Ok := Ok AND (Bm.Span = Sp) AND (Bl.Span = Sp) AND (Br.Span = Sp);
     FOR J := 0 TO 5 DO
-        Poly[Sp, J, 0] := Bm.D[0, J];
-        Poly[Sp, J, 1] := Bm.D[1, J];
-        Poly[Sp, J, 2] := Bm.D[2, J] / 2.0;
-        Poly[Sp, J, 3] := Bm.D[3, J] / 6.0;
-        Poly[Sp, J, 4] := (Br.D[3, J] - Bl.D[3, J]) / (0.5 * Hs) / 24.0;
-        Poly[Sp, J, 5] := (Br.D[3, J] - 2.0 * Bm.D[3, J] + Bl.D[3, J]) / (0.0625 * Hs * Hs) / 120.0;
+        Poly[Sp].C[J, 0] := Bm.D[0, J];
+        Poly[Sp].C[J, 1] := Bm.D[1, J];
+        Poly[Sp].C[J, 2] := Bm.D[2, J] / 2.0;
+        Poly[Sp].C[J, 3] := Bm.D[3, J] / 6.0;
+        Poly[Sp].C[J, 4] := (Br.D[3, J] - Bl.D[3, J]) / (0.5 * Hs) / 24.0;
+        Poly[Sp].C[J, 5] := (Br.D[3, J] - 2.0 * Bm.D[3, J] + Bl.D[3, J]) / (0.0625 * Hs * Hs) / 120.0;
     END_FOR;
 END_FOR;
 F_SplinePolyFill := Ok;
@@ -186,10 +186,10 @@ K := 5 + DINT_TO_INT(Sp);
 Res.Span := K;
 H := X - (DINT_TO_LREAL(Sp) + 0.5) / 27.0;
 FOR J := 0 TO 5 DO
-    Res.D[0, J] := ((((Poly[K, J, 5] * H + Poly[K, J, 4]) * H + Poly[K, J, 3]) * H + Poly[K, J, 2]) * H + Poly[K, J, 1]) * H + Poly[K, J, 0];
-    Res.D[1, J] := (((5.0 * Poly[K, J, 5] * H + 4.0 * Poly[K, J, 4]) * H + 3.0 * Poly[K, J, 3]) * H + 2.0 * Poly[K, J, 2]) * H + Poly[K, J, 1];
-    Res.D[2, J] := ((20.0 * Poly[K, J, 5] * H + 12.0 * Poly[K, J, 4]) * H + 6.0 * Poly[K, J, 3]) * H + 2.0 * Poly[K, J, 2];
-    Res.D[3, J] := (60.0 * Poly[K, J, 5] * H + 24.0 * Poly[K, J, 4]) * H + 6.0 * Poly[K, J, 3];
+    Res.D[0, J] := ((((Poly[K].C[J, 5] * H + Poly[K].C[J, 4]) * H + Poly[K].C[J, 3]) * H + Poly[K].C[J, 2]) * H + Poly[K].C[J, 1]) * H + Poly[K].C[J, 0];
+    Res.D[1, J] := (((5.0 * Poly[K].C[J, 5] * H + 4.0 * Poly[K].C[J, 4]) * H + 3.0 * Poly[K].C[J, 3]) * H + 2.0 * Poly[K].C[J, 2]) * H + Poly[K].C[J, 1];
+    Res.D[2, J] := ((20.0 * Poly[K].C[J, 5] * H + 12.0 * Poly[K].C[J, 4]) * H + 6.0 * Poly[K].C[J, 3]) * H + 2.0 * Poly[K].C[J, 2];
+    Res.D[3, J] := (60.0 * Poly[K].C[J, 5] * H + 24.0 * Poly[K].C[J, 4]) * H + 6.0 * Poly[K].C[J, 3];
 END_FOR;
 F_SplineBasisPoly := Res;
 END_FUNCTION

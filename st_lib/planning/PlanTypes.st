@@ -261,9 +261,13 @@ TYPE
 
     (* Gauss-Newton block of the six coefficients of one knot span *)
     T_SplineBlock : ARRAY[0..5, 0..5] OF LREAL;
-    (* The basis as polynomials: the Taylor coefficients of basis J of knot span Sp about the span's
-       middle, N_J(u) = SUM(P[Sp, J, M]*h^M), h = u - middle (F_SplinePolyFill, F_SplineBasisPoly) *)
-    T_SplinePoly : ARRAY[5..31, 0..5, 0..5] OF LREAL;
+    (* One knot span's basis as polynomials: the Taylor coefficients of basis J about the span's
+       middle, N_J(u) = SUM(C[J, M]*h^M), h = u - middle (F_SplinePolyFill, F_SplineBasisPoly) *)
+    ST_SplineSpanPoly :
+    STRUCT
+        C : ARRAY[0..5, 0..5] OF LREAL;  (* C[J, M]: basis J, power M, 27^M *)
+    END_STRUCT;
+    T_SplinePoly : ARRAY[5..31] OF ST_SplineSpanPoly;  (* per knot span *)
 
     (* the torque-rate roots per joint at the planner's samples, kept from one evaluation to the next *)
     T_SplineWarm : ARRAY[0..300] OF T_Joint3;

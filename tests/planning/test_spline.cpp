@@ -250,7 +250,7 @@ TEST(SplineProfile, PickPlaceTrajectoryFollowsTheSpline) {
 
 // The B-spline basis: partition of unity and its derivatives (sum 0), at random u.
 TEST(SplineProfile, PolynomialBasisEqualsTheRecursion) {
-  static iec::Array<iec::Array<iec::Array<iec::LREAL, 0, 5>, 0, 5>, 5, 31> poly;  // T_SplinePoly
+  static iec::Array<ST_SplineSpanPoly, 5, 31> poly;  // T_SplinePoly
   ASSERT_TRUE(F_SplinePolyFill(poly));
   double worst[4] = {0, 0, 0, 0};
   for (int k = 0; k <= 20000; ++k) {
