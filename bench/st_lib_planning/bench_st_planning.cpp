@@ -8,15 +8,18 @@
 //   BM_Plan_EvalAf                 one evaluation of an Af (241 samples, closed-form T)
 //   BM_Plan_Spline                 issue 12: one FB_SplineTimeScaling plan (path 1, 2000 N·m/s, all in one
 //                                  call; goal <= 5 ms of CPU, declared in run_all.py's GOALS)
+//   BM_Plan_SplineSliced10         the same plan with StepsPerCall = 10, as the planning task runs it:
+//                                  counters calls and longest_call_us (the longest call's CPU time)
 //   BM_Plan_SplineEval             one shape evaluation of that planner on all 301 samples, with the
 //                                  gradient and the Gauss-Newton matrix (a plan makes ~40 of them and
-//                                  ~60 on every 4th sample)
+//                                  ~70 on every 4th sample)
 //   BM_Plan_Budget100us            a 100 us busy wait on the CPU clock: the goal as a benchmark, so
 //                                  that run_all.py can check BM_Plan_TimeOptimal_Friction /
 //                                  BM_Plan_Budget100us <= 1 as a ratio in the same run
 // The thesis needed 2.5 ms per trajectory on a 2 GHz Core 2 Quad Q8200.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <ctime>
 
 #include "deltaplc_st.hpp"
@@ -24,6 +27,12 @@
 namespace {
 
 using namespace deltaplc_st;
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 FB_TimeOptimalPickPlace& planner(bool friction, bool fixed) {
   static FB_TimeOptimalPickPlace fb;  // large tables: static, not on the stack
@@ -139,6 +148,37 @@ void BM_Plan_Spline(benchmark::State& state) {
   state.counters["evaluations"] = fb.Evaluations;
 }
 
+// The same plan in the planning task's slices (StepsPerCall = 10): the longest call's CPU time and the
+// number of calls, as counters (a 10 ms planning cycle takes one call).
+void BM_Plan_SplineSliced10(benchmark::State& state) {
+  static FB_SplineTimeScaling fb;
+  fb.P1 = F_Vec3(0.2, 0.2, 0.75);
+  fb.P2 = F_Vec3(-0.2, -0.2, 0.75);
+  fb.Height = 0.025;
+  fb.Geo = F_DeltaGeometryThesis(1.0);
+  fb.Mass = F_DeltaMassRobot(9.81);
+  fb.Limits = F_PlanLimitsSpline(1.5);
+  fb.TorqueRateMax = 2000.0;
+  fb.StepsPerCall = 10;
+  double longest = 0.0;
+  int calls = 0;
+  for (auto _ : state) {
+    fb.Execute = false;
+    fb.body();
+    fb.Execute = true;
+    calls = 0;
+    do {
+      const double t0 = thread_cpu_seconds();
+      fb.body();
+      longest = std::max(longest, thread_cpu_seconds() - t0);
+      ++calls;
+    } while (!fb.Done && !fb.Error && calls < 1000);
+  }
+  if (!fb.Done) state.SkipWithError("planner did not finish");
+  state.counters["calls"] = calls;
+  state.counters["longest_call_us"] = longest * 1e6;
+}
+
 void BM_Plan_SplineEval(benchmark::State& state) {
   static ST_PlanPathTable tab;
   static ST_SplineBasisTable bt;
@@ -188,6 +228,7 @@ BENCHMARK(BM_Plan_FixedAf)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_PathTable)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_EvalAf)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_Spline)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Plan_SplineSliced10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Plan_SplineEval)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_Budget100us)->Unit(benchmark::kMicrosecond);
 
