@@ -10,7 +10,8 @@
    Method: T(S) is the largest required T over 301 samples of u
    (F_SplineObjectiveAt, closed form per sample).  Its p-norm mean is
    minimised over the 26 free coefficients by Levenberg-Marquardt steps on
-   the Gauss-Newton matrix of the p-norm (exact gradient; F_SplineLmStep),
+   the Gauss-Newton matrix of the p-norm (exact gradient; band + rank one,
+   F_SplineLmStep),
    for P = 20, 80, 320, 1280, 5120, 10000 in turn (continuation: a smooth
    stand-in that approaches the maximum; the first three on every 4th
    sample); the best shape by the exact maximum on all samples is kept.
@@ -19,10 +20,10 @@
 
    Background task use: each call does at most StepsPerCall steps (one
    step = one path node, the basis table, one evaluation of a shape with
-   its gradient and Gauss-Newton matrix and the step's Cholesky solve, the
-   final T or the peaks: at most ~0.4 ms); StepsPerCall <= 0 runs to the end
-   in one call.  Measured for path 1: StepsPerCall = 10 gives 14 calls of
-   <= 1.05 ms.
+   its gradient and Gauss-Newton matrix and the step's band solve, the
+   final T or the peaks: at most ~0.25 ms); StepsPerCall <= 0 runs to the end
+   in one call.  Measured for path 1 (BM_Plan_SplineSliced10): StepsPerCall
+   = 10 gives 15 calls of <= 0.6 ms.
 
    PLCopen conventions as FB_TimeOptimalPickPlace: the rising edge of
    Execute latches the inputs and starts; Busy while working; then Done or
