@@ -124,8 +124,9 @@ void BM_Plan_EvalAf(benchmark::State& state) {
   }
 }
 
-void BM_Plan_Spline(benchmark::State& state) {
-  static FB_SplineTimeScaling fb;  // large tables: static, not on the stack
+// The spline planner on path 1 at 2000 N·m/s, StepsPerCall as given (one static instance: large tables).
+FB_SplineTimeScaling& spline_planner(int steps_per_call) {
+  static FB_SplineTimeScaling fb;
   fb.P1 = F_Vec3(0.2, 0.2, 0.75);
   fb.P2 = F_Vec3(-0.2, -0.2, 0.75);
   fb.Height = 0.025;
@@ -133,7 +134,12 @@ void BM_Plan_Spline(benchmark::State& state) {
   fb.Mass = F_DeltaMassRobot(9.81);
   fb.Limits = F_PlanLimitsSpline(1.5);
   fb.TorqueRateMax = 2000.0;
-  fb.StepsPerCall = 0;
+  fb.StepsPerCall = static_cast<iec::INT>(steps_per_call);
+  return fb;
+}
+
+void BM_Plan_Spline(benchmark::State& state) {
+  FB_SplineTimeScaling& fb = spline_planner(0);
   double sum = 0.0;
   for (auto _ : state) {
     fb.Execute = false;
@@ -151,15 +157,7 @@ void BM_Plan_Spline(benchmark::State& state) {
 // The same plan in the planning task's slices (StepsPerCall = 10): the longest call's CPU time and the
 // number of calls, as counters (a 10 ms planning cycle takes one call).
 void BM_Plan_SplineSliced10(benchmark::State& state) {
-  static FB_SplineTimeScaling fb;
-  fb.P1 = F_Vec3(0.2, 0.2, 0.75);
-  fb.P2 = F_Vec3(-0.2, -0.2, 0.75);
-  fb.Height = 0.025;
-  fb.Geo = F_DeltaGeometryThesis(1.0);
-  fb.Mass = F_DeltaMassRobot(9.81);
-  fb.Limits = F_PlanLimitsSpline(1.5);
-  fb.TorqueRateMax = 2000.0;
-  fb.StepsPerCall = 10;
+  FB_SplineTimeScaling& fb = spline_planner(10);
   double longest = 0.0;
   int calls = 0;
   for (auto _ : state) {
