@@ -187,15 +187,16 @@ def check_masterloss(d):
     sim = load(os.path.join(d, "sim.json"))
     frames = capture(os.path.join(d, "candump.log"))
     syncs = [f[0] for f in frames if f[1] == 0x080]
-    # One detection per silence longer than the 200 ms SYNC timeout: the kill's, and any stall of the
-    # runtime before it (a VM whose CPU is stolen can hold the real-time task that long). A gap within
-    # 50 ms of the timeout may go either way (the drive dates a SYNC when it reads it).
+    # The kill's silence is detected, and no SYNC loss without a silence: at most one more detection per
+    # gap over 150 ms before the kill (a VM whose CPU is stolen can hold the real-time task that long).
+    # Such a stall need not be detected: the whole user-mode kernel stalls with it, and whether the
+    # simulator or the runtime runs first when it resumes decides whether the drive saw the silence.
     gaps = [b - a for a, b in zip(syncs, syncs[1:])]
-    lo, hi = 1 + sum(g > 0.25 for g in gaps), 1 + sum(g > 0.15 for g in gaps)
+    lo, hi = 1, 1 + sum(g > 0.15 for g in gaps)
     if sim:
         got = [n["sync_timeouts"] for n in sim["nodes"]]
         check(sim["syncs"] > 100 and all(lo <= n <= hi for n in got) and all(n["nmt"] == "operational" for n in sim["nodes"]),
-              f"every drive detected the SYNC loss once per silence over 200 ms ({got}, {lo}..{hi} expected; {sim['syncs']} SYNCs, "
+              f"every drive detected the SYNC loss, none without a silence ({got}, {lo}..{hi} expected; {sim['syncs']} SYNCs, "
               f"longest gap before the kill {max(gaps, default=0):.3f} s)")
     emcy = {f[1]: f[0] for f in frames if f[1] in (0x081, 0x082, 0x083) and f[4].upper().startswith("008111")}
     check(bool(syncs) and sorted(emcy) == [0x081, 0x082, 0x083], f"EMCY 0x8100 (error register 0x11) from all three drives ({sorted(hex(i) for i in emcy)})")
