@@ -16,18 +16,25 @@
 
 namespace deltaplc::runtime::detail {
 
-constexpr std::size_t kValueWords = 32;               // word 0: bits, or the STRING length
+constexpr std::size_t kValueWords = 32;               // word 0: bits, or the STRING/WSTRING length
 constexpr std::size_t kMaxStringValue = (kValueWords - 1) * 8;  // 248 characters
+constexpr std::size_t kMaxWStringValue = kMaxStringValue / 2;   // 124 UTF-16 code units
 constexpr std::uint32_t kNoVariable = 0xFFFFFFFFu;
 
 struct Encoded {
   std::uint64_t w[kValueWords] = {};
 };
 
+// Characters of an encoded STRING/WSTRING (word 0, bounded by what the words hold).
+inline std::size_t encoded_length(iec::TypeCode code, std::uint64_t word0) noexcept {
+  const std::size_t max = code == iec::TypeCode::WSTRING ? kMaxWStringValue : kMaxStringValue;
+  return word0 < max ? static_cast<std::size_t>(word0) : max;
+}
+
 inline std::size_t words_used(const Variable& v, std::uint64_t word0) noexcept {
-  if (v.code != iec::TypeCode::STRING) return 1;
-  const std::size_t n = word0 < kMaxStringValue ? static_cast<std::size_t>(word0) : kMaxStringValue;
-  return 1 + (n + 7) / 8;
+  if (v.code == iec::TypeCode::STRING) return 1 + (encoded_length(v.code, word0) + 7) / 8;
+  if (v.code == iec::TypeCode::WSTRING) return 1 + (2 * encoded_length(v.code, word0) + 7) / 8;
+  return 1;
 }
 
 inline Encoded encode(const Value& value) {
@@ -36,6 +43,10 @@ inline Encoded encode(const Value& value) {
     const std::size_t n = value.text().size() < kMaxStringValue ? value.text().size() : kMaxStringValue;
     e.w[0] = n;
     std::memcpy(&e.w[1], value.text().data(), n);
+  } else if (value.code() == iec::TypeCode::WSTRING) {
+    const std::size_t n = encoded_length(iec::TypeCode::WSTRING, value.wtext().size());
+    e.w[0] = n;
+    std::memcpy(&e.w[1], value.wtext().data(), 2 * n);
   } else {
     e.w[0] = value.bits();
   }
@@ -49,6 +60,11 @@ inline void apply_encoded(const Variable& v, const std::uint64_t* w) noexcept {
       std::size_t n = w[0] < kMaxStringValue ? static_cast<std::size_t>(w[0]) : kMaxStringValue;
       if (n > v.capacity) n = v.capacity;
       string_assign(v.addr, v.capacity, reinterpret_cast<const char*>(w + 1), n);
+      break;
+    }
+    case iec::TypeCode::WSTRING: {
+      const std::size_t n = encoded_length(v.code, w[0]);
+      wstring_assign(v.addr, v.capacity, w + 1, n < v.capacity ? n : v.capacity);
       break;
     }
     case iec::TypeCode::BOOL: *static_cast<bool*>(v.addr) = w[0] != 0; break;

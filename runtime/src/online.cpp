@@ -1,5 +1,7 @@
 #include "deltaplc/runtime/online.hpp"
 
+#include <cstring>
+
 #include "forcing.hpp"
 
 namespace deltaplc::runtime {
@@ -23,6 +25,9 @@ void check_value(const Variable& v, const Value& value) {
       throw BadValue(v.name + ": online writes and forces of STRINGs are limited to " +
                      std::to_string(detail::kMaxStringValue) + " characters");
   }
+  if (v.code == iec::TypeCode::WSTRING && value.wtext().size() > detail::kMaxWStringValue)
+    throw BadValue(v.name + ": online writes and forces of WSTRINGs are limited to " +
+                   std::to_string(detail::kMaxWStringValue) + " characters");
 }
 }  // namespace
 
@@ -86,11 +91,17 @@ std::vector<OnlineAccess::Forced> OnlineAccess::forced() const {
     const Variable& v = vars_[var];
     detail::Encoded e;
     forces_.slot_value(i, e);
-    Value val = v.code == iec::TypeCode::STRING
-                    ? Value::from_string(std::string(reinterpret_cast<const char*>(&e.w[1]),
-                                                     static_cast<std::size_t>(e.w[0])))
-                    : v.enumeration ? Value::from_enum(v.enumeration, v.code, e.w[0])
-                                    : Value::from_bits(v.code, e.w[0]);
+    Value val;
+    if (v.code == iec::TypeCode::STRING) {
+      val = Value::from_string(std::string(reinterpret_cast<const char*>(&e.w[1]),
+                                           detail::encoded_length(v.code, e.w[0])));
+    } else if (v.code == iec::TypeCode::WSTRING) {
+      std::u16string w(detail::encoded_length(v.code, e.w[0]), u'\0');
+      std::memcpy(&w[0], &e.w[1], 2 * w.size());
+      val = Value::from_wstring(std::move(w));
+    } else {
+      val = v.enumeration ? Value::from_enum(v.enumeration, v.code, e.w[0]) : Value::from_bits(v.code, e.w[0]);
+    }
     out.push_back({v.name, std::move(val)});
   }
   return out;

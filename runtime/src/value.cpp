@@ -32,11 +32,18 @@ std::size_t storage_size(TypeCode c) noexcept {
     case TypeCode::ULINT:
     case TypeCode::LWORD:
     case TypeCode::LREAL:
-    case TypeCode::TIME: return 8;
-    case TypeCode::STRING: return 0;
+    case TypeCode::TIME:
+    case TypeCode::DATE:
+    case TypeCode::TOD:
+    case TypeCode::DT: return 8;
+    case TypeCode::STRING:
+    case TypeCode::WSTRING: return 0;
   }
   return 0;
 }
+
+bool is_string(TypeCode c) noexcept { return c == TypeCode::STRING || c == TypeCode::WSTRING; }
+bool is_known(TypeCode c) noexcept { return static_cast<unsigned>(c) <= static_cast<unsigned>(iec::kLastTypeCode); }
 
 bool is_signed_int(TypeCode c) noexcept {
   return c == TypeCode::SINT || c == TypeCode::INT || c == TypeCode::DINT || c == TypeCode::LINT;
@@ -61,7 +68,14 @@ Value Value::from_bits(TypeCode code, std::uint64_t bits) {
   const std::size_t n = storage_size(code);
   if (code == TypeCode::BOOL) bits = bits ? 1 : 0;
   else if (n > 0 && n < 8) bits &= (std::uint64_t{1} << (8 * n)) - 1;
-  v.bits_ = code == TypeCode::STRING ? 0 : bits;
+  v.bits_ = is_string(code) ? 0 : bits;
+  return v;
+}
+
+Value Value::from_wstring(std::u16string text) {
+  Value v;
+  v.code_ = TypeCode::WSTRING;
+  v.wtext_ = std::move(text);
   return v;
 }
 
@@ -125,7 +139,11 @@ std::string Value::to_string() const {
     case TypeCode::REAL: return iec::to_display(static_cast<float>(as_real()));
     case TypeCode::LREAL: return iec::to_display(as_real());
     case TypeCode::TIME: return iec::to_display(as_time());
+    case TypeCode::DATE: return iec::to_display(iec::DATE{as_ns()});
+    case TypeCode::TOD: return iec::to_display(iec::TOD{as_ns()});
+    case TypeCode::DT: return iec::to_display(iec::DT{as_ns()});
     case TypeCode::STRING: return iec::quote_iec(text_.data(), text_.size());
+    case TypeCode::WSTRING: return iec::quote_iec_wide(wtext_.data(), wtext_.size());
     default: return iec::to_display(static_cast<iec::ULINT>(as_uint()));
   }
 }
@@ -157,7 +175,11 @@ std::string_view strip_type_prefix(std::string_view s, TypeCode code, std::strin
   const std::string_view head = s.substr(0, hash);
   if (head.empty() || std::isdigit(static_cast<unsigned char>(head[0])) || head[0] == '-' || head[0] == '+') return s;
   if (code == TypeCode::TIME && (iequal(head, "T") || iequal(head, "TIME") || iequal(head, "LTIME"))) return s;
-  if (code == TypeCode::STRING) return s;
+  if ((code == TypeCode::DATE && (iequal(head, "D") || iequal(head, "DATE"))) ||
+      (code == TypeCode::TOD && (iequal(head, "TOD") || iequal(head, "TIME_OF_DAY"))) ||
+      (code == TypeCode::DT && (iequal(head, "DT") || iequal(head, "DATE_AND_TIME"))))
+    return s.substr(hash + 1);
+  if (is_string(code)) return s;
   if (!iequal(head, iec::type_name(code)))
     bad(original, code, "the literal is typed " + std::string(head) + "#, the variable is " + iec::type_name(code));
   return s.substr(hash + 1);
@@ -364,6 +386,95 @@ Value parse_time(std::string_view s, std::string_view original) {
   return Value::from_bits(code, static_cast<std::uint64_t>(static_cast<std::int64_t>(v)));
 }
 
+// DATE, TOD, DT: the support library's parser (the one stc's lexer reads literals with); the whole
+// text must be the literal.
+Value parse_date(TypeCode code, std::string_view s, std::string_view original) {
+  const char kind = code == TypeCode::DATE ? 'D' : code == TypeCode::TOD ? 'T' : 'X';
+  const iec::DateText r = iec::parse_date_text(kind, s.data(), s.size());
+  if (r.error == iec::DateTextError::Day)
+    bad(original, code, "the day must be 1.." + std::to_string(r.days_in_month) + " in " + std::to_string(r.year) +
+                            "-" + (r.month < 10 ? "0" : "") + std::to_string(r.month));
+  if (r.error == iec::DateTextError::Range) throw BadValue(std::string(original) + " is out of range for " +
+                                                           iec::type_name(code) + " (" + iec::date_text_error(r.error) + ")");
+  if (r.error != iec::DateTextError::None) bad(original, code, iec::date_text_error(r.error));
+  if (r.used != s.size()) bad(original, code, "unexpected '" + std::string(s.substr(r.used)) + "'");
+  return Value::from_bits(code, static_cast<std::uint64_t>(r.ns));
+}
+
+int hex_digit(char h) {
+  if (h >= '0' && h <= '9') return h - '0';
+  h = static_cast<char>(std::toupper(static_cast<unsigned char>(h)));
+  if (h >= 'A' && h <= 'F') return h - 'A' + 10;
+  return -1;
+}
+// The character of a one-letter escape ($N, $L, $R, $T, $P, $$, and the literal's own quote); -1 if none.
+int letter_escape(char e, char quote) {
+  if (e == quote) return quote;
+  switch (std::toupper(static_cast<unsigned char>(e))) {
+    case '$': return '$';
+    case 'L':
+    case 'N': return '\n';
+    case 'R': return '\r';
+    case 'T': return '\t';
+    case 'P': return '\f';
+    default: return -1;
+  }
+}
+
+// WSTRING: "…" with $-escapes ($hhhh: one UTF-16 code unit), or unquoted; characters are UTF-8.
+Value parse_wstring(std::uint32_t capacity, std::string_view s, std::string_view original) {
+  const TypeCode code = TypeCode::WSTRING;
+  const bool quoted = s.size() >= 2 && s.front() == '"' && s.back() == '"';
+  const std::size_t end = quoted ? s.size() - 1 : s.size();
+  std::u16string out;
+  for (std::size_t i = quoted ? 1 : 0; i < end;) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (quoted && c == '"') bad(original, code, "a double quote inside a quoted WSTRING must be written $\"");
+    if (quoted && c == '$') {
+      if (i + 1 >= end) bad(original, code, "'$' at the end of the string");
+      const char e = s[i + 1];
+      const int l = letter_escape(e, '"');
+      if (l >= 0) {
+        out += static_cast<char16_t>(l);
+        i += 2;
+        continue;
+      }
+      int v = 0;
+      for (std::size_t k = 1; k <= 4; ++k) {
+        const int h = i + k < end ? hex_digit(s[i + k]) : -1;
+        if (h < 0) bad(original, code, "unknown escape '$" + std::string(1, e) + "' (a code unit is $ and four hex digits)");
+        v = v * 16 + h;
+      }
+      out += static_cast<char16_t>(v);
+      i += 5;
+      continue;
+    }
+    // one UTF-8 sequence -> a code point -> one or two UTF-16 code units
+    const int extra = c < 0x80 ? 0 : (c & 0xE0) == 0xC0 ? 1 : (c & 0xF0) == 0xE0 ? 2 : (c & 0xF8) == 0xF0 ? 3 : -1;
+    std::uint32_t cp = extra == 0 ? c : extra == 1 ? (c & 0x1Fu) : extra == 2 ? (c & 0x0Fu) : (c & 0x07u);
+    bool ok = extra >= 0 && i + static_cast<std::size_t>(extra) < end + (extra ? 0 : 1);
+    for (int k = 1; ok && k <= extra; ++k) {
+      const unsigned char b = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+      ok = (b & 0xC0) == 0x80;
+      cp = (cp << 6) | (b & 0x3Fu);
+    }
+    static const std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    ok = ok && cp >= kMin[extra < 0 ? 0 : extra] && cp <= 0x10FFFF && !(cp >= 0xD800 && cp <= 0xDFFF);
+    if (!ok) bad(original, code, "byte " + std::to_string(i) + " is not valid UTF-8");
+    if (cp >= 0x10000) {
+      out += static_cast<char16_t>(0xD800 + ((cp - 0x10000) >> 10));
+      out += static_cast<char16_t>(0xDC00 + ((cp - 0x10000) & 0x3FF));
+    } else {
+      out += static_cast<char16_t>(cp);
+    }
+    i += 1 + static_cast<std::size_t>(extra);
+  }
+  if (out.size() > capacity)
+    throw BadValue("'" + std::string(original) + "' has " + std::to_string(out.size()) +
+                   " characters, more than the capacity " + std::to_string(capacity));
+  return Value::from_wstring(std::move(out));
+}
+
 Value parse_string(std::uint32_t capacity, std::string_view s, std::string_view original) {
   std::string out;
   if (s.size() >= 2 && s.front() == '\'' && s.back() == '\'') {
@@ -376,27 +487,15 @@ Value parse_string(std::uint32_t capacity, std::string_view s, std::string_view 
       }
       if (i + 2 >= s.size()) bad(original, TypeCode::STRING, "'$' at the end of the string");
       const char e = s[++i];
-      switch (std::toupper(static_cast<unsigned char>(e))) {
-        case '$': out += '$'; break;
-        case '\'': out += '\''; break;
-        case 'L':
-        case 'N': out += '\n'; break;
-        case 'R': out += '\r'; break;
-        case 'T': out += '\t'; break;
-        case 'P': out += '\f'; break;
-        default: {
-          auto hex = [](char h) -> int {
-            if (h >= '0' && h <= '9') return h - '0';
-            h = static_cast<char>(std::toupper(static_cast<unsigned char>(h)));
-            if (h >= 'A' && h <= 'F') return h - 'A' + 10;
-            return -1;
-          };
-          if (i + 2 >= s.size() || hex(e) < 0 || hex(s[i + 1]) < 0)
-            bad(original, TypeCode::STRING, "unknown escape '$" + std::string(1, e) + "'");
-          out += static_cast<char>(hex(e) * 16 + hex(s[i + 1]));
-          ++i;
-        }
+      const int l = letter_escape(e, '\'');
+      if (l >= 0) {
+        out += static_cast<char>(l);
+        continue;
       }
+      if (i + 2 >= s.size() || hex_digit(e) < 0 || hex_digit(s[i + 1]) < 0)
+        bad(original, TypeCode::STRING, "unknown escape '$" + std::string(1, e) + "'");
+      out += static_cast<char>(hex_digit(e) * 16 + hex_digit(s[i + 1]));
+      ++i;
     }
   } else {
     out = std::string(s);
@@ -411,6 +510,9 @@ Value parse_string(std::uint32_t capacity, std::string_view s, std::string_view 
 
 Value parse_value(TypeCode code, std::uint32_t capacity, std::string_view text) {
   if (code == TypeCode::STRING) return parse_string(capacity, text, text);  // blanks are characters
+  if (code == TypeCode::WSTRING) return parse_wstring(capacity, text, text);
+  if (!is_known(code)) throw BadValue(std::string("type code ") + std::to_string(static_cast<unsigned>(code)) +
+                                      " is not known to this runtime");
   const std::string_view s = strip_type_prefix(trim(text), code, text);
   if (s.empty()) bad(text, code, "empty value");
   switch (code) {
@@ -421,6 +523,9 @@ Value parse_value(TypeCode code, std::uint32_t capacity, std::string_view text) 
     case TypeCode::REAL:
     case TypeCode::LREAL: return parse_real(code, s, text);
     case TypeCode::TIME: return parse_time(s, text);
+    case TypeCode::DATE:
+    case TypeCode::TOD:
+    case TypeCode::DT: return parse_date(code, s, text);
     default: return parse_int(code, s, text);
   }
 }

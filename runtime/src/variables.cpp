@@ -20,12 +20,19 @@ std::string normalise_name(std::string_view name) {
 
 // ----------------------------------------------------------------------------- Variable
 std::size_t Variable::size() const noexcept {
-  return code == iec::TypeCode::STRING ? sizeof(std::size_t) + capacity + 1 : storage_size(code);
+  if (code == iec::TypeCode::STRING) return sizeof(std::size_t) + capacity + 1;
+  if (code == iec::TypeCode::WSTRING) return sizeof(std::size_t) + 2 * (std::size_t{capacity} + 1);
+  return storage_size(code);
 }
 
 Value Variable::load() const {
   if (code == iec::TypeCode::STRING)
     return Value::from_string(std::string(detail::string_chars(addr), detail::string_length(addr, capacity)));
+  if (code == iec::TypeCode::WSTRING) {
+    std::u16string w(detail::string_length(addr, capacity), u'\0');
+    std::memcpy(&w[0], detail::wstring_bytes(addr), 2 * w.size());
+    return Value::from_wstring(std::move(w));
+  }
   std::uint64_t bits = 0;
   std::memcpy(&bits, addr, storage_size(code));
   return enumeration ? Value::from_enum(enumeration, code, bits) : Value::from_bits(code, bits);
@@ -42,6 +49,9 @@ void Variable::check(const Value& v) const {
   if (code == iec::TypeCode::STRING && v.text().size() > capacity)
     throw BadValue(name + ": " + std::to_string(v.text().size()) + " characters exceed its capacity " +
                    std::to_string(capacity));
+  if (code == iec::TypeCode::WSTRING && v.wtext().size() > capacity)
+    throw BadValue(name + ": " + std::to_string(v.wtext().size()) + " characters exceed its capacity " +
+                   std::to_string(capacity));
   if (enumeration && !Value::from_enum(enumeration, code, v.bits()).enumerator())
     throw BadValue(name + ": " + v.to_string() + " is not a value of " + describe_enumeration(*enumeration));
 }
@@ -50,6 +60,10 @@ void Variable::store(const Value& v) const {
   check(v);
   if (code == iec::TypeCode::STRING) {
     detail::string_assign(addr, capacity, v.text().data(), v.text().size());
+    return;
+  }
+  if (code == iec::TypeCode::WSTRING) {
+    detail::wstring_assign(addr, capacity, v.wtext().data(), v.wtext().size());
     return;
   }
   if (code == iec::TypeCode::BOOL) {
@@ -95,6 +109,11 @@ void VariableTableBuilder::leave() {
 }
 
 void VariableTableBuilder::var(const stc::VarRef& r) {
+  // A code from a newer stc (appended after this runtime's last): left out, never misread.
+  if (!is_known(r.code)) {
+    ++unknown_;
+    return;
+  }
   std::string name = prefix_;
   if (r.name != nullptr && *r.name != '\0') {
     if (!name.empty()) name += '.';
@@ -109,7 +128,7 @@ namespace {
 
 bool fits(iec::TypeCode code, const IoAddress& a) {
   if (a.size == IoSize::Bit) return code == iec::TypeCode::BOOL;
-  if (code == iec::TypeCode::BOOL || code == iec::TypeCode::STRING) return false;
+  if (code == iec::TypeCode::BOOL || is_string(code)) return false;
   return storage_size(code) == a.byte_count();
 }
 
@@ -142,7 +161,7 @@ VariableTable::VariableTable(std::vector<Variable> vars) : vars_(std::move(vars)
       const char* need = a.size == IoSize::Bit ? "BOOL" : a.byte_count() == 1 ? "a 1-byte type (SINT, USINT, BYTE)"
                          : a.byte_count() == 2 ? "a 2-byte type (INT, UINT, WORD)"
                          : a.byte_count() == 4 ? "a 4-byte type (DINT, UDINT, DWORD, REAL)"
-                                               : "an 8-byte type (LINT, ULINT, LWORD, LREAL, TIME)";
+                                               : "an 8-byte type (LINT, ULINT, LWORD, LREAL, TIME, DATE, TOD, DT)";
       throw std::invalid_argument(v.name + " AT " + a.to_string() + ": a " + v.iec_type + " does not fit, the address needs " + need);
     }
     v.address = a;

@@ -2,6 +2,8 @@
 
 #include "common/utf8.hpp"
 
+#include <stc/iec_date.hpp>
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -567,101 +569,20 @@ bool parse_duration(const std::string& body_in, int64_t& ns) {
   return true;
 }
 
-namespace {
-// Digits (with '_' separators, as the standard's `integer`) from `i`; -1 when there are none.
-int64_t scan_uint(const std::string& s, std::size_t& i, int& ndigits) {
-  int64_t v = 0;
-  ndigits = 0;
-  while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || (s[i] == '_' && ndigits))) {
-    if (s[i] != '_') {
-      if (v < 100000000) v = v * 10 + (s[i] - '0');
-      ++ndigits;
-    }
-    ++i;
-  }
-  return ndigits ? v : -1;
-}
-
-int64_t days_from_civil(int64_t y, int64_t m, int64_t d) {
-  y -= m <= 2;
-  const int64_t era = (y >= 0 ? y : y - 399) / 400;
-  const int64_t yoe = y - era * 400;
-  const int64_t doy = (153 * (m > 2 ? m - 3 : m + 9) + 2) / 5 + d - 1;
-  return era * 146097 + yoe * 365 + yoe / 4 - yoe / 100 + doy - 719468;
-}
-}  // namespace
-
+// The parser is the support library's (deltaplc-runtime reads typed values with the same one).
 std::size_t parse_date_literal(char kind, const std::string& s, std::size_t at, int64_t& ns, std::string& why) {
-  std::size_t i = at;
-  int nd = 0;
-  __int128 total = 0;
-  auto sep = [&](char c) {
-    if (i < s.size() && s[i] == c) {
-      ++i;
-      return true;
-    }
-    return false;
-  };
-  if (kind == 'D' || kind == 'X') {
-    int64_t y = scan_uint(s, i, nd);
-    int64_t m = sep('-') ? scan_uint(s, i, nd) : -1;
-    int64_t d = m >= 0 && sep('-') ? scan_uint(s, i, nd) : -1;
-    if (y < 0 || m < 0 || d < 0) {
-      why = "expected YYYY-MM-DD";
-      return i - at;
-    }
-    static const int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-    bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
-    if (m < 1 || m > 12) {
-      why = "the month must be 1..12";
-      return i - at;
-    }
-    int64_t dim = kDays[m - 1] + (m == 2 && leap ? 1 : 0);
-    if (d < 1 || d > dim) {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "the day must be 1..%d in %04d-%02d", static_cast<int>(dim), static_cast<int>(y),
-                    static_cast<int>(m));
-      why = buf;
-      return i - at;
-    }
-    total = static_cast<__int128>(days_from_civil(y, m, d)) * 86400000000000LL;
-    if (kind == 'X' && !sep('-')) {
-      why = "expected YYYY-MM-DD-hh:mm:ss";
-      return i - at;
-    }
+  const iec::DateText r = iec::parse_date_text(kind, s.data() + at, at <= s.size() ? s.size() - at : 0);
+  if (r.error == iec::DateTextError::Day) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "the day must be 1..%u in %04lld-%02u", r.days_in_month,
+                  static_cast<long long>(r.year), r.month);
+    why = buf;
+  } else if (r.error != iec::DateTextError::None) {
+    why = iec::date_text_error(r.error);
+  } else {
+    ns = r.ns;
   }
-  if (kind == 'T' || kind == 'X') {
-    int64_t h = scan_uint(s, i, nd);
-    int64_t mi = h >= 0 && sep(':') ? scan_uint(s, i, nd) : -1;
-    int64_t sec = mi >= 0 && sep(':') ? scan_uint(s, i, nd) : -1;
-    if (h < 0 || mi < 0 || sec < 0) {
-      why = "expected hh:mm:ss (seconds may have a fraction)";
-      return i - at;
-    }
-    int64_t frac_ns = 0;
-    if (i + 1 < s.size() && s[i] == '.' && std::isdigit(static_cast<unsigned char>(s[i + 1]))) {
-      ++i;
-      int64_t scale = 100000000;
-      while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '_')) {
-        if (s[i] != '_') {
-          frac_ns += (s[i] - '0') * scale;
-          scale /= 10;
-        }
-        ++i;
-      }
-    }
-    if (h > 23) why = "the hour must be 0..23";
-    else if (mi > 59) why = "the minute must be 0..59";
-    else if (sec > 59) why = "the second must be 0..59";
-    if (!why.empty()) return i - at;
-    total += ((h * 60 + mi) * 60 + sec) * static_cast<__int128>(1000000000) + frac_ns;
-  }
-  if (total > INT64_MAX || total < INT64_MIN) {
-    why = "outside the years 1678..2262 that stc represents";
-    return i - at;
-  }
-  ns = static_cast<int64_t>(total);
-  return i - at;
+  return r.used;
 }
 
 std::vector<Token> lex(const SourceManager& sm, uint32_t file, Diagnostics& diags,

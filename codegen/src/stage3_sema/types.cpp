@@ -29,15 +29,9 @@ TypeTable::TypeTable() {
   add("REAL", TypeKind::Real, 32, true, "iec::REAL");
   lreal_ = add("LREAL", TypeKind::Real, 64, true, "iec::LREAL");
   time_ = add("TIME", TypeKind::Time, 64, true, "iec::TIME");
-  // Not in the runtime's variable table (no iec::TypeCode): the online tools cannot show them yet.
-  auto add_date = [&](const char* name, TypeKind k, const char* cpp) {
-    Type* t = add(name, k, 64, false, cpp);
-    t->type_code = nullptr;
-    return t;
-  };
-  date_ = add_date("DATE", TypeKind::Date, "iec::DATE");
-  tod_ = add_date("TOD", TypeKind::Tod, "iec::TOD");
-  dt_ = add_date("DT", TypeKind::Dt, "iec::DT");
+  date_ = add("DATE", TypeKind::Date, 64, false, "iec::DATE");
+  tod_ = add("TOD", TypeKind::Tod, 64, false, "iec::TOD");
+  dt_ = add("DT", TypeKind::Dt, 64, false, "iec::DT");
   elementary_["TIME_OF_DAY"] = tod_;
   elementary_["DATE_AND_TIME"] = dt_;
   string_ = string_of(80);
@@ -82,7 +76,6 @@ const Type* TypeTable::string_of(int64_t length) {
   return t;
 }
 
-// Not in the runtime's variable table (no iec::TypeCode), like DATE.
 const Type* TypeTable::wstring_of(int64_t length) {
   auto it = wstrings_.find(length);
   if (it != wstrings_.end()) return it->second;
@@ -91,6 +84,7 @@ const Type* TypeTable::wstring_of(int64_t length) {
   t->wide = true;
   t->name = length == 80 ? "WSTRING" : "WSTRING[" + std::to_string(length) + "]";
   t->cpp = "iec::WString<" + std::to_string(length) + ">";
+  t->type_code = "WSTRING";
   wstrings_[length] = t;
   return t;
 }

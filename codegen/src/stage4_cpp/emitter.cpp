@@ -1151,7 +1151,6 @@ class Emitter {
   // ------------------------------------------------------------ variable tables
   void describe_value(const std::string& name_expr, const std::string& ref, const Type* t, const std::string& located) {
     const Type* vt = value_type(t);
-    if (vt->is_elementary() && !vt->type_code) return;  // DATE, TOD, DT: not in the table (no iec::TypeCode)
     if (vt->is_elementary() || vt->kind == TypeKind::Enum) {
       std::string code = vt->kind == TypeKind::Enum ? std::string(value_type(vt->base)->type_code) : vt->type_code;
       std::string cap = vt->kind == TypeKind::String ? std::to_string(vt->length) : "0";

@@ -13,7 +13,9 @@
 // Everything wraps modulo 2^64 ns like TIME; no operation is undefined for any input.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include "iec_types.hpp"
@@ -102,5 +104,130 @@ constexpr DT CONCAT_DATE_TOD(DATE d, TOD t) noexcept {
   return DT{detail::wrap64(detail::u64(dt_date(DT{d.ns}).ns) + detail::u64(detail::floor_mod(t.ns, detail::kNsPerDay)))};
 }
 constexpr TOD dt_tod(DT v) noexcept { return TOD{detail::floor_mod(v.ns, detail::kNsPerDay)}; }
+
+// --- Text -> DATE / TOD / DT ----------------------------------------------------------------------
+// The one parser of the literal bodies (after D#, TOD#, DT#): stc's lexer reads literals with it and
+// deltaplc-runtime the values users type. kind 'D' "2024-01-31", 'T' "12:30:15.25" (the seconds may
+// have a fraction, digits may be separated by '_'), 'X' "2024-01-31-12:30:15". Parses from p[0] and
+// stops at the first byte that does not belong to the literal (`used`); `error` says what is wrong.
+enum class DateTextError : std::uint8_t {
+  None, ExpectedDate, Month, Day, ExpectedDateTime, ExpectedTime, Hour, Minute, Second, Range
+};
+struct DateText {
+  std::size_t used = 0;  // bytes that belong to the literal
+  DateTextError error = DateTextError::None;
+  std::int64_t ns = 0;   // the value when error == None
+  std::int64_t year = 0;            // for the message of DateTextError::Day
+  unsigned month = 0, days_in_month = 0;
+};
+
+namespace detail {
+// Digits with '_' separators (as the standard's `integer`); -1 when there are none. Saturates near 1e9.
+constexpr std::int64_t scan_date_uint(const char* p, std::size_t n, std::size_t& i) noexcept {
+  std::int64_t v = 0;
+  int digits = 0;
+  while (i < n && ((p[i] >= '0' && p[i] <= '9') || (p[i] == '_' && digits))) {
+    if (p[i] != '_') {
+      if (v < 100000000) v = v * 10 + (p[i] - '0');
+      ++digits;
+    }
+    ++i;
+  }
+  return digits ? v : -1;
+}
+// days * one day + ns_of_day without overflow; false when outside int64 ns.
+constexpr bool day_ns(std::int64_t days, std::int64_t ns_of_day, std::int64_t& out) noexcept {
+  constexpr std::int64_t maxd = std::numeric_limits<std::int64_t>::max() / kNsPerDay;
+  if (days > maxd || days < -maxd - 1) return false;
+  if (days >= 0) {
+    const std::int64_t base = days * kNsPerDay;
+    if (base > std::numeric_limits<std::int64_t>::max() - ns_of_day) return false;
+    out = base + ns_of_day;
+    return true;
+  }
+  const std::int64_t base = (days + 1) * kNsPerDay, rest = ns_of_day - kNsPerDay;  // rest in [-1 day, 0)
+  if (base < std::numeric_limits<std::int64_t>::min() - rest) return false;
+  out = base + rest;
+  return true;
+}
+}  // namespace detail
+
+constexpr DateText parse_date_text(char kind, const char* p, std::size_t n) noexcept {
+  DateText r;
+  std::size_t i = 0;
+  auto sep = [&](char c) {
+    if (i < n && p[i] == c) {
+      ++i;
+      return true;
+    }
+    return false;
+  };
+  auto fail = [&](DateTextError e) {
+    r.error = e;
+    r.used = i;
+    return r;
+  };
+  std::int64_t days = 0, ns_of_day = 0;
+  if (kind == 'D' || kind == 'X') {
+    const std::int64_t y = detail::scan_date_uint(p, n, i);
+    const std::int64_t m = sep('-') ? detail::scan_date_uint(p, n, i) : -1;
+    const std::int64_t d = m >= 0 && sep('-') ? detail::scan_date_uint(p, n, i) : -1;
+    if (y < 0 || m < 0 || d < 0) return fail(DateTextError::ExpectedDate);
+    if (m < 1 || m > 12) return fail(DateTextError::Month);
+    constexpr unsigned kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+    const unsigned dim = kDays[m - 1] + (m == 2 && leap ? 1u : 0u);
+    if (d < 1 || d > static_cast<std::int64_t>(dim)) {
+      r.year = y;
+      r.month = static_cast<unsigned>(m);
+      r.days_in_month = dim;
+      return fail(DateTextError::Day);
+    }
+    days = detail::days_from_civil(y, static_cast<unsigned>(m), static_cast<unsigned>(d));
+    if (kind == 'X' && !sep('-')) return fail(DateTextError::ExpectedDateTime);
+  }
+  if (kind == 'T' || kind == 'X') {
+    const std::int64_t h = detail::scan_date_uint(p, n, i);
+    const std::int64_t mi = h >= 0 && sep(':') ? detail::scan_date_uint(p, n, i) : -1;
+    const std::int64_t sec = mi >= 0 && sep(':') ? detail::scan_date_uint(p, n, i) : -1;
+    if (h < 0 || mi < 0 || sec < 0) return fail(DateTextError::ExpectedTime);
+    std::int64_t frac_ns = 0;
+    if (i + 1 < n && p[i] == '.' && p[i + 1] >= '0' && p[i + 1] <= '9') {
+      ++i;
+      std::int64_t scale = 100000000;
+      while (i < n && ((p[i] >= '0' && p[i] <= '9') || p[i] == '_')) {
+        if (p[i] != '_') {
+          frac_ns += (p[i] - '0') * scale;
+          scale /= 10;
+        }
+        ++i;
+      }
+    }
+    if (h > 23) return fail(DateTextError::Hour);
+    if (mi > 59) return fail(DateTextError::Minute);
+    if (sec > 59) return fail(DateTextError::Second);
+    ns_of_day = ((h * 60 + mi) * 60 + sec) * 1000000000 + frac_ns;
+  }
+  r.used = i;
+  if (!detail::day_ns(days, ns_of_day, r.ns)) r.error = DateTextError::Range;
+  return r;
+}
+
+// The reason of a failed parse_date_text, for messages; Day's bounds are in DateText.
+constexpr const char* date_text_error(DateTextError e) noexcept {
+  switch (e) {
+    case DateTextError::None: return "";
+    case DateTextError::ExpectedDate: return "expected YYYY-MM-DD";
+    case DateTextError::Month: return "the month must be 1..12";
+    case DateTextError::Day: return "the day is not in the month";
+    case DateTextError::ExpectedDateTime: return "expected YYYY-MM-DD-hh:mm:ss";
+    case DateTextError::ExpectedTime: return "expected hh:mm:ss (seconds may have a fraction)";
+    case DateTextError::Hour: return "the hour must be 0..23";
+    case DateTextError::Minute: return "the minute must be 0..59";
+    case DateTextError::Second: return "the second must be 0..59";
+    case DateTextError::Range: return "outside the years 1678..2262 that stc represents";
+  }
+  return "?";
+}
 
 }  // namespace iec

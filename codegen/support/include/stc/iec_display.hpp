@@ -3,7 +3,8 @@
 // NOT for the control path: returns std::string (heap). Forms:
 //   BOOL TRUE/FALSE; integers in decimal (SINT/USINT/BYTE as numbers, not characters);
 //   REAL %.9g and LREAL %.17g (enough digits to read the exact value back);
-//   TIME T#1s500ms; STRING quoted as an IEC literal ('it$'s', '$$', '$N', '$0A' ...);
+//   TIME T#1s500ms; DATE D#2024-02-29, TOD TOD#12:30:15.25, DT DT#2024-02-29-12:30:15;
+//   WSTRING "…" ($" $$ $XXXX); STRING quoted as an IEC literal ('it$'s', '$$', '$N', '$0A' ...);
 //   Array [a, b, c].
 #pragma once
 
@@ -47,6 +48,25 @@ inline std::string quote_iec(const char* p, std::size_t n) {
   return r;
 }
 
+// A WSTRING as an IEC literal: "…" with $" $$ and $XXXX (four hex digits) for what is not printable ASCII.
+inline std::string quote_iec_wide(const char16_t* p, std::size_t n) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string r = "\"";
+  for (std::size_t i = 0; i < n; ++i) {
+    const char16_t c = p[i];
+    if (c == u'"' || c == u'$') {
+      r += '$';
+      r += static_cast<char>(c);
+    } else if (c >= 0x20 && c < 0x7F) {
+      r += static_cast<char>(c);
+    } else {
+      r += '$';
+      for (int k = 12; k >= 0; k -= 4) r += hex[(c >> k) & 15];
+    }
+  }
+  return r + "\"";
+}
+
 template <class T>
 std::string to_display(const T& v) {
   if constexpr (std::is_same<T, bool>::value || detail::is_int<T>::value || std::is_same<T, TIME>::value ||
@@ -60,22 +80,7 @@ std::string to_display(const T& v) {
                                 static_cast<double>(v));
     return std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0u);
   } else if constexpr (detail::is_wstring<T>::value) {
-    // "…" with the WSTRING escapes: $" $$ and $XXXX (four hex digits) for what is not printable ASCII
-    std::string r = "\"";
-    static const char* hex = "0123456789ABCDEF";
-    for (std::size_t i = 0; i < v.len(); ++i) {
-      const char16_t c = v.data()[i];
-      if (c == u'"' || c == u'$') {
-        r += '$';
-        r += static_cast<char>(c);
-      } else if (c >= 0x20 && c < 0x7F) {
-        r += static_cast<char>(c);
-      } else {
-        r += '$';
-        for (int k = 12; k >= 0; k -= 4) r += hex[(c >> k) & 15];
-      }
-    }
-    return r + "\"";
+    return quote_iec_wide(v.data(), v.len());
   } else if constexpr (detail::is_string<T>::value) {
     const detail::StrView s = detail::view(v);
     return quote_iec(s.p, s.n);

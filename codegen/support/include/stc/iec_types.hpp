@@ -130,10 +130,15 @@ constexpr TIME ms(I x) noexcept { return TIME{detail::wrap64(static_cast<std::ui
 // (iec::ms(double) / iec::ns(double) are in iec_convert.hpp: they round and saturate.)
 
 // --- Type codes ----------------------------------------------------------------------------
+// The runtime's variable table, RETAIN files and loadable applications (.dplc) carry these as
+// numbers: new codes are appended (DATE..WSTRING came after STRING), existing ones never move, so
+// an older .dplc keeps its meaning and the app ABI (stc/app_abi.hpp) stays the same.
 enum class TypeCode : std::uint8_t {
   BOOL, SINT, INT, DINT, LINT, USINT, UINT, UDINT, ULINT,
-  BYTE, WORD, DWORD, LWORD, REAL, LREAL, TIME, STRING
+  BYTE, WORD, DWORD, LWORD, REAL, LREAL, TIME, STRING,
+  DATE, TOD, DT, WSTRING
 };
+constexpr TypeCode kLastTypeCode = TypeCode::WSTRING;
 
 constexpr const char* type_name(TypeCode t) noexcept {
   switch (t) {
@@ -154,6 +159,10 @@ constexpr const char* type_name(TypeCode t) noexcept {
     case TypeCode::LREAL: return "LREAL";
     case TypeCode::TIME: return "TIME";
     case TypeCode::STRING: return "STRING";
+    case TypeCode::DATE: return "DATE";
+    case TypeCode::TOD: return "TOD";
+    case TypeCode::DT: return "DT";
+    case TypeCode::WSTRING: return "WSTRING";
   }
   return "?";
 }

@@ -15,7 +15,7 @@
 // Name, Type#Name or one of the enumeration's integer values.
 //
 // Bad input (unknown name, malformed or out-of-range value, a value that is no enumerator, STRING
-// longer than its capacity or than 248 characters) throws UnknownVariable / BadValue and changes nothing. The calls are
+// longer than its capacity or than 248 characters, a WSTRING longer than 124) throws UnknownVariable / BadValue and changes nothing. The calls are
 // thread-safe among themselves (a mutex, never taken by the cycle) and lock-free towards the cycle.
 #pragma once
 
@@ -44,7 +44,8 @@ class OnlineAccess {
 
   Value read(std::string_view name) const;
   std::string read_text(std::string_view name) const { return read(name).to_string(); }
-  // Typed read: T must be the variable's storage type (iec::DINT for DINT, std::string for STRING).
+  // Typed read: T must be the variable's storage type (iec::DINT for DINT, iec::TOD for TOD,
+  // std::string for STRING, std::u16string for WSTRING).
   template <class T>
   T get(std::string_view name) const;
 
@@ -87,6 +88,8 @@ T OnlineAccess::get(std::string_view name) const {
   const Value val = v.load();
   if constexpr (std::is_same<T, std::string>::value) {
     return val.text();
+  } else if constexpr (std::is_same<T, std::u16string>::value) {
+    return val.wtext();
   } else if constexpr (std::is_same<T, bool>::value) {
     return val.as_bool();
   } else if constexpr (std::is_same<T, iec::TIME>::value) {
@@ -108,6 +111,12 @@ Value OnlineAccess::typed(std::string_view name, const T& value) const {
       throw BadValue(v.name + ": " + std::to_string(value.size()) + " characters exceed its capacity " +
                      std::to_string(v.capacity));
     return Value::from_string(value);
+  } else if constexpr (std::is_same<T, std::u16string>::value) {
+    check_type(v, v.code == iec::TypeCode::WSTRING, "std::u16string");
+    if (value.size() > v.capacity)
+      throw BadValue(v.name + ": " + std::to_string(value.size()) + " characters exceed its capacity " +
+                     std::to_string(v.capacity));
+    return Value::from_wstring(value);
   } else {
     check_type(v, stores_as<T>(v.code), "the given C++ type");
     std::uint64_t bits = 0;

@@ -33,7 +33,7 @@ struct Variable {
   std::string name;         // full path, as declared
   iec::TypeCode code;       // elementary type (enumerations: their integer base)
   void* addr;               // the live value
-  std::uint32_t capacity;   // STRING capacity, 0 otherwise
+  std::uint32_t capacity;   // STRING/WSTRING capacity (characters), 0 otherwise
   std::string iec_type;     // declared type name ("LREAL", "E_State", "STRING[16]")
   std::string located;      // "IX0.1" for AT %IX0.1, "" otherwise
   std::optional<IoAddress> address;  // parsed `located`
@@ -63,12 +63,14 @@ class VariableTableBuilder {
   void leave();
   void retain(bool begin) { retain_depth_ += begin ? 1 : -1; }  // RETAIN sections (stc::retain_scope)
   std::vector<Variable> take() { return std::move(vars_); }
+  std::size_t unknown_types() const noexcept { return unknown_; }  // entries left out (a type code unknown here)
 
  private:
   std::string prefix_;
   std::vector<std::size_t> marks_;
   std::vector<Variable> vars_;
   int retain_depth_ = 0;
+  std::size_t unknown_ = 0;
 };
 
 class VariableTable {
