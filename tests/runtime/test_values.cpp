@@ -1,4 +1,4 @@
-// Text forms of values, direct addresses, durations, the STRING layout and the latency histogram.
+// Text forms of values, direct addresses, durations, the STRING/WSTRING layout and the latency histogram.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -135,6 +135,90 @@ TEST(RuntimeValues, StringLayoutMatchesTheSupportLibrary) {
   iec::String<300> big;
   big.assign("0123456789");
   EXPECT_EQ(rt::detail::string_length(&big, 300), 10u);
+}
+
+TEST(RuntimeValues, DatesAndTimesOfDayInBothDirections) {
+  EXPECT_EQ(round_trip(TypeCode::DATE, "D#2024-02-29"), "D#2024-02-29");
+  EXPECT_EQ(round_trip(TypeCode::DATE, " date#1970-01-01 "), "D#1970-01-01");
+  EXPECT_EQ(round_trip(TypeCode::DATE, "1969-12-31"), "D#1969-12-31");  // the prefix is optional
+  EXPECT_EQ(round_trip(TypeCode::TOD, "TOD#12:30:15.25"), "TOD#12:30:15.25");
+  EXPECT_EQ(round_trip(TypeCode::TOD, "time_of_day#23:59:59.999_999_999"), "TOD#23:59:59.999999999");
+  EXPECT_EQ(round_trip(TypeCode::TOD, "00:00:00"), "TOD#00:00:00");
+  EXPECT_EQ(round_trip(TypeCode::DT, "DT#2024-02-29-12:30:15"), "DT#2024-02-29-12:30:15");
+  EXPECT_EQ(round_trip(TypeCode::DT, "DATE_AND_TIME#1678-01-01-00:00:00"), "DT#1678-01-01-00:00:00");
+  EXPECT_EQ(round_trip(TypeCode::DT, "DT#2262-04-11-23:47:16.854775807"), "DT#2262-04-11-23:47:16.854775807");
+  // the bits are ns since 1970 (DATE, DT) or midnight (TOD), as iec::DATE/TOD/DT store them
+  EXPECT_EQ(rt::parse_value(TypeCode::DATE, 0, "D#1970-01-02").as_ns(), 86400000000000);
+  EXPECT_EQ(rt::parse_value(TypeCode::TOD, 0, "TOD#00:00:01.5").as_ns(), 1500000000);
+  EXPECT_EQ(rt::parse_value(TypeCode::DT, 0, "DT#1969-12-31-23:59:59").as_ns(), -1000000000);
+  // every printed value reads back: random instants over the whole range
+  std::mt19937_64 rng(13);
+  for (int i = 0; i < 2000; ++i) {
+    const auto ns = static_cast<std::int64_t>(rng());
+    const std::int64_t day = iec::detail::floor_div(ns, 86400000000000);
+    for (TypeCode c : {TypeCode::DATE, TypeCode::TOD, TypeCode::DT}) {
+      const std::int64_t v = c == TypeCode::DATE ? (day > -106752 ? day * 86400000000000 : 0)
+                             : c == TypeCode::TOD ? iec::detail::floor_mod(ns, 86400000000000) : ns;
+      const rt::Value x = rt::Value::from_bits(c, static_cast<std::uint64_t>(v));
+      EXPECT_EQ(rt::parse_value(c, 0, x.to_string()), x) << x.to_string();
+    }
+  }
+}
+
+TEST(RuntimeValues, WideStringsInBothDirections) {
+  const rt::Value v = rt::parse_value(TypeCode::WSTRING, 80, "\"Lot $00E4 $\"7$\" $$ $N\"");
+  EXPECT_EQ(v.wtext(), u"Lot \u00e4 \"7\" $ \n");
+  EXPECT_EQ(v.to_string(), "\"Lot $00E4 $\"7$\" $$ $000A\"");
+  EXPECT_EQ(rt::parse_value(TypeCode::WSTRING, 80, v.to_string()), v);
+  // unquoted: UTF-8 text, stored as UTF-16 (a code point above U+FFFF takes two code units)
+  EXPECT_EQ(rt::parse_value(TypeCode::WSTRING, 80, "Gr\xC3\xBC\xC3\x9F \xF0\x9F\x98\x80").wtext(),
+            u"Gr\u00fc\u00df \U0001F600");
+  EXPECT_EQ(round_trip(TypeCode::WSTRING, "'single' stays"), "\"'single' stays\"");
+  EXPECT_EQ(round_trip(TypeCode::WSTRING, "\"\""), "\"\"");
+  EXPECT_EQ(rt::parse_value(TypeCode::WSTRING, 3, "\"abc\"").wtext().size(), 3u);
+}
+
+TEST(RuntimeValues, MalformedDatesAndWideStringsAreRejectedWithTheReason) {
+  EXPECT_EQ(error_of(TypeCode::TOD, "TOD#25:00:00"), "'TOD#25:00:00' is not a valid TOD: the hour must be 0..23");
+  EXPECT_EQ(error_of(TypeCode::TOD, "TOD#12:60:00"), "'TOD#12:60:00' is not a valid TOD: the minute must be 0..59");
+  EXPECT_EQ(error_of(TypeCode::TOD, "TOD#12:30"),
+            "'TOD#12:30' is not a valid TOD: expected hh:mm:ss (seconds may have a fraction)");
+  EXPECT_EQ(error_of(TypeCode::TOD, "TOD#12:00:00x"), "'TOD#12:00:00x' is not a valid TOD: unexpected 'x'");
+  EXPECT_EQ(error_of(TypeCode::DATE, "D#2023-02-29"), "'D#2023-02-29' is not a valid DATE: the day must be 1..28 in 2023-02");
+  EXPECT_EQ(error_of(TypeCode::DATE, "D#2024-13-01"), "'D#2024-13-01' is not a valid DATE: the month must be 1..12");
+  EXPECT_EQ(error_of(TypeCode::DATE, "D#2024-02-29-12:00:00"),
+            "'D#2024-02-29-12:00:00' is not a valid DATE: unexpected '-12:00:00'");
+  EXPECT_EQ(error_of(TypeCode::DATE, "TOD#12:00:00"),
+            "'TOD#12:00:00' is not a valid DATE: the literal is typed TOD#, the variable is DATE");
+  EXPECT_EQ(error_of(TypeCode::DATE, ""), "'' is not a valid DATE: empty value");
+  EXPECT_EQ(error_of(TypeCode::DT, "DT#2024-02-29"), "'DT#2024-02-29' is not a valid DT: expected YYYY-MM-DD-hh:mm:ss");
+  EXPECT_EQ(error_of(TypeCode::DT, "DT#2300-01-01-00:00:00"),
+            "DT#2300-01-01-00:00:00 is out of range for DT (outside the years 1678..2262 that stc represents)");
+  EXPECT_EQ(error_of(TypeCode::DATE, "D#1600-01-01"),
+            "D#1600-01-01 is out of range for DATE (outside the years 1678..2262 that stc represents)");
+  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"a$Q\""),
+            "'\"a$Q\"' is not a valid WSTRING: unknown escape '$Q' (a code unit is $ and four hex digits)");
+  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"a$00E\""),
+            "'\"a$00E\"' is not a valid WSTRING: unknown escape '$0' (a code unit is $ and four hex digits)");
+  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"x\"y\""),
+            "'\"x\"y\"' is not a valid WSTRING: a double quote inside a quoted WSTRING must be written $\"");
+  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"x$\""), "'\"x$\"' is not a valid WSTRING: '$' at the end of the string");
+  EXPECT_EQ(error_of(TypeCode::WSTRING, "ab\xC3"), "'ab\xC3' is not a valid WSTRING: byte 2 is not valid UTF-8");
+  EXPECT_EQ(error_of(TypeCode::WSTRING, "\xED\xA0\x80"), "'\xED\xA0\x80' is not a valid WSTRING: byte 0 is not valid UTF-8");
+  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"abcd\"", 3), "'\"abcd\"' has 4 characters, more than the capacity 3");
+}
+
+TEST(RuntimeValues, WideStringLayoutMatchesTheSupportLibrary) {
+  iec::WString<7> s;
+  s.assign(u"abc");
+  EXPECT_EQ(rt::detail::string_length(&s, 7), 3u);
+  rt::detail::wstring_assign(&s, 7, u"h\u00e9llo!!", 7);
+  EXPECT_EQ(s.len(), 7u);
+  EXPECT_EQ(std::u16string(s.data(), s.len()), u"h\u00e9llo!!");
+  EXPECT_EQ(s.data()[7], u'\0');
+  rt::detail::wstring_assign(&s, 7, u"x", 1);
+  EXPECT_EQ(std::u16string(s.data(), s.len()), u"x");
+  EXPECT_EQ(s.data()[1], u'\0');
 }
 
 TEST(RuntimeValues, HistogramPercentilesAreWithinTheBucketResolution) {
