@@ -34,3 +34,11 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME runtime.cli_output
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_output.py $<TARGET_FILE:deltaplc-runtime>)
 set_tests_properties(runtime.cli_output PROPERTIES TIMEOUT 60)
+
+# DATE, TOD, DT and WSTRING online and retained: the loader test's program (tests/loader/vartypes.st), linked.
+stc_add_library(runtime_vartypes
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/loader/vartypes.st
+  NAMESPACE runtime_vartypes)
+add_executable(test_runtime_vartypes test_vartypes.cpp)
+target_link_libraries(test_runtime_vartypes PRIVATE deltaplc_runtime deltaplc_runtime_loader runtime_vartypes GTest::gtest_main)
+gtest_discover_tests(test_runtime_vartypes TEST_PREFIX "runtime." DISCOVERY_TIMEOUT 60)
