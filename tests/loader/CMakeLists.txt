@@ -3,7 +3,7 @@
 # unchanged deltaplc-runtime binary. The Python scripts use only the standard library.
 set(_loader_dir ${CMAKE_CURRENT_BINARY_DIR}/apps)
 set(_loader_apps "")
-foreach(app conveyor:conveyor/conveyor.st conveyor_v2:conveyor/conveyor_v2.st counter:counter.st)
+foreach(app conveyor:conveyor/conveyor.st conveyor_v2:conveyor/conveyor_v2.st counter:counter.st vartypes:vartypes.st)
   string(REPLACE ":" ";" parts ${app})
   list(GET parts 0 name)
   list(GET parts 1 src)
@@ -31,7 +31,7 @@ add_custom_target(loader_apps ALL DEPENDS ${_loader_apps})
 set(_loader_env "DELTAPLC_RUNTIME=$<TARGET_FILE:deltaplc-runtime>" "DELTAPLC_STC=$<TARGET_FILE:stc>"
                 "DELTAPLC_LOADER_APPS=${_loader_dir}" "DELTAPLC_LOADER_SRC=${CMAKE_CURRENT_SOURCE_DIR}"
                 "DELTAPLC_TOOL=$<TARGET_FILE:deltaplc>")
-foreach(group App Download Retain Delta Build)
+foreach(group App Download Retain Delta Build VarTypes)
   string(TOLOWER ${group} lower)
   add_test(NAME loader.${lower}
            COMMAND ${DELTAPLC_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_loader.py -v Test${group})

@@ -407,6 +407,96 @@ class TestRetain(unittest.TestCase):
         self.assertEqual(w["G_BeltTime"], "T#0ms")
 
 
+class TestVarTypes(unittest.TestCase):
+    """DATE, TOD, DT and WSTRING in a user's own project (vartypes.st): watched, set, forced and
+    retained by deltaplc-runtime like any INT, malformed values refused before anything runs."""
+    APP = os.path.join(APPS, "vartypes.dplc")
+    WATCH = ("--watch", "G_Shift", "--watch", "G_Day", "--watch", "G_Batch", "--watch", "G_Stamp")
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+        self.ret = os.path.join(self.tmp, "ret")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def shift(self, *extra, app=None):
+        r = run("--app-file", app or self.APP, "--run-for", "100ms", "--json", "--retain-file", self.ret,
+                *self.WATCH, *extra)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return summary(r.stdout)["watched"], r.stderr
+
+    def test_list_vars_shows_the_types(self):
+        r = run("--app-file", self.APP, "--list-vars")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        rows = {line.split()[0]: line.split()[1:] for line in r.stdout.splitlines() if line.startswith("G_")}
+        self.assertEqual(rows["G_Shift"], ["TOD", "TOD#00:00:00"])
+        self.assertEqual(rows["G_Day"], ["DATE", "D#1970-01-01"])
+        self.assertEqual(rows["G_Batch"], ["WSTRING", '""'])
+        self.assertEqual(rows["G_Stamp"], ["DT", "DT#1970-01-01-00:00:00"])
+
+    def test_set_watch_force_and_warm_restart(self):
+        # --set: written before the first cycle; 100 cycles of + 1 ms follow
+        w, err = self.shift("--set", "G_Shift=TOD#12:30:15.25", "--set", "G_Day=D#2024-02-29",
+                            "--set", 'G_Batch="Lot $00E4 7"')
+        self.assertIn("retain: cold start: no valid copy", err)
+        self.assertEqual(w, {"G_Shift": "TOD#12:30:15.35", "G_Day": "D#2024-02-29", "G_Batch": '"Lot $00E4 7"',
+                             "G_Stamp": "DT#2024-02-29-12:30:15.35"})
+        # the copy holds the values in their storage form: ns, and length + UTF-16 code units
+        copy, _ = retain_format.newest(self.ret)
+        self.assertEqual(set(copy["values"]), {"G_Shift", "G_Day", "G_Batch"})
+        self.assertEqual(copy["values"]["G_Shift"], struct.pack("<q", 45015350 * 1_000_000))
+        self.assertEqual(copy["values"]["G_Day"], struct.pack("<q", 19782 * 86400 * 10**9))
+        batch = copy["values"]["G_Batch"]
+        self.assertEqual(len(batch), 8 + 2 * 81)
+        self.assertEqual(batch[:8 + 14], struct.pack("<Q", 7) + "Lot \u00e4 7".encode("utf-16-le"))
+        # warm restart: restored, the clock goes on; a force wins over the program
+        w, err = self.shift("--force", "G_Stamp=DT#2024-12-24-18:00:00", "--force", 'G_Batch="$"forced$""')
+        self.assertIn("restored=3 missing=0", err)
+        self.assertEqual(w, {"G_Shift": "TOD#12:30:15.45", "G_Day": "D#2024-02-29", "G_Batch": '"$"forced$""',
+                             "G_Stamp": "DT#2024-12-24-18:00:00"})
+        # --cold initialises them
+        w, err = self.shift("--cold")
+        self.assertIn("retain: cold start (--cold): 3 retained variables initialised", err)
+        self.assertEqual(w, {"G_Shift": "TOD#00:00:00.1", "G_Day": "D#1970-01-01", "G_Batch": '""',
+                             "G_Stamp": "DT#1970-01-01-00:00:00.1"})
+
+    def test_another_shape_is_a_cold_start(self):
+        self.shift("--set", 'G_Batch="kept?"', "--set", "G_Day=D#2000-01-01")
+        with open(os.path.join(SRC, "vartypes.st")) as f:
+            src = f.read().replace("G_Batch : WSTRING;", "G_Batch : WSTRING[40];")
+        st = os.path.join(self.tmp, "vartypes40.st")
+        with open(st, "w") as f:
+            f.write(src)
+        app = os.path.join(self.tmp, "vartypes40.dplc")
+        b = subprocess.run([STC, "--app", app, st], capture_output=True, text=True, timeout=120)
+        self.assertEqual(b.returncode, 0, b.stderr)
+        w, err = self.shift(app=app)
+        self.assertIn("was saved by another program", err)
+        self.assertEqual((w["G_Batch"], w["G_Day"]), ('""', "D#1970-01-01"))
+
+    def test_malformed_values_are_refused_before_anything_runs(self):
+        self.shift("--set", "G_Day=D#2024-02-29")
+        before = retain_format.newest(self.ret)[0]
+        for arg, msg in ((["--set", "G_Shift=TOD#25:00:00"], "'TOD#25:00:00' is not a valid TOD: the hour must be 0..23"),
+                         (["--force", "G_Day=D#2023-02-29"],
+                          "'D#2023-02-29' is not a valid DATE: the day must be 1..28 in 2023-02"),
+                         (["--set", "G_Stamp=DT#2300-01-01-00:00:00"],
+                          "DT#2300-01-01-00:00:00 is out of range for DT (outside the years 1678..2262"),
+                         (["--set", "G_Day=TOD#12:00:00"],
+                          "'TOD#12:00:00' is not a valid DATE: the literal is typed TOD#, the variable is DATE"),
+                         (["--set", 'G_Batch="a$Q"'],
+                          "'\"a$Q\"' is not a valid WSTRING: unknown escape '$Q' (a code unit is $ and four hex digits)"),
+                         (["--set", 'G_Batch="x"y"'],
+                          "is not a valid WSTRING: a double quote inside a quoted WSTRING must be written $\"")):
+            # a good value before the bad one is not written either
+            r = run("--app-file", self.APP, "--run-for", "100ms", "--retain-file", self.ret,
+                    "--set", "G_Shift=TOD#01:00:00", *arg)
+            self.assertEqual(r.returncode, 2, arg)
+            self.assertIn(msg, r.stderr)
+            self.assertEqual(retain_format.newest(self.ret)[0], before, arg)
+
+
 class TestBuild(unittest.TestCase):
     """`deltaplc build DIR`: an ST project folder -> DIR.dplc (stc --app), run by the runtime."""
 
