@@ -771,6 +771,26 @@ TEST(EmitShape, VariableTableEntries) {
     EXPECT_NE(e.header.find(entry), std::string::npos) << entry;
 }
 
+TEST(EmitShape, DateTimeAndWideStringVariablesAreInTheTable) {
+  Emitted e = emit_source(R"(VAR_GLOBAL
+  g_day : DATE;
+  g_shift : TIME_OF_DAY;
+  g_stamp : DATE_AND_TIME;
+  g_label : WSTRING[12];
+  g_note : WSTRING;
+  g_days : ARRAY[1..2] OF DT;
+END_VAR
+)");
+  ASSERT_TRUE(e.ok) << e.diagnostics();
+  for (const char* entry : {"stc_v.var(stc::VarRef{\"g_day\", iec::TypeCode::DATE, &g_day, 0, \"DATE\", \"\"});",
+                            "stc_v.var(stc::VarRef{\"g_shift\", iec::TypeCode::TOD, &g_shift, 0, \"TOD\", \"\"});",
+                            "stc_v.var(stc::VarRef{\"g_stamp\", iec::TypeCode::DT, &g_stamp, 0, \"DT\", \"\"});",
+                            "stc_v.var(stc::VarRef{\"g_label\", iec::TypeCode::WSTRING, &g_label, 12, \"WSTRING[12]\", \"\"});",
+                            "stc_v.var(stc::VarRef{\"g_note\", iec::TypeCode::WSTRING, &g_note, 80, \"WSTRING\", \"\"});",
+                            "iec::TypeCode::DT, &g_days[stc_i0], 0, \"DT\""})
+    EXPECT_NE(e.header.find(entry), std::string::npos) << entry << "\n" << e.header;
+}
+
 TEST(EmitShape, OneEnumeratorTablePerEnumeratedType) {
   Emitted e = emit_source(kEnumSource);
   ASSERT_TRUE(e.ok) << e.diagnostics();

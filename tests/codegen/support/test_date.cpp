@@ -53,6 +53,49 @@ TEST(Date, FractionsOfASecondWithoutTrailingZeros) {
   EXPECT_EQ(convert<DINT>(TOD{45015 * 1000000LL * 1000 + 500 * 1000000LL}), 45015500);
 }
 
+// parse_date_text (the parser stc's lexer and deltaplc-runtime share) against the C library's
+// calendar: the text gmtime_r gives reads back as the same instant; then the limits and the errors.
+TEST(Date, ParseDateTextReadsTheCLibraryCalendarBack) {
+  std::mt19937_64 rng(13);
+  std::uniform_int_distribution<std::int64_t> secs(-9'200'000'000LL, 9'200'000'000LL);
+  auto parse = [](char kind, const std::string& t) { return parse_date_text(kind, t.data(), t.size()); };
+  for (int i = 0; i < 20000; ++i) {
+    const std::int64_t s = secs(rng);
+    const DateText dt = parse('X', gm(s, "%Y-%m-%d-%H:%M:%S"));
+    ASSERT_EQ(dt.error, DateTextError::None) << s;
+    ASSERT_EQ(dt.ns, s * kSec) << s;
+    ASSERT_EQ(dt.used, 19u) << s;
+    const DateText d = parse('D', gm(s, "%Y-%m-%d"));
+    ASSERT_EQ(d.ns, dt_date(DT{s * kSec}).ns) << s;
+    const std::int64_t frac = static_cast<std::int64_t>(rng() % 1000000000);
+    const DateText t = parse('T', gm(s, "%H:%M:%S.") + std::to_string(1000000000 + frac).substr(1));
+    ASSERT_EQ(t.ns, dt_tod(DT{s * kSec}).ns + frac) << s;
+  }
+  // the ends of 64-bit ns since 1970, and one ns beyond each
+  EXPECT_EQ(parse('X', "2262-04-11-23:47:16.854775807").ns, INT64_MAX);
+  EXPECT_EQ(parse('X', "1677-09-21-00:12:43.145224192").ns, INT64_MIN);
+  EXPECT_EQ(parse('X', "2262-04-11-23:47:16.854775808").error, DateTextError::Range);
+  EXPECT_EQ(parse('X', "1677-09-21-00:12:43.145224191").error, DateTextError::Range);
+  EXPECT_EQ(parse('D', "99999999-01-01").error, DateTextError::Range);
+  EXPECT_EQ(parse('T', "1_2:3_0:00").ns, (12 * 60 + 30) * 60 * kSec);
+  // errors, and where the literal ends
+  const DateText feb = parse('D', "2100-02-29");
+  EXPECT_EQ(feb.error, DateTextError::Day);
+  EXPECT_EQ(feb.days_in_month, 28u);  // 2100 is no leap year, 2000 was
+  EXPECT_EQ(parse('D', "2000-02-29").error, DateTextError::None);
+  EXPECT_EQ(parse('D', "2024-00-10").error, DateTextError::Month);
+  EXPECT_EQ(parse('D', "2024-01").error, DateTextError::ExpectedDate);
+  EXPECT_EQ(parse('X', "2024-01-01").error, DateTextError::ExpectedDateTime);
+  EXPECT_EQ(parse('T', "12:30").error, DateTextError::ExpectedTime);
+  EXPECT_EQ(parse('T', "24:00:00").error, DateTextError::Hour);
+  EXPECT_EQ(parse('T', "23:60:00").error, DateTextError::Minute);
+  EXPECT_EQ(parse('T', "23:59:60").error, DateTextError::Second);
+  EXPECT_EQ(parse('D', "2024-01-31;").used, 10u);
+  EXPECT_EQ(parse('T', "12:00:00..").used, 8u);  // a '.' without digits is not a fraction
+  EXPECT_STREQ(date_text_error(DateTextError::Hour), "the hour must be 0..23");
+}
+static_assert(parse_date_text('T', "00:00:01", 8).ns == kSec, "parse_date_text is constexpr");
+
 TEST(WString, FunctionsAndConversions) {
   const WSTRING w = u"h\u00E9llo";
   EXPECT_EQ(LEN(w), 5);

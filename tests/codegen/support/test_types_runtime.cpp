@@ -116,7 +116,13 @@ TEST_F(Support, TypeNames) {
       {TypeCode::LINT, "LINT"},   {TypeCode::USINT, "USINT"}, {TypeCode::UINT, "UINT"},   {TypeCode::UDINT, "UDINT"},
       {TypeCode::ULINT, "ULINT"}, {TypeCode::BYTE, "BYTE"},   {TypeCode::WORD, "WORD"},   {TypeCode::DWORD, "DWORD"},
       {TypeCode::LWORD, "LWORD"}, {TypeCode::REAL, "REAL"},   {TypeCode::LREAL, "LREAL"}, {TypeCode::TIME, "TIME"},
-      {TypeCode::STRING, "STRING"}};
+      {TypeCode::STRING, "STRING"}, {TypeCode::DATE, "DATE"},   {TypeCode::TOD, "TOD"},     {TypeCode::DT, "DT"},
+      {TypeCode::WSTRING, "WSTRING"}};
+  // the codes are numbers in .dplc files and RETAIN copies: appended, never renumbered
+  EXPECT_EQ(static_cast<int>(TypeCode::STRING), 16);
+  EXPECT_EQ(static_cast<int>(TypeCode::DATE), 17);
+  EXPECT_EQ(static_cast<int>(TypeCode::WSTRING), 20);
+  EXPECT_EQ(kLastTypeCode, TypeCode::WSTRING);
   for (const auto& p : all) EXPECT_STREQ(type_name(p.first), p.second);
   EXPECT_STREQ(type_name(static_cast<TypeCode>(200)), "?");
 }
