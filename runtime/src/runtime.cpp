@@ -117,6 +117,7 @@ struct Runtime::Impl {
   IoDriver& driver;
   RuntimeOptions opt;
   std::vector<TaskSpec> specs;
+  std::size_t unknown_type_entries = 0;  // table entries left out: a type code from a newer stc
   VariableTable vars;
   IoImage image;
   detail::ForceTable forces;
@@ -155,9 +156,10 @@ struct Runtime::Impl {
   std::atomic<std::uint64_t> safe_writes{0};
   bool shut_down = false;
 
-  static std::vector<Variable> describe_all(Configuration& c) {
+  static std::vector<Variable> describe_all(Configuration& c, std::size_t& unknown) {
     VariableTableBuilder b;
     c.describe(b);
+    unknown = b.unknown_types();
     return b.take();
   }
   static std::size_t area_bytes(const VariableTable& vars, IoArea area, std::size_t min_bytes) {
@@ -174,13 +176,16 @@ struct Runtime::Impl {
         driver(d),
         opt(std::move(o)),
         specs(config.tasks()),
-        vars(describe_all(config)),
+        vars(describe_all(config, unknown_type_entries)),
         image(area_bytes(vars, IoArea::Input, opt.min_image_bytes), area_bytes(vars, IoArea::Output, opt.min_image_bytes),
               area_bytes(vars, IoArea::Memory, opt.min_image_bytes)),
         forces(std::max<std::size_t>(1, opt.max_forces)),
         writes(std::max<std::size_t>(1, opt.write_queue_capacity)),
         online(vars, forces, writes) {
     if (!opt.log) opt.log = default_log;
+    if (unknown_type_entries > 0)
+      opt.log("warning: " + std::to_string(unknown_type_entries) +
+              " variables have a type this runtime does not know (built by a newer stc?): they are not online");
     if (opt.free_running_interval_ns <= 0) throw std::invalid_argument("free_running_interval_ns must be > 0");
     for (const Variable& v : vars) {
       if (!v.address) continue;

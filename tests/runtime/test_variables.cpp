@@ -160,3 +160,28 @@ TEST(RuntimeVariables, BuilderNamesNestedArraysAndStructs) {
   EXPECT_EQ(vars[1].name, "P.recs[3].pos.z");
   EXPECT_EQ(vars[2].name, "G");
 }
+
+// A type code from a newer stc (appended after this runtime's last) is left out, counted and
+// reported, never read with a wrong size; DATE/TOD/DT fit 8-byte addresses, a WSTRING none.
+TEST(RuntimeVariables, UnknownTypeCodesAreLeftOutAndDateTypesFitEightByteAddresses) {
+  std::int64_t x = 0;
+  FakeApp app;
+  app.config.specs = {{"T", kMs, 1, false}};
+  app.config.refs = {{"future", static_cast<TypeCode>(static_cast<int>(iec::kLastTypeCode) + 1), &x, 0, "LTOD", ""},
+                     {"day", TypeCode::DATE, &x, 0, "DATE", "ML1"}};
+  rt::NullIoDriver drv;
+  std::vector<std::string> log;
+  rt::RuntimeOptions o;
+  o.log = [&log](const std::string& m) { log.push_back(m); };
+  rt::Runtime r(app, drv, o);
+  ASSERT_EQ(r.variables().size(), 1u);
+  EXPECT_EQ(r.variables()[0].name, "Fake.day");
+  EXPECT_EQ(r.variables()[0].address->to_string(), "%ML1");
+  ASSERT_FALSE(log.empty());
+  EXPECT_EQ(log[0], "warning: 1 variables have a type this runtime does not know (built by a newer stc?): they are not online");
+  iec::WSTRING w;
+  FakeApp bad;
+  bad.config.specs = {{"T", kMs, 1, false}};
+  bad.config.refs = {{"w", TypeCode::WSTRING, &w, 80, "WSTRING", "MD0"}};
+  EXPECT_THROW(rt::Runtime(bad, drv), std::invalid_argument);
+}
