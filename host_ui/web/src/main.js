@@ -253,6 +253,14 @@ window.addEventListener("blur", jogEnd);
 
 // ------------------------------------------------------------------ variables
 const watch = new Map();
+// Values are program data (a STRING or WSTRING may hold '<', '&' ...): text, never markup.
+function cells(tr, texts) {
+  for (const t of texts) {
+    const td = document.createElement("td");
+    td.textContent = t;
+    tr.appendChild(td);
+  }
+}
 $("var-browse").onclick = () => varRequest("list", { filter: $("var-filter").value, offset: 0, limit: 200 }, (m) => {
   $("var-total").textContent = m.ok ? `${m.total} variables match (first ${m.vars.length} shown)` : m.error;
   hmi.vars = m.vars;
@@ -260,7 +268,7 @@ $("var-browse").onclick = () => varRequest("list", { filter: $("var-filter").val
   tb.innerHTML = "";
   for (const v of m.vars) {
     const tr = document.createElement("tr");
-    tr.innerHTML = `<td>${v.name}</td><td>${v.type}</td><td>${v.value}</td>`;
+    cells(tr, [v.name, v.type, v.value]);
     tr.style.cursor = "pointer";
     tr.onclick = () => { watch.set(v.name, v); renderWatch(); };
     tb.appendChild(tr);
@@ -272,7 +280,8 @@ function renderWatch() {
   const eng = role === "engineer" && !replay;
   for (const [name, v] of watch) {
     const tr = document.createElement("tr");
-    tr.innerHTML = `<td>${name}</td><td class="val">${v.value}</td><td>${v.forced ? "FORCED" : ""}</td>`;
+    cells(tr, [name, v.value, v.forced ? "FORCED" : ""]);
+    tr.children[1].className = "val";
     const td = document.createElement("td");
     const inp = document.createElement("input");
     inp.placeholder = "value";
