@@ -255,6 +255,7 @@ RestoreResult restore_retain(const RetainCopy& c, const VariableTable& table) {
       if (used[i] || normalise_name(rec.name) != normalise_name(v.name)) continue;
       if (rec.code == v.code && rec.iec_type == v.iec_type && rec.bytes.size() == v.size()) {
         std::memcpy(v.addr, rec.bytes.data(), rec.bytes.size());
+        if (is_string(v.code)) v.store(v.load());  // a length beyond the capacity (a forged copy) is cut
         used[i] = true;
         found = true;
       }

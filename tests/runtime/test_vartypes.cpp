@@ -3,6 +3,7 @@
 // warm restart. The program is tests/loader/vartypes.st, the one the loader test runs as a .dplc.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <functional>
 #include <string>
 #include <vector>
@@ -156,7 +157,9 @@ TEST_F(RuntimeVarTypes, MalformedValuesAreRefusedAndChangeNothing) {
   // only the program's own changes: G_Shift + 1 ms, G_Stamp, G_Cycles
   for (std::size_t i = 0; i < after.size(); ++i) {
     const std::string& n = r.variables()[i].name;
-    if (n == "G_Day" || n == "G_Batch") EXPECT_EQ(after[i], before[i]) << n;
+    if (n == "G_Day" || n == "G_Batch") {
+      EXPECT_EQ(after[i], before[i]) << n;
+    }
   }
   EXPECT_EQ(on.read_text("G_Shift"), "TOD#00:00:00.002");
   EXPECT_TRUE(on.forced().empty());
@@ -200,6 +203,16 @@ TEST_F(RuntimeVarTypes, RetainedOverAWarmRestart) {
   EXPECT_EQ(res2.missing, 1u);
   EXPECT_EQ(res2.dropped, 1u);
   EXPECT_EQ(r.online().read_text("G_Batch"), "\"\"");
+  // a copy whose WSTRING length exceeds the capacity (CRC-valid, forged) is cut to the capacity
+  rt::RetainCopy forged = saved;
+  for (rt::RetainRecord& rec : forged.records)
+    if (rec.name == "G_Batch") {
+      const std::uint64_t n = 1000;
+      std::memcpy(&rec.bytes[0], &n, sizeof n);
+    }
+  EXPECT_EQ(rt::restore_retain(forged, r.variables()).restored, 3u);
+  EXPECT_EQ(fx::G_Batch.len(), 80u);
+  EXPECT_EQ(fx::G_Batch.data()[80], u'\0');
 }
 
 }  // namespace

@@ -94,6 +94,8 @@ T OnlineAccess::get(std::string_view name) const {
     return val.as_bool();
   } else if constexpr (std::is_same<T, iec::TIME>::value) {
     return val.as_time();
+  } else if constexpr (iec::detail::is_date_kind<T>::value) {
+    return T{val.as_ns()};
   } else {
     T out;
     const std::uint64_t bits = val.bits();
@@ -121,7 +123,8 @@ Value OnlineAccess::typed(std::string_view name, const T& value) const {
     check_type(v, stores_as<T>(v.code), "the given C++ type");
     std::uint64_t bits = 0;
     if constexpr (std::is_same<T, bool>::value) bits = value ? 1 : 0;
-    else if constexpr (std::is_same<T, iec::TIME>::value) bits = static_cast<std::uint64_t>(value.ns);
+    else if constexpr (std::is_same<T, iec::TIME>::value || iec::detail::is_date_kind<T>::value)
+      bits = static_cast<std::uint64_t>(value.ns);
     else std::memcpy(&bits, &value, sizeof(T));
     return Value::from_bits(v.code, bits);
   }
