@@ -179,33 +179,53 @@ TEST(RuntimeValues, WideStringsInBothDirections) {
 }
 
 TEST(RuntimeValues, MalformedDatesAndWideStringsAreRejectedWithTheReason) {
-  EXPECT_EQ(error_of(TypeCode::TOD, "TOD#25:00:00"), "'TOD#25:00:00' is not a valid TOD: the hour must be 0..23");
-  EXPECT_EQ(error_of(TypeCode::TOD, "TOD#12:60:00"), "'TOD#12:60:00' is not a valid TOD: the minute must be 0..59");
-  EXPECT_EQ(error_of(TypeCode::TOD, "TOD#12:30"),
-            "'TOD#12:30' is not a valid TOD: expected hh:mm:ss (seconds may have a fraction)");
-  EXPECT_EQ(error_of(TypeCode::TOD, "TOD#12:00:00x"), "'TOD#12:00:00x' is not a valid TOD: unexpected 'x'");
-  EXPECT_EQ(error_of(TypeCode::DATE, "D#2023-02-29"), "'D#2023-02-29' is not a valid DATE: the day must be 1..28 in 2023-02");
-  EXPECT_EQ(error_of(TypeCode::DATE, "D#2024-13-01"), "'D#2024-13-01' is not a valid DATE: the month must be 1..12");
-  EXPECT_EQ(error_of(TypeCode::DATE, "D#2024-02-29-12:00:00"),
-            "'D#2024-02-29-12:00:00' is not a valid DATE: unexpected '-12:00:00'");
-  EXPECT_EQ(error_of(TypeCode::DATE, "TOD#12:00:00"),
-            "'TOD#12:00:00' is not a valid DATE: the literal is typed TOD#, the variable is DATE");
-  EXPECT_EQ(error_of(TypeCode::DATE, ""), "'' is not a valid DATE: empty value");
-  EXPECT_EQ(error_of(TypeCode::DT, "DT#2024-02-29"), "'DT#2024-02-29' is not a valid DT: expected YYYY-MM-DD-hh:mm:ss");
-  EXPECT_EQ(error_of(TypeCode::DT, "DT#2300-01-01-00:00:00"),
-            "DT#2300-01-01-00:00:00 is out of range for DT (outside the years 1678..2262 that stc represents)");
-  EXPECT_EQ(error_of(TypeCode::DATE, "D#1600-01-01"),
-            "D#1600-01-01 is out of range for DATE (outside the years 1678..2262 that stc represents)");
-  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"a$Q\""),
-            "'\"a$Q\"' is not a valid WSTRING: unknown escape '$Q' (a code unit is $ and four hex digits)");
-  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"a$00E\""),
-            "'\"a$00E\"' is not a valid WSTRING: unknown escape '$0' (a code unit is $ and four hex digits)");
-  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"x\"y\""),
-            "'\"x\"y\"' is not a valid WSTRING: a double quote inside a quoted WSTRING must be written $\"");
-  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"x$\""), "'\"x$\"' is not a valid WSTRING: '$' at the end of the string");
-  EXPECT_EQ(error_of(TypeCode::WSTRING, "ab\xC3"), "'ab\xC3' is not a valid WSTRING: byte 2 is not valid UTF-8");
-  EXPECT_EQ(error_of(TypeCode::WSTRING, "\xED\xA0\x80"), "'\xED\xA0\x80' is not a valid WSTRING: byte 0 is not valid UTF-8");
-  EXPECT_EQ(error_of(TypeCode::WSTRING, "\"abcd\"", 3), "'\"abcd\"' has 4 characters, more than the capacity 3");
+  struct Case {
+    TypeCode code;
+    const char* text;
+    std::uint32_t capacity;
+    const char* error;
+  };
+  const Case cases[] = {
+      {TypeCode::TOD, "TOD#25:00:00", 80,
+       "'TOD#25:00:00' is not a valid TOD: the hour must be 0..23"},
+      {TypeCode::TOD, "TOD#12:60:00", 80,
+       "'TOD#12:60:00' is not a valid TOD: the minute must be 0..59"},
+      {TypeCode::TOD, "TOD#12:30", 80,
+       "'TOD#12:30' is not a valid TOD: expected hh:mm:ss (seconds may have a fraction)"},
+      {TypeCode::TOD, "TOD#12:00:00x", 80,
+       "'TOD#12:00:00x' is not a valid TOD: unexpected 'x'"},
+      {TypeCode::DATE, "D#2023-02-29", 80,
+       "'D#2023-02-29' is not a valid DATE: the day must be 1..28 in 2023-02"},
+      {TypeCode::DATE, "D#2024-13-01", 80,
+       "'D#2024-13-01' is not a valid DATE: the month must be 1..12"},
+      {TypeCode::DATE, "D#2024-02-29-12:00:00", 80,
+       "'D#2024-02-29-12:00:00' is not a valid DATE: unexpected '-12:00:00'"},
+      {TypeCode::DATE, "TOD#12:00:00", 80,
+       "'TOD#12:00:00' is not a valid DATE: the literal is typed TOD#, the variable is DATE"},
+      {TypeCode::DATE, "", 80,
+       "'' is not a valid DATE: empty value"},
+      {TypeCode::DT, "DT#2024-02-29", 80,
+       "'DT#2024-02-29' is not a valid DT: expected YYYY-MM-DD-hh:mm:ss"},
+      {TypeCode::DT, "DT#2300-01-01-00:00:00", 80,
+       "DT#2300-01-01-00:00:00 is out of range for DT (outside the years 1678..2262 that stc represents)"},
+      {TypeCode::DATE, "D#1600-01-01", 80,
+       "D#1600-01-01 is out of range for DATE (outside the years 1678..2262 that stc represents)"},
+      {TypeCode::WSTRING, "\"a$Q\"", 80,
+       "'\"a$Q\"' is not a valid WSTRING: unknown escape '$Q' (a code unit is $ and four hex digits)"},
+      {TypeCode::WSTRING, "\"a$00E\"", 80,
+       "'\"a$00E\"' is not a valid WSTRING: unknown escape '$0' (a code unit is $ and four hex digits)"},
+      {TypeCode::WSTRING, "\"x\"y\"", 80,
+       "'\"x\"y\"' is not a valid WSTRING: a double quote inside a quoted WSTRING must be written $\""},
+      {TypeCode::WSTRING, "\"x$\"", 80,
+       "'\"x$\"' is not a valid WSTRING: '$' at the end of the string"},
+      {TypeCode::WSTRING, "ab\xC3", 80,
+       "'ab\xC3' is not a valid WSTRING: byte 2 is not valid UTF-8"},
+      {TypeCode::WSTRING, "\xED\xA0\x80", 80,
+       "'\xED\xA0\x80' is not a valid WSTRING: byte 0 is not valid UTF-8"},
+      {TypeCode::WSTRING, "\"abcd\"", 3,
+       "'\"abcd\"' has 4 characters, more than the capacity 3"},
+  };
+  for (const Case& c : cases) EXPECT_EQ(error_of(c.code, c.text, c.capacity), c.error) << c.text;
 }
 
 TEST(RuntimeValues, WideStringLayoutMatchesTheSupportLibrary) {
