@@ -434,6 +434,12 @@ class TestVarTypes(unittest.TestCase):
         self.assertEqual(rows["G_Day"], ["DATE", "D#1970-01-01"])
         self.assertEqual(rows["G_Batch"], ["WSTRING", '""'])
         self.assertEqual(rows["G_Stamp"], ["DT", "DT#1970-01-01-00:00:00"])
+        # the file's manifest lists them too (stc writes it from the same table)
+        lines = manifest(read_bytes(self.APP)).splitlines()
+        self.assertIn("variables 5 retained=3", lines)
+        for line in ("var G_Shift TOD - retain", "var G_Day DATE - retain", "var G_Batch WSTRING - retain",
+                     "var G_Stamp DT -"):
+            self.assertIn(line, lines)
 
     def test_set_watch_force_and_warm_restart(self):
         # --set: written before the first cycle; 100 cycles of + 1 ms follow
