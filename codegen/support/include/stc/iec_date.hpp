@@ -11,6 +11,8 @@
 //   DATE - DATE, TOD - TOD, DT - DT -> TIME
 //   CONCAT_DATE_TOD(DATE, TOD) -> DT; DT_TO_DATE, DT_TO_TOD (iec::convert, iec_convert.hpp)
 // Everything wraps modulo 2^64 ns like TIME; no operation is undefined for any input.
+// Text -> value: parse_date_text (the literal bodies; stc's lexer and deltaplc-runtime share it);
+// value -> text: iec::convert / to_display (iec_convert.hpp).
 #pragma once
 
 #include <cstddef>
