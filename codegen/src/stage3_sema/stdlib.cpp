@@ -119,9 +119,11 @@ const Type* Sema::conversion_target(const std::string& up, Expr* e) {
   if (vf->kind == TypeKind::Enum || !vf->is_elementary()) {
     error(a.value->loc, "cannot convert " + q(from->name));
   } else if ((vf->is_date() || to->is_date()) && vf != to) {
-    // DT_TO_DATE, DT_TO_TOD; DATE/TOD/DT to an integer (days / ms / ms since 1970) or a string
+    // DT_TO_DATE, DT_TO_TOD; DATE/TOD/DT to an integer (days / ms / ms since 1970) or a string; a string
+    // (the literal form) to DATE/TOD/DT
     bool ok = (vf->kind == TypeKind::Dt && (to->kind == TypeKind::Date || to->kind == TypeKind::Tod)) ||
-              (vf->is_date() && (to->kind == TypeKind::Int || to->kind == TypeKind::Bits || to->kind == TypeKind::String));
+              (vf->is_date() && (to->kind == TypeKind::Int || to->kind == TypeKind::Bits || to->kind == TypeKind::String)) ||
+              (vf->kind == TypeKind::String && to->is_date());
     if (!ok) error(a.value->loc, "cannot convert " + q(vf->name) + " to " + q(to->name));
   }
   e->conv_from = value_type(from);

@@ -96,6 +96,39 @@ TEST(Date, ParseDateTextReadsTheCLibraryCalendarBack) {
 }
 static_assert(parse_date_text('T', "00:00:01", 8).ns == kSec, "parse_date_text is constexpr");
 
+TEST_F(Support, StringToDateTodDtReadTheLiteralFormBack) {
+  // every instant the formatter writes is read back by STRING_TO_*, with or without the prefix
+  std::mt19937_64 rng(13);
+  std::uniform_int_distribution<std::int64_t> sec(-9000000000LL, 9000000000LL), frac(0, kSec - 1);
+  for (int k = 0; k < 2000; ++k) {
+    const std::int64_t ns = sec(rng) * kSec + (k % 3 == 0 ? 0 : frac(rng));
+    const DT x{ns};
+    EXPECT_EQ(convert<DT>(convert<StringResult>(x)), x) << ns;
+    const DATE d = dt_date(x);
+    EXPECT_EQ(convert<DATE>(convert<StringResult>(d)), d);
+    const TOD t = dt_tod(x);
+    const std::string body = text(convert<StringResult>(t)).substr(4);  // without 'TOD#'
+    EXPECT_EQ(convert<TOD>(body.c_str()), t) << body;
+  }
+  EXPECT_NO_FAULT();
+  EXPECT_EQ(convert<TOD>(" time_of_day#12:30:15.25 "), TOD{(45015 * kSec) + kSec / 4});
+  EXPECT_EQ(convert<DATE>("DATE#2024-02-29"), DATE{19782 * 86400 * kSec});
+  EXPECT_EQ(convert<DT>("date_and_time#1970-01-01-00:00:01"), DT{kSec});
+  EXPECT_EQ(convert<DT>(convert<WSTRING>("DT#1970-01-02-00:00:00")), DT{86400 * kSec});  // WSTRING_TO_DT
+  EXPECT_NO_FAULT();
+  // malformed: a day that does not exist, the wrong prefix, trailing text, out of range, empty
+  for (const char* bad : {"D#2023-02-29", "TOD#2024-01-01", "2024-01-01x", "D#3000-01-01", "", "D#"}) {
+    EXPECT_EQ(convert<DATE>(bad), DATE{0}) << bad;
+    EXPECT_FAULT(Fault::ConversionOverflow);
+  }
+  for (const char* bad : {"24:00:00", "12:60:00", "DT#12:00:00", "12:00"}) {
+    EXPECT_EQ(convert<TOD>(bad), TOD{0}) << bad;
+    EXPECT_FAULT(Fault::ConversionOverflow);
+  }
+  EXPECT_EQ(convert<DT>("2024-01-01"), DT{0});
+  EXPECT_FAULT(Fault::ConversionOverflow);
+}
+
 TEST(WString, FunctionsAndConversions) {
   const WSTRING w = u"h\u00E9llo";
   EXPECT_EQ(LEN(w), 5);

@@ -37,8 +37,11 @@
 //    STRING_TO_INT('16#FFFF') = -1), reals '1.5', '-1.5E3', '1e3', 'inf', 'nan';
 //    a real string converted to an integer type rounds as above; BOOL 'TRUE', 'FALSE', '1', '0';
 //    TIME 'T#1s500ms', 'TIME#-2.5s', 't#1h_30m' (units d h m s ms us ns, the last may have a
-//    fraction), or a bare number meaning ms ('1500'). Anything else gives 0 (FALSE, T#0s) and
-//    raises ConversionOverflow; an out-of-range number saturates and raises it too.
+//    fraction), or a bare number meaning ms ('1500'); DATE/TOD/DT in the literal form with the
+//    prefix optional ('D#2024-02-29', 'TIME_OF_DAY#12:30:15.5', '2024-02-29-12:30:15'), read by
+//    stc's literal parser (a day that does not exist is malformed). Anything else gives 0 (FALSE,
+//    T#0s, D#1970-01-01) and raises ConversionOverflow; an out-of-range number saturates and
+//    raises it too.
 //
 // Every conversion takes trailing `file`/`line` arguments defaulted to the call site, so a
 // fault points at the .st line. No conversion is undefined for any input.
@@ -739,6 +742,20 @@ constexpr To convert(From v, const char* file = __builtin_FILE(), int line = __b
       }
       if (ovf) raise_fault(Fault::ConversionOverflow, file, line);
       return TIME{ns};
+    } else if constexpr (detail::is_date_kind<To>::value) {
+      // the literal's body read by stc's own literal parser, its type prefix optional
+      constexpr bool is_d = std::is_same<To, DATE>::value, is_t = std::is_same<To, TOD>::value;
+      const detail::Prefixed pf = detail::split_type_prefix(detail::trim(s));
+      const bool prefix_ok = pf.prefix.n == 0 ||
+                             (is_d   ? detail::ieq(pf.prefix, "D") || detail::ieq(pf.prefix, "DATE")
+                              : is_t ? detail::ieq(pf.prefix, "TOD") || detail::ieq(pf.prefix, "TIME_OF_DAY")
+                                     : detail::ieq(pf.prefix, "DT") || detail::ieq(pf.prefix, "DATE_AND_TIME"));
+      const DateText r = parse_date_text(is_d ? 'D' : is_t ? 'T' : 'X', pf.rest.p, pf.rest.n);
+      if (!prefix_ok || r.error != DateTextError::None || r.used != pf.rest.n) {
+        raise_fault(Fault::ConversionOverflow, file, line);
+        return To{0};
+      }
+      return To{r.ns};
     } else {
       static_assert(sizeof(To) == 0, "convert: unsupported target type");
     }
