@@ -64,28 +64,21 @@ const Type* TypeTable::elementary(const std::string& n) const {
   return it == elementary_.end() ? nullptr : it->second;
 }
 
-const Type* TypeTable::string_of(int64_t length) {
-  auto it = strings_.find(length);
-  if (it != strings_.end()) return it->second;
-  Type* t = make(TypeKind::String);
-  t->length = length;
-  t->name = length == 80 ? "STRING" : "STRING[" + std::to_string(length) + "]";
-  t->cpp = "iec::String<" + std::to_string(length) + ">";
-  t->type_code = "STRING";
-  strings_[length] = t;
-  return t;
-}
+const Type* TypeTable::string_of(int64_t length) { return string_type(length, false); }
+const Type* TypeTable::wstring_of(int64_t length) { return string_type(length, true); }
 
-const Type* TypeTable::wstring_of(int64_t length) {
-  auto it = wstrings_.find(length);
-  if (it != wstrings_.end()) return it->second;
+const Type* TypeTable::string_type(int64_t length, bool wide) {
+  std::map<int64_t, const Type*>& cache = wide ? wstrings_ : strings_;
+  auto it = cache.find(length);
+  if (it != cache.end()) return it->second;
+  const std::string kind = wide ? "WSTRING" : "STRING";
   Type* t = make(TypeKind::String);
   t->length = length;
-  t->wide = true;
-  t->name = length == 80 ? "WSTRING" : "WSTRING[" + std::to_string(length) + "]";
-  t->cpp = "iec::WString<" + std::to_string(length) + ">";
-  t->type_code = "WSTRING";
-  wstrings_[length] = t;
+  t->wide = wide;
+  t->name = length == 80 ? kind : kind + "[" + std::to_string(length) + "]";
+  t->cpp = std::string(wide ? "iec::WString<" : "iec::String<") + std::to_string(length) + ">";
+  t->type_code = wide ? "WSTRING" : "STRING";
+  cache[length] = t;
   return t;
 }
 

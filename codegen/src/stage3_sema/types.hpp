@@ -100,6 +100,7 @@ class TypeTable {
   std::deque<Type> store_;
   std::map<std::string, const Type*> elementary_;
   std::map<int64_t, const Type*> strings_, wstrings_;
+  const Type* string_type(int64_t length, bool wide);  // STRING[length] or WSTRING[length], made once
   const Type *bool_, *lreal_, *dint_, *lint_, *ulint_, *int_, *time_, *date_, *tod_, *dt_, *string_, *uint_lit_, *ureal_lit_, *void_,
       *error_;
 };
