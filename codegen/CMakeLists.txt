@@ -4,9 +4,10 @@ add_subdirectory(support)
 
 add_library(stc_common STATIC src/common/source.cpp src/common/diag.cpp)
 target_include_directories(stc_common PUBLIC src)
+target_link_libraries(stc_common PUBLIC stc_support)  # header-only: the date-literal parser, UTF-8
 
 add_library(stc_stage1_lexer STATIC src/stage1_lexer/lexer.cpp)
-target_link_libraries(stc_stage1_lexer PUBLIC stc_common PRIVATE stc_support)  # the date-literal parser
+target_link_libraries(stc_stage1_lexer PUBLIC stc_common)
 
 add_library(stc_stage2_parser STATIC src/stage2_parser/parser.cpp src/stage2_parser/printer.cpp)
 target_link_libraries(stc_stage2_parser PUBLIC stc_stage1_lexer)

@@ -10,6 +10,7 @@
 
 #include <stc/iec_display.hpp>
 #include <stc/iec_meta.hpp>
+#include <stc/utf8.hpp>
 
 namespace deltaplc::runtime {
 
@@ -175,9 +176,8 @@ std::string_view strip_type_prefix(std::string_view s, TypeCode code, std::strin
   const std::string_view head = s.substr(0, hash);
   if (head.empty() || std::isdigit(static_cast<unsigned char>(head[0])) || head[0] == '-' || head[0] == '+') return s;
   if (code == TypeCode::TIME && (iequal(head, "T") || iequal(head, "TIME") || iequal(head, "LTIME"))) return s;
-  if ((code == TypeCode::DATE && (iequal(head, "D") || iequal(head, "DATE"))) ||
-      (code == TypeCode::TOD && (iequal(head, "TOD") || iequal(head, "TIME_OF_DAY"))) ||
-      (code == TypeCode::DT && (iequal(head, "DT") || iequal(head, "DATE_AND_TIME"))))
+  if ((code == TypeCode::DATE || code == TypeCode::TOD || code == TypeCode::DT) &&
+      iec::is_date_prefix(code == TypeCode::DATE ? 'D' : code == TypeCode::TOD ? 'T' : 'X', head.data(), head.size()))
     return s.substr(hash + 1);
   if (is_string(code)) return s;
   if (!iequal(head, iec::type_name(code)))
@@ -450,24 +450,16 @@ Value parse_wstring(std::uint32_t capacity, std::string_view s, std::string_view
       continue;
     }
     // one UTF-8 sequence -> a code point -> one or two UTF-16 code units
-    const int extra = c < 0x80 ? 0 : (c & 0xE0) == 0xC0 ? 1 : (c & 0xF0) == 0xE0 ? 2 : (c & 0xF8) == 0xF0 ? 3 : -1;
-    std::uint32_t cp = extra == 0 ? c : extra == 1 ? (c & 0x1Fu) : extra == 2 ? (c & 0x0Fu) : (c & 0x07u);
-    bool ok = extra >= 0 && i + static_cast<std::size_t>(extra) < end + (extra ? 0 : 1);
-    for (int k = 1; ok && k <= extra; ++k) {
-      const unsigned char b = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
-      ok = (b & 0xC0) == 0x80;
-      cp = (cp << 6) | (b & 0x3Fu);
-    }
-    static const std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
-    ok = ok && cp >= kMin[extra < 0 ? 0 : extra] && cp <= 0x10FFFF && !(cp >= 0xD800 && cp <= 0xDFFF);
-    if (!ok) bad(original, code, "byte " + std::to_string(i) + " is not valid UTF-8");
+    unsigned cp = 0;
+    const std::size_t len = stc::utf8_sequence(s.substr(0, end), i, cp);
+    if (len == 0) bad(original, code, "byte " + std::to_string(i) + " is not valid UTF-8");
     if (cp >= 0x10000) {
       out += static_cast<char16_t>(0xD800 + ((cp - 0x10000) >> 10));
       out += static_cast<char16_t>(0xDC00 + ((cp - 0x10000) & 0x3FF));
     } else {
       out += static_cast<char16_t>(cp);
     }
-    i += 1 + static_cast<std::size_t>(extra);
+    i += len;
   }
   if (out.size() > capacity)
     throw BadValue("'" + std::string(original) + "' has " + std::to_string(out.size()) +

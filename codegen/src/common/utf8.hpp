@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include <stc/utf8.hpp>
+
 namespace stc {
 
 inline void append_utf8(std::string& out, uint32_t cp) {
@@ -29,22 +31,13 @@ inline void append_utf8(std::string& out, uint32_t cp) {
 inline std::u16string utf8_to_utf16(const std::string& s) {
   std::u16string out;
   for (std::size_t i = 0; i < s.size();) {
-    const auto b = static_cast<unsigned char>(s[i]);
-    int extra = b >= 0xF0 && b < 0xF8 ? 3 : b >= 0xE0 ? 2 : b >= 0xC2 && b < 0xE0 ? 1 : 0;
-    if (b >= 0xF8) extra = 0;
-    uint32_t cp = extra == 3 ? b & 0x07 : extra == 2 ? b & 0x0F : extra == 1 ? b & 0x1F : b;
-    bool ok = i + static_cast<std::size_t>(extra) < s.size() + (extra ? 0 : 1);
-    for (int k = 1; ok && k <= extra; ++k) {
-      const auto c = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
-      if ((c & 0xC0) != 0x80) ok = false;
-      else cp = (cp << 6) | (c & 0x3F);
+    unsigned cp = 0;
+    std::size_t n = utf8_sequence(s, i, cp);
+    if (n == 0) {
+      cp = static_cast<unsigned char>(s[i]);
+      n = 1;
     }
-    if (!ok || (b >= 0x80 && extra == 0)) {
-      out += static_cast<char16_t>(b);
-      ++i;
-      continue;
-    }
-    i += static_cast<std::size_t>(extra) + 1;
+    i += n;
     if (cp >= 0x10000) {
       cp -= 0x10000;
       out += static_cast<char16_t>(0xD800 + (cp >> 10));

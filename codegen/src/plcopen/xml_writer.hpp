@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include <stc/utf8.hpp>
+
 namespace stc::xml {
 
 using Attrs = std::vector<std::pair<std::string, std::string>>;
@@ -40,44 +42,13 @@ class Writer {
 // ---------------------------------------------------------------- implementation
 
 
-namespace detail {
-
-// Length of the valid UTF-8 sequence at s[i] and its code point, or 0 if the bytes are not valid
-// UTF-8 (overlong forms, surrogates and values above U+10FFFF are invalid).
-inline std::size_t utf8_sequence(const std::string& s, std::size_t i, unsigned& cp) {
-  auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  unsigned char c = byte(i);
-  std::size_t n;
-  unsigned min;
-  if (c < 0x80) {
-    cp = c;
-    return 1;
-  } else if ((c & 0xE0) == 0xC0) {
-    n = 2, cp = c & 0x1F, min = 0x80;
-  } else if ((c & 0xF0) == 0xE0) {
-    n = 3, cp = c & 0x0F, min = 0x800;
-  } else if ((c & 0xF8) == 0xF0) {
-    n = 4, cp = c & 0x07, min = 0x10000;
-  } else {
-    return 0;
-  }
-  if (i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-    cp = (cp << 6) | (byte(i + k) & 0x3F);
-  }
-  if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
-  return n;
-}
-
-}  // namespace detail
 
 inline std::string sanitize_utf8(const std::string& s) {
   std::string out;
   out.reserve(s.size());
   for (std::size_t i = 0; i < s.size();) {
     unsigned cp = 0;
-    std::size_t n = detail::utf8_sequence(s, i, cp);
+    std::size_t n = stc::utf8_sequence(s, i, cp);
     if (n == 0) {
       out += "\xEF\xBF\xBD";  // U+FFFD
       ++i;

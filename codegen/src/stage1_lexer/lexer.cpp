@@ -318,8 +318,9 @@ class Lexer {
   // DATE_AND_TIME#. A token carries ns in ivalue and "DATE"/"TOD"/"DT" in text.
   bool lex_date(Token& t, std::size_t start, const std::string& up) {
     advance();  // '#'
-    const char kind = (up == "D" || up == "DATE") ? 'D' : (up == "TOD" || up == "TIME_OF_DAY") ? 'T'
-                      : (up == "DT" || up == "DATE_AND_TIME")                                ? 'X' : 0;
+    char kind = 0;
+    for (char k : {'D', 'T', 'X'})
+      if (iec::is_date_prefix(k, up.data(), up.size())) kind = k;
     if (!kind) {
       while (is_ident_char(peek()) || peek() == '-' || peek() == ':' || peek() == '.') advance();
       diags_.error(t.loc, "the long date and time types of the 3rd edition (LDATE, LTOD, LDT) are not supported");

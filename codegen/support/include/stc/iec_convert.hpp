@@ -744,13 +744,10 @@ constexpr To convert(From v, const char* file = __builtin_FILE(), int line = __b
       return TIME{ns};
     } else if constexpr (detail::is_date_kind<To>::value) {
       // the literal's body read by stc's own literal parser, its type prefix optional
-      constexpr bool is_d = std::is_same<To, DATE>::value, is_t = std::is_same<To, TOD>::value;
+      constexpr char kind = std::is_same<To, DATE>::value ? 'D' : std::is_same<To, TOD>::value ? 'T' : 'X';
       const detail::Prefixed pf = detail::split_type_prefix(detail::trim(s));
-      const bool prefix_ok = pf.prefix.n == 0 ||
-                             (is_d   ? detail::ieq(pf.prefix, "D") || detail::ieq(pf.prefix, "DATE")
-                              : is_t ? detail::ieq(pf.prefix, "TOD") || detail::ieq(pf.prefix, "TIME_OF_DAY")
-                                     : detail::ieq(pf.prefix, "DT") || detail::ieq(pf.prefix, "DATE_AND_TIME"));
-      const DateText r = parse_date_text(is_d ? 'D' : is_t ? 'T' : 'X', pf.rest.p, pf.rest.n);
+      const bool prefix_ok = pf.prefix.n == 0 || is_date_prefix(kind, pf.prefix.p, pf.prefix.n);
+      const DateText r = parse_date_text(kind, pf.rest.p, pf.rest.n);
       if (!prefix_ok || r.error != DateTextError::None || r.used != pf.rest.n) {
         raise_fault(Fault::ConversionOverflow, file, line);
         return To{0};

@@ -215,6 +215,20 @@ constexpr DateText parse_date_text(char kind, const char* p, std::size_t n) noex
   return r;
 }
 
+// Whether p[0..n) is a type prefix of kind 'D' (D, DATE), 'T' (TOD, TIME_OF_DAY) or 'X' (DT,
+// DATE_AND_TIME), in any case: the prefixes stc's literals, STRING_TO_* and the runtime accept.
+constexpr bool is_date_prefix(char kind, const char* p, std::size_t n) noexcept {
+  auto is = [&](const char* lit) {
+    std::size_t i = 0;
+    for (; i < n && lit[i] != '\0'; ++i) {
+      const char c = p[i] >= 'a' && p[i] <= 'z' ? static_cast<char>(p[i] - 'a' + 'A') : p[i];
+      if (c != lit[i]) return false;
+    }
+    return i == n && lit[i] == '\0';
+  };
+  return kind == 'D' ? is("D") || is("DATE") : kind == 'T' ? is("TOD") || is("TIME_OF_DAY") : is("DT") || is("DATE_AND_TIME");
+}
+
 // The reason of a failed parse_date_text, for messages; Day's bounds are in DateText.
 constexpr const char* date_text_error(DateTextError e) noexcept {
   switch (e) {
