@@ -110,7 +110,7 @@ END_FUNCTION
    TSkip <= RMin*TRef the sums are the same as with TSkip = 0, since
    F_SplineAddBound leaves such bounds out; the caller checks that the
    largest T over its samples reached TSkip (else it was not exact).
-   TRUE when some bound entered the sums (Res.Active). *)
+   TRUE when some bound entered the sums (r^(P-1) >= 1.5e-8). *)
 FUNCTION F_SplineSampleAt : BOOL
 VAR_IN_OUT
     Res   : ST_SplineSample;   (* the sample (reset here; Tau and Rate only written when X > 0) *)
@@ -275,8 +275,7 @@ FOR I := 1 TO 3 DO
         Res.Rate[I] := ABS(Tr * X * X * X + Dns * S1 * X);
     END_IF;
 END_FOR;
-Res.Active := Added > 0;
-F_SplineSampleAt := Res.Active;
+F_SplineSampleAt := Added > 0;
 END_FUNCTION
 
 (* F_SplineAddBlock - adds the upper triangle of the 6 x 6 block of knot span

@@ -288,7 +288,6 @@ TYPE
         Rate       : T_Joint3;  (* |dtau/dt| per joint at the given T, N*m/s *)
         Sd         : LREAL;     (* dS/du, - *)
         PSum       : LREAL;     (* sum of (T_c/TRef)^P over the bounds c of the sample, - *)
-        Active     : BOOL;      (* some bound has a share in the sums (r^(P-1) >= 1.5e-8) *)
         GS         : LREAL;     (* sum of (T_c/TRef)^(P-1)/TRef*dT_c/dS, 1/s * s = - *)
         G1         : LREAL;     (* the same for dT_c/dS', - *)
         G2         : LREAL;     (* the same for dT_c/dS'', - *)
