@@ -425,6 +425,7 @@ int letter_escape(char e, char quote) {
 Value parse_wstring(std::uint32_t capacity, std::string_view s, std::string_view original) {
   const TypeCode code = TypeCode::WSTRING;
   const bool quoted = s.size() >= 2 && s.front() == '"' && s.back() == '"';
+  if (!quoted && !s.empty() && s.front() == '"') bad(original, code, "the quoted text has no closing \"");
   const std::size_t end = quoted ? s.size() - 1 : s.size();
   std::u16string out;
   for (std::size_t i = quoted ? 1 : 0; i < end;) {
@@ -469,6 +470,8 @@ Value parse_wstring(std::uint32_t capacity, std::string_view s, std::string_view
 
 Value parse_string(std::uint32_t capacity, std::string_view s, std::string_view original) {
   std::string out;
+  if (!s.empty() && s.front() == '\'' && (s.size() < 2 || s.back() != '\''))
+    bad(original, TypeCode::STRING, "the quoted text has no closing '");
   if (s.size() >= 2 && s.front() == '\'' && s.back() == '\'') {
     for (std::size_t i = 1; i + 1 < s.size(); ++i) {
       char c = s[i];

@@ -224,6 +224,12 @@ TEST(RuntimeValues, MalformedDatesAndWideStringsAreRejectedWithTheReason) {
        "'\xED\xA0\x80' is not a valid WSTRING: byte 0 is not valid UTF-8"},
       {TypeCode::WSTRING, "\"abcd\"", 3,
        "'\"abcd\"' has 4 characters, more than the capacity 3"},
+      {TypeCode::WSTRING, "\"abc", 80,
+       "'\"abc' is not a valid WSTRING: the quoted text has no closing \""},
+      {TypeCode::WSTRING, "\"", 80,
+       "'\"' is not a valid WSTRING: the quoted text has no closing \""},
+      {TypeCode::STRING, "'abc", 80,
+       "''abc' is not a valid STRING: the quoted text has no closing '"},
   };
   for (const Case& c : cases) EXPECT_EQ(error_of(c.code, c.text, c.capacity), c.error) << c.text;
 }
